@@ -1,0 +1,41 @@
+# One static library per area (DESIGN.md §2), so an area builds and tests alone.
+# wavedir_area(NAME DEPS ...) compiles every lib/src/NAME/*.cpp.
+function(wavedir_area name)
+  cmake_parse_arguments(A "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(name STREQUAL "core")
+    list(APPEND sources ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
+  endif()
+  if(sources)
+    add_library(wavedir_${name} STATIC ${sources})
+    target_include_directories(wavedir_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(wavedir_${name} PUBLIC ${A_DEPS} PRIVATE wavedir_warnings)
+  else()  # an area whose sources have not landed yet
+    add_library(wavedir_${name} INTERFACE)
+    target_include_directories(wavedir_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(wavedir_${name} INTERFACE ${A_DEPS})
+  endif()
+endfunction()
+
+# Git commit at configure time; "unknown" outside a git checkout.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE WAVEDIR_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+if(NOT git_result EQUAL 0 OR WAVEDIR_GIT_COMMIT STREQUAL "")
+  set(WAVEDIR_GIT_COMMIT "unknown")
+endif()
+configure_file(src/core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
+wavedir_area(core DEPS Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
+wavedir_area(io DEPS wavedir_core)
+wavedir_area(metrics DEPS wavedir_core)
+wavedir_area(data DEPS wavedir_io)
+wavedir_area(sim DEPS wavedir_io)
+wavedir_area(nn DEPS wavedir_core)
+wavedir_area(models DEPS wavedir_nn wavedir_io)
+wavedir_area(train DEPS wavedir_models wavedir_data wavedir_metrics)
+wavedir_area(spectral DEPS wavedir_data wavedir_metrics)
+wavedir_area(experiment DEPS wavedir_train wavedir_sim wavedir_spectral)
+
+add_library(wavedir_lib INTERFACE)
+target_link_libraries(wavedir_lib INTERFACE wavedir_experiment)

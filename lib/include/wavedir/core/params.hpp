@@ -1,0 +1,77 @@
+#pragma once
+// Each configuration parameter is declared once (name, type, default, range, help); that one
+// declaration feeds validation, --help and docs/parameters.md (DESIGN.md §2, §5).
+//
+// A config is a JSON object whose top-level keys are sections ("clean", "window", ...). Inside
+// a section a parameter's name may be dotted ("split.method"), which addresses a nested object
+// in the JSON ({"split": {"method": ...}}) and the --set path "window.split.method".
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace wavedir::params {
+
+using Json = nlohmann::json;
+
+enum class Type {
+  Int,      // JSON integer
+  Number,   // JSON number (integers accepted)
+  Bool,
+  String,   // any string; with `choices` one of them
+  Json      // any JSON value, checked by `check`
+};
+
+struct Param {
+  std::string name;                  // dotted within its section: "split.method"
+  Type type = Type::Number;
+  Json default_value;                // null: no default (the parameter is optional)
+  std::optional<double> min, max;    // inclusive bounds for Int and Number
+  std::vector<std::string> choices;  // allowed strings for String
+  std::string help;
+  // For Type::Json (or extra checks): returns an error message, or nullopt when valid.
+  std::function<std::optional<std::string>(const Json&)> check;
+};
+
+struct Section {
+  std::string name;  // "window"
+  std::string help;  // one line for the docs
+  std::vector<Param> params;
+};
+
+// Collected problems, all reported at once: each names the source (file or "--set") and the
+// JSON pointer ("/window/split/method").
+struct Problem {
+  std::string source;
+  std::string pointer;
+  std::string message;
+};
+
+// Defaults < config file < --set assignments ("window.n=20"; the value is parsed as JSON when
+// it is valid JSON, else taken as a string). Validates every section present against
+// `sections`: unknown keys (with "did you mean"), wrong types, values out of range or not among
+// the choices. Throws ConfigError listing every problem. Returns the resolved config: each
+// section in `sections` filled with its defaults.
+Json resolve(const std::vector<const Section*>& sections, const std::string& config_path,
+             const std::vector<std::string>& set_assignments);
+
+// Validation alone (used by resolve and by tests): problems found in `config` from `source`.
+std::vector<Problem> validate(const std::vector<const Section*>& sections, const Json& config, const std::string& source);
+
+// Section with its defaults filled in, merged under `given` (given wins).
+Json with_defaults(const Section& section, const Json& given);
+
+// Value of a dotted parameter inside a resolved section object (throws ConfigError if absent).
+const Json& at(const Json& section, const std::string& dotted_name);
+
+// The closest name to `word` among `candidates` by edit distance, or "" when none is close.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+
+// Markdown reference of all sections: one table per section (name, type, default, range, help).
+std::string render_markdown(const std::vector<const Section*>& sections);
+// Plain-text reference of one section for --help.
+std::string render_help(const Section& section);
+
+}  // namespace wavedir::params

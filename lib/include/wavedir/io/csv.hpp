@@ -1,0 +1,70 @@
+#pragma once
+// Streaming CSV: memory depends on the longest line, not on the file's length.
+// Every error is a DataError located as "file:line:column: what" (1-based line and column;
+// column = field number).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "wavedir/io/atomic_file.hpp"
+
+namespace wavedir::io {
+
+struct CsvOptions {
+  char separator = ',';
+  bool units_row = false;   // a second header line of units, skipped
+  int skip_lines = 0;       // lines before the header (banners), skipped
+  char comment = '\0';      // lines starting with this char are skipped ('\0': none)
+};
+
+class CsvReader {
+ public:
+  // Opens the file and reads its header. Throws DataError: cannot open, "empty file".
+  explicit CsvReader(const std::string& path, CsvOptions options = {});
+  ~CsvReader();
+  CsvReader(const CsvReader&) = delete;
+  CsvReader& operator=(const CsvReader&) = delete;
+
+  const std::string& path() const;
+  const std::vector<std::string>& header() const;
+  int column_index(std::string_view name) const;    // -1 when absent
+  int require_column(std::string_view name) const;  // DataError "file:1: missing column 'x'"
+
+  // Advances to the next data row; false at the end of the file. Blank lines are skipped.
+  // DataError "file:L: expected K fields, found M" on a wrong field count.
+  bool next();
+  std::int64_t line() const;                 // file line number of the current row
+  std::size_t field_count() const;
+  std::string_view field(int column) const;  // raw text, surrounding spaces trimmed
+  // The cell as a number. Empty cells, "nan" and "NaN" give NaN; "inf"/"-inf" give infinities.
+  // DataError "file:L:C: non-numeric value 'abc' in column 'x'" otherwise.
+  double number(int column) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Shortest text that parses back to the same double ("nan", "inf", "-inf" for non-finite).
+// Appends to `out`.
+void append_number(std::string& out, double value);
+
+class CsvWriter {
+ public:
+  // Writes the header at once; rows go to an AtomicFile committed by commit().
+  CsvWriter(const std::string& path, const std::vector<std::string>& header, char separator = ',');
+  void row(const double* values, std::size_t count);  // count must equal the header's size
+  void row(const std::vector<double>& values) { row(values.data(), values.size()); }
+  void commit();
+  const std::string& path() const;
+
+ private:
+  AtomicFile file_;
+  std::size_t columns_;
+  char separator_;
+  std::string buffer_;
+};
+
+}  // namespace wavedir::io

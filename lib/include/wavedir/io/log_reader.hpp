@@ -1,0 +1,33 @@
+#pragma once
+// A stream of rows in the canonical schema (DESIGN.md §4), read either from a canonical CSV
+// or from another export through a format file (configs/formats/*.json). The stages (clean,
+// eval on raw logs) read logs only through this interface.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wavedir::io {
+
+class LogReader {
+ public:
+  virtual ~LogReader() = default;
+  // Canonical column names, in the order next() fills the row.
+  virtual const std::vector<std::string>& columns() const = 0;
+  // Fills `row` (resized to columns().size()) with the next row; false at the end.
+  // Values are converted to canonical units, frame (NED) and quaternion order.
+  virtual bool next(std::vector<double>& row) = 0;
+  // Source line of the current row (the primary file's line for merged formats), for messages.
+  virtual std::int64_t line() const = 0;
+  virtual const std::string& path() const = 0;
+  // Nominal rate of the log in Hz when the source states it (format's rate_hz), else 0.
+  virtual double rate_hz() const { return 0.0; }
+};
+
+// Opens `input`: a canonical CSV when `format_path` is empty, else an export described by the
+// format file (for multi-file formats `input` is the folder that holds the source files).
+// Errors are DataError (bad data, naming file:line:column) or ConfigError (bad format file,
+// naming the file and the JSON key).
+std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path = "");
+
+}  // namespace wavedir::io

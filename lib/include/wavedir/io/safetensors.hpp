@@ -1,0 +1,56 @@
+#pragma once
+// safetensors (DESIGN.md §4): 8-byte little-endian header length N, N bytes of JSON
+// {name: {dtype, shape, data_offsets: [begin, end]}, "__metadata__": {string: string}},
+// then the raw little-endian data. The reader validates everything before handing out data.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wavedir::io {
+
+enum class DType { F32, F64, I32, I64, U8, BOOL };
+const char* dtype_name(DType dtype);      // "F32", "F64", "I32", "I64", "U8", "BOOL"
+std::size_t dtype_size(DType dtype);
+
+struct Tensor {
+  DType dtype = DType::F32;
+  std::vector<std::int64_t> shape;
+  std::vector<std::uint8_t> bytes;  // little-endian, row-major
+  std::int64_t numel() const;
+};
+
+class SafetensorsFile {
+ public:
+  std::map<std::string, std::string> metadata;
+  std::map<std::string, Tensor> tensors;
+
+  void add(const std::string& name, DType dtype, std::vector<std::int64_t> shape, const void* data);
+  void add_f32(const std::string& name, std::vector<std::int64_t> shape, const float* data) { add(name, DType::F32, std::move(shape), data); }
+  void add_f64(const std::string& name, std::vector<std::int64_t> shape, const double* data) { add(name, DType::F64, std::move(shape), data); }
+  void add_i32(const std::string& name, std::vector<std::int64_t> shape, const std::int32_t* data) { add(name, DType::I32, std::move(shape), data); }
+  void add_i64(const std::string& name, std::vector<std::int64_t> shape, const std::int64_t* data) { add(name, DType::I64, std::move(shape), data); }
+
+  // Access with checks: DataError "file: tensor 'X' missing" / "has dtype F64, expected F32" /
+  // "has shape [3, 4], expected [3, 5]" (a -1 in `expected_shape` matches any extent).
+  const Tensor& get(const std::string& name, DType dtype, const std::vector<std::int64_t>& expected_shape = {}) const;
+  std::vector<float> get_f32(const std::string& name, const std::vector<std::int64_t>& expected_shape = {}) const;
+  std::vector<double> get_f64(const std::string& name, const std::vector<std::int64_t>& expected_shape = {}) const;
+  std::vector<std::int32_t> get_i32(const std::string& name, const std::vector<std::int64_t>& expected_shape = {}) const;
+  std::vector<std::int64_t> get_i64(const std::string& name, const std::vector<std::int64_t>& expected_shape = {}) const;
+  bool has(const std::string& name) const { return tensors.count(name) != 0; }
+  // Metadata lookup; DataError "file: metadata key 'k' missing" when absent.
+  const std::string& meta(const std::string& key) const;
+
+  // Tensors are stored sorted by name, with data_offsets in that order (as the Python library does).
+  void save(const std::string& path) const;  // atomic
+  // Rejects: a file shorter than 8 bytes, a header length past the end of the file, a header
+  // that is not a JSON object, unknown dtypes, shapes whose size disagrees with data_offsets,
+  // overlapping or out-of-range offsets, data that does not cover the byte buffer, metadata
+  // values that are not strings. Errors are DataErrors naming the file and the tensor.
+  static SafetensorsFile load(const std::string& path);
+
+  std::string source;  // the path it was loaded from (for error messages)
+};
+
+}  // namespace wavedir::io

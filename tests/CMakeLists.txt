@@ -1,0 +1,42 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(wavedir_catch_main OBJECT catch_main.cpp)
+target_link_libraries(wavedir_catch_main PUBLIC Catch2::Catch2)
+
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(wavedir_test_support STATIC ${support_sources})
+target_include_directories(wavedir_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(wavedir_test_support PUBLIC wavedir_core Catch2::Catch2 PRIVATE wavedir_warnings)
+target_compile_definitions(wavedir_test_support PUBLIC
+  WAVEDIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WAVEDIR_BINARY="$<TARGET_FILE:wavedir>")
+
+# tests/<area>/test_*.cpp become one executable test_<area>, linked to wavedir_<area>.
+# Test cases tagged [slow] get the ctest label "slow", all others "fast":
+#   ctest -L fast   runs the quick suite; plain ctest runs everything.
+function(wavedir_test_area area link_target)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/test_*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${area} ${sources} $<TARGET_OBJECTS:wavedir_catch_main>)
+  target_link_libraries(test_${area} PRIVATE ${link_target} wavedir_test_support Catch2::Catch2 wavedir_warnings)
+  catch_discover_tests(test_${area} TEST_SPEC "~[slow]" TEST_PREFIX "${area}: "
+    PROPERTIES LABELS fast)
+  catch_discover_tests(test_${area} TEST_SPEC "[slow]" TEST_PREFIX "${area}: "
+    PROPERTIES LABELS slow)
+endfunction()
+
+foreach(area core io metrics data sim nn models train spectral experiment)
+  wavedir_test_area(${area} wavedir_${area})
+endforeach()
+# End-to-end tests run the built CLI on files they write.
+wavedir_test_area(e2e wavedir_lib)
+if(TARGET test_e2e)
+  add_dependencies(test_e2e wavedir)
+endif()
+
+if(WAVEDIR_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
