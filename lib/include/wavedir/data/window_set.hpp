@@ -1,0 +1,41 @@
+#pragma once
+// A window dataset in memory: what `wavedir window` writes (DIR/train.safetensors,
+// DIR/test.safetensors) and `train`/`eval` read (DESIGN.md §4).
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace wavedir::data {
+
+struct WindowSet {
+  std::int64_t count = 0;     // N windows
+  std::int64_t steps = 0;     // n - 1 input rows per window
+  std::int64_t features = 0;  // F
+  std::vector<float> X;       // [N, steps, F] row-major: X[(i * steps + t) * F + f]
+  std::vector<float> y;       // [N, 2]: (cos rel, sin rel) of the target row
+  std::vector<double> time;   // [N] time of the target (n-th) row, s
+  std::vector<double> yaw;    // [N] yaw of the target row, rad
+  std::vector<std::int32_t> transect;    // [N] transect id of the window
+  std::vector<std::int32_t> trajectory;  // [N] index of the source log (input file)
+  std::vector<std::string> feature_names;  // [F]
+  int n = 0;                  // window length (steps + 1)
+  double rate_hz = 0.0;
+  // Standardization applied to X: per feature mean and std (empty when none).
+  std::vector<double> feature_mean, feature_std;
+  // Everything else the window stage records (split, seed, configs, provenance).
+  nlohmann::json info = nlohmann::json::object();
+
+  const float* window(std::int64_t i) const { return X.data() + i * steps * features; }
+};
+
+// safetensors round trip. Metadata keys: "format" = "wavedir.windows", "format_version" = "1",
+// "feature_names", "n", "rate_hz", "standardization" (JSON), "info" (JSON).
+void save_windows(const WindowSet& set, const std::string& path);
+// DataError naming the file for a wrong format, an unsupported format_version (naming the
+// version found and the ones supported), or inconsistent shapes.
+WindowSet load_windows(const std::string& path);
+
+}  // namespace wavedir::data
