@@ -1,0 +1,349 @@
+#include "wavedir/core/params.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "wavedir/core/error.hpp"
+
+namespace wavedir::params {
+namespace {
+
+std::vector<std::string> split_dots(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : dotted) {
+    if (c == '.') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(cur);
+  return parts;
+}
+
+std::string pointer_of(const std::string& section, const std::string& dotted) {
+  std::string p = "/" + section;
+  for (const auto& part : split_dots(dotted)) p += "/" + part;
+  return p;
+}
+
+std::string type_name(Type t) {
+  switch (t) {
+    case Type::Int: return "integer";
+    case Type::Number: return "number";
+    case Type::Bool: return "boolean";
+    case Type::String: return "string";
+    case Type::Json: return "JSON value";
+  }
+  return "?";
+}
+
+std::string json_type_name(const Json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "boolean";
+  if (v.is_number_integer() || v.is_number_unsigned()) return "integer";
+  if (v.is_number()) return "number";
+  if (v.is_string()) return "string";
+  if (v.is_array()) return "array";
+  return "object";
+}
+
+std::string format_number(double x) {
+  std::ostringstream os;
+  os.precision(15);
+  os << x;
+  return os.str();
+}
+
+// Checks one value against its declaration; returns the problem or nullopt.
+std::optional<std::string> check_value(const Param& p, const Json& v) {
+  // null resets an optional parameter (one without a default) to "not given".
+  if (v.is_null() && p.default_value.is_null()) return std::nullopt;
+  switch (p.type) {
+    case Type::Int: {
+      bool integral = v.is_number_integer() || v.is_number_unsigned() ||
+                      (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>());
+      if (!integral) return "expected an integer, got " + json_type_name(v) + " " + v.dump();
+      break;
+    }
+    case Type::Number:
+      if (!v.is_number()) return "expected a number, got " + json_type_name(v) + " " + v.dump();
+      if (!std::isfinite(v.get<double>())) return "expected a finite number";
+      break;
+    case Type::Bool:
+      if (!v.is_boolean()) return "expected true or false, got " + json_type_name(v) + " " + v.dump();
+      break;
+    case Type::String:
+      if (!v.is_string()) return "expected a string, got " + json_type_name(v) + " " + v.dump();
+      if (!p.choices.empty() &&
+          std::find(p.choices.begin(), p.choices.end(), v.get<std::string>()) == p.choices.end()) {
+        std::string list;
+        for (const auto& c : p.choices) list += (list.empty() ? "" : ", ") + ("\"" + c + "\"");
+        std::string msg = "\"" + v.get<std::string>() + "\" is not one of " + list;
+        std::string near = did_you_mean(v.get<std::string>(), p.choices);
+        if (!near.empty()) msg += " (did you mean \"" + near + "\"?)";
+        return msg;
+      }
+      break;
+    case Type::Json:
+      break;
+  }
+  if (p.type == Type::Int || p.type == Type::Number) {
+    double x = v.get<double>();
+    if (p.min && x < *p.min) return "value " + v.dump() + " is below the minimum " + format_number(*p.min);
+    if (p.max && x > *p.max) return "value " + v.dump() + " is above the maximum " + format_number(*p.max);
+  }
+  if (p.check) return p.check(v);
+  return std::nullopt;
+}
+
+// Walks `given` (a section object or a nested object inside it) against the declarations.
+void validate_object(const Section& section, const Json& given, const std::string& prefix, const std::string& source,
+                     std::vector<Problem>& problems) {
+  std::vector<std::string> names;
+  for (const auto& p : section.params) names.push_back(p.name);
+  for (auto it = given.begin(); it != given.end(); ++it) {
+    const std::string dotted = prefix.empty() ? it.key() : prefix + "." + it.key();
+    const auto found = std::find_if(section.params.begin(), section.params.end(),
+                                    [&](const Param& p) { return p.name == dotted; });
+    if (found != section.params.end()) {
+      if (auto msg = check_value(*found, it.value())) {
+        problems.push_back({source, pointer_of(section.name, dotted), *msg});
+      }
+      continue;
+    }
+    // A prefix of declared dotted names: a nested object.
+    const bool is_group = std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+      return n.size() > dotted.size() && n.compare(0, dotted.size() + 1, dotted + ".") == 0;
+    });
+    if (is_group) {
+      if (!it.value().is_object()) {
+        problems.push_back({source, pointer_of(section.name, dotted),
+                            "expected an object, got " + json_type_name(it.value())});
+      } else {
+        validate_object(section, it.value(), dotted, source, problems);
+      }
+      continue;
+    }
+    std::string msg = "unknown key";
+    std::string near = did_you_mean(dotted, names);
+    if (!near.empty()) msg += " (did you mean " + pointer_of(section.name, near) + "?)";
+    problems.push_back({source, pointer_of(section.name, dotted), msg});
+  }
+}
+
+Json* nested_slot(Json& root, const std::vector<std::string>& path) {
+  Json* cur = &root;
+  for (const auto& part : path) {
+    if (!cur->is_object()) *cur = Json::object();
+    cur = &(*cur)[part];
+  }
+  return cur;
+}
+
+void merge_into(Json& target, const Json& patch) {
+  for (auto it = patch.begin(); it != patch.end(); ++it) {
+    if (it.value().is_object() && target.contains(it.key()) && target[it.key()].is_object()) {
+      merge_into(target[it.key()], it.value());
+    } else {
+      target[it.key()] = it.value();
+    }
+  }
+}
+
+std::string format_problems(const std::vector<Problem>& problems) {
+  std::string out;
+  for (const auto& p : problems) {
+    if (!out.empty()) out += "\n";
+    out += p.source + ": " + p.pointer + ": " + p.message;
+  }
+  return out;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string default_text(const Param& p) {
+  if (p.default_value.is_null()) return "(none)";
+  return p.default_value.dump();
+}
+
+std::string range_text(const Param& p) {
+  if (!p.choices.empty()) {
+    std::string s;
+    for (const auto& c : p.choices) s += (s.empty() ? "" : ", ") + c;
+    return s;
+  }
+  if (p.min && p.max) return "[" + format_number(*p.min) + ", " + format_number(*p.max) + "]";
+  if (p.min) return ">= " + format_number(*p.min);
+  if (p.max) return "<= " + format_number(*p.max);
+  return "";
+}
+
+}  // namespace
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  // Close enough to be a typo: at most a third of the word's length, and at least 1 edit allowed.
+  const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
+  return best_d <= allowed ? best : "";
+}
+
+std::vector<Problem> validate(const std::vector<const Section*>& sections, const Json& config, const std::string& source) {
+  std::vector<Problem> problems;
+  if (!config.is_object()) {
+    problems.push_back({source, "", "a config must be a JSON object whose keys are sections"});
+    return problems;
+  }
+  std::vector<std::string> section_names;
+  for (const auto* s : sections) section_names.push_back(s->name);
+  for (auto it = config.begin(); it != config.end(); ++it) {
+    if (it.key() == "description") continue;  // free text for humans
+    const auto found = std::find_if(sections.begin(), sections.end(), [&](const Section* s) { return s->name == it.key(); });
+    if (found == sections.end()) {
+      std::string msg = "unknown section";
+      std::string near = did_you_mean(it.key(), section_names);
+      if (!near.empty()) msg += " (did you mean /" + near + "?)";
+      problems.push_back({source, "/" + it.key(), msg});
+      continue;
+    }
+    if (!it.value().is_object()) {
+      problems.push_back({source, "/" + it.key(), "a section must be a JSON object"});
+      continue;
+    }
+    validate_object(**found, it.value(), "", source, problems);
+  }
+  return problems;
+}
+
+Json with_defaults(const Section& section, const Json& given) {
+  Json out = Json::object();
+  for (const auto& p : section.params) *nested_slot(out, split_dots(p.name)) = p.default_value;
+  if (given.is_object()) merge_into(out, given);
+  return out;
+}
+
+const Json& at(const Json& section, const std::string& dotted_name) {
+  const Json* cur = &section;
+  for (const auto& part : split_dots(dotted_name)) {
+    if (!cur->is_object() || !cur->contains(part)) throw ConfigError("missing parameter " + dotted_name);
+    cur = &(*cur)[part];
+  }
+  return *cur;
+}
+
+Json resolve(const std::vector<const Section*>& sections, const std::string& config_path,
+             const std::vector<std::string>& set_assignments) {
+  std::vector<Problem> problems;
+  Json file_config = Json::object();
+  if (!config_path.empty()) {
+    std::ifstream in(config_path);
+    if (!in) throw ConfigError(config_path + ": cannot open the config file");
+    try {
+      file_config = Json::parse(in);
+    } catch (const Json::parse_error& e) {
+      // nlohmann reports the byte offset; turn it into line:column for the user.
+      std::ifstream again(config_path);
+      std::string text((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
+      long long line = 1, column = 1;
+      for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+          ++line;
+          column = 1;
+        } else {
+          ++column;
+        }
+      }
+      throw ConfigError(located(config_path, line, column, "invalid JSON"));
+    }
+    auto found = validate(sections, file_config, config_path);
+    problems.insert(problems.end(), found.begin(), found.end());
+  }
+
+  Json set_config = Json::object();
+  for (const auto& assignment : set_assignments) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      problems.push_back({"--set", assignment, "expected key.path=value"});
+      continue;
+    }
+    const std::string key = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    Json value;
+    try {
+      value = Json::parse(text);
+    } catch (const Json::parse_error&) {
+      value = text;  // bare words are strings: --set window.features=body
+    }
+    const auto path = split_dots(key);
+    Json one = Json::object();
+    *nested_slot(one, path) = value;
+    auto found = validate(sections, one, "--set " + key);
+    problems.insert(problems.end(), found.begin(), found.end());
+    merge_into(set_config, one);
+  }
+  if (!problems.empty()) throw ConfigError(format_problems(problems));
+
+  Json resolved = Json::object();
+  for (const auto* s : sections) {
+    Json given = file_config.contains(s->name) ? file_config[s->name] : Json::object();
+    if (set_config.contains(s->name)) merge_into(given, set_config[s->name]);
+    resolved[s->name] = with_defaults(*s, given);
+  }
+  return resolved;
+}
+
+std::string render_markdown(const std::vector<const Section*>& sections) {
+  std::string out =
+      "# Configuration parameters\n\n"
+      "Generated from the parameter declarations in lib/ by `wavedir check --params-doc`; do not edit by hand.\n"
+      "Set a parameter in a config file (`{\"window\": {\"n\": 10}}`) or on the command line "
+      "(`--set window.n=10`); the command line wins over the file, the file over the defaults.\n";
+  for (const auto* s : sections) {
+    out += "\n## `" + s->name + "`\n\n" + s->help + "\n\n";
+    out += "| name | type | default | range | description |\n|---|---|---|---|---|\n";
+    for (const auto& p : s->params) {
+      std::string help = p.help;
+      std::replace(help.begin(), help.end(), '|', '/');
+      out += "| `" + s->name + "." + p.name + "` | " + type_name(p.type) + " | `" + default_text(p) + "` | " +
+             range_text(p) + " | " + help + " |\n";
+    }
+  }
+  return out;
+}
+
+std::string render_help(const Section& section) {
+  std::string out = "Parameters of section '" + section.name + "' (" + section.help + "):\n";
+  for (const auto& p : section.params) {
+    out += "  " + section.name + "." + p.name + " (" + type_name(p.type) + ", default " + default_text(p);
+    const std::string range = range_text(p);
+    if (!range.empty()) out += ", " + range;
+    out += ")\n      " + p.help + "\n";
+  }
+  return out;
+}
+
+}  // namespace wavedir::params

@@ -1,0 +1,74 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/params.hpp"
+
+using namespace wavedir;
+using namespace wavedir::params;
+
+namespace {
+const Section& window_like() {
+  static const Section s{"window",
+                         "test section",
+                         {{"n", Type::Int, 10, 2.0, 1000.0, {}, "window length", {}},
+                          {"stride", Type::Int, 1, 1.0, std::nullopt, {}, "stride", {}},
+                          {"split.method", Type::String, "random", {}, {}, {"random", "block", "transect"}, "split", {}},
+                          {"split.test_fraction", Type::Number, 0.2, 0.0, 1.0, {}, "fraction", {}}}};
+  return s;
+}
+std::vector<const Section*> all() { return {&window_like()}; }
+}  // namespace
+
+TEST_CASE("did_you_mean finds close names only", "[params]") {
+  CHECK(did_you_mean("strid", {"n", "stride"}) == "stride");
+  CHECK(did_you_mean("zzzzzz", {"n", "stride"}).empty());
+}
+
+TEST_CASE("defaults < file < --set", "[params]") {
+  const std::string path = "test_params_cfg.json";
+  std::ofstream(path) << R"({"window": {"n": 20, "split": {"method": "block"}}})";
+  Json r = resolve(all(), path, {"window.n=30", "window.split.test_fraction=0.5"});
+  CHECK(r["window"]["n"] == 30);
+  CHECK(r["window"]["stride"] == 1);
+  CHECK(r["window"]["split"]["method"] == "block");
+  CHECK(r["window"]["split"]["test_fraction"] == 0.5);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("every config problem is reported at once, with file and pointer", "[params]") {
+  const std::string path = "test_params_bad.json";
+  std::ofstream(path) << R"({"window": {"strid": 2, "n": 1, "split": {"method": "blok"}}, "windw": {}})";
+  try {
+    resolve(all(), path, {"window.n=abc"});
+    FAIL("expected a ConfigError");
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    CHECK(e.exit_code() == 2);
+    CHECK_THAT(msg, Catch::Contains("test_params_bad.json: /window/strid: unknown key (did you mean /window/stride?)"));
+    CHECK_THAT(msg, Catch::Contains("/window/n: value 1 is below the minimum 2"));
+    CHECK_THAT(msg, Catch::Contains("(did you mean \"block\"?)"));
+    CHECK_THAT(msg, Catch::Contains("/windw: unknown section (did you mean /window?)"));
+    CHECK_THAT(msg, Catch::Contains("--set window.n: /window/n: expected an integer"));
+  }
+  std::remove(path.c_str());
+}
+
+TEST_CASE("invalid JSON names line and column", "[params]") {
+  const std::string path = "test_params_syntax.json";
+  std::ofstream(path) << "{\n  \"window\": {\n    \"n\": 10,\n  }\n}";
+  try {
+    resolve(all(), path, {});
+    FAIL("expected a ConfigError");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::StartsWith("test_params_syntax.json:4:"));
+  }
+  std::remove(path.c_str());
+}
+
+TEST_CASE("markdown lists every parameter", "[params]") {
+  const std::string md = render_markdown(all());
+  CHECK_THAT(md, Catch::Contains("| `window.split.method` | string | `\"random\"` | random, block, transect |"));
+  CHECK_THAT(md, Catch::Contains("| `window.n` | integer | `10` | [2, 1000] |"));
+}
