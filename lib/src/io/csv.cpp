@@ -1,0 +1,258 @@
+#include "wavedir/io/csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "closest_name.hpp"
+#include "wavedir/core/error.hpp"
+
+namespace wavedir::io {
+namespace {
+
+constexpr std::size_t kChunkBytes = 1 << 20;  // one read() call per MiB of input
+constexpr std::size_t kWriteFlushBytes = 1 << 20;
+
+std::string_view trim_spaces(std::string_view text) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  return text;
+}
+
+// A cell may be quoted ("time"): the quotes are dropped. Separators inside quotes are not
+// supported; wavedir's files are numeric and no export it reads quotes a separator.
+std::string_view unquote(std::string_view text) {
+  if (text.size() >= 2 && text.front() == '"' && text.back() == '"') return text.substr(1, text.size() - 2);
+  return text;
+}
+
+bool is_blank(std::string_view line) { return trim_spaces(line).empty(); }
+
+std::string shortened(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  return text.size() <= kMax ? std::string(text) : std::string(text.substr(0, kMax)) + "...";
+}
+
+}  // namespace
+
+struct CsvReader::Impl {
+  std::string path;
+  CsvOptions options;
+  std::FILE* file = nullptr;
+  std::vector<char> buffer = std::vector<char>(kChunkBytes);
+  std::size_t begin = 0, end = 0;  // the unread bytes are buffer[begin, end)
+  bool at_eof = false;
+  std::int64_t line_number = 0;  // physical line of the last line handed out
+  std::int64_t header_line = 0;
+  std::vector<std::string> header;
+  std::vector<std::string_view> fields;  // views into `buffer`, valid until the next refill
+
+  ~Impl() {
+    if (file != nullptr) std::fclose(file);
+  }
+
+  // Keeps the partial last line, growing the buffer only for a line longer than it.
+  void refill() {
+    const std::size_t unread = end - begin;
+    if (begin > 0 && unread > 0) std::memmove(buffer.data(), buffer.data() + begin, unread);
+    begin = 0;
+    end = unread;
+    if (end == buffer.size()) buffer.resize(buffer.size() * 2);
+    const std::size_t got = std::fread(buffer.data() + end, 1, buffer.size() - end, file);
+    if (got == 0) {
+      if (std::ferror(file)) throw DataError(located(path, line_number + 1, 0, "read error"));
+      at_eof = true;
+    }
+    end += got;
+  }
+
+  // The next physical line without its "\n" or "\r\n"; false at the end of the file.
+  bool next_line(std::string_view& line) {
+    for (;;) {
+      const char* start = buffer.data() + begin;
+      const std::size_t available = end - begin;
+      const char* newline = available ? static_cast<const char*>(std::memchr(start, '\n', available)) : nullptr;
+      std::size_t length = 0;
+      if (newline != nullptr) {
+        length = static_cast<std::size_t>(newline - start);
+        begin += length + 1;
+      } else if (at_eof) {
+        if (available == 0) return false;
+        length = available;  // a last line without a newline
+        begin = end;
+      } else {
+        refill();
+        continue;
+      }
+      ++line_number;
+      if (length > 0 && start[length - 1] == '\r') --length;
+      line = std::string_view(start, length);
+      return true;
+    }
+  }
+
+  // The next line that is neither blank nor a comment.
+  bool next_content_line(std::string_view& line) {
+    while (next_line(line)) {
+      if (line.empty() || (options.comment != '\0' && line.front() == options.comment)) continue;
+      if (line.front() == ' ' && is_blank(line)) continue;
+      return true;
+    }
+    return false;
+  }
+
+  void split(std::string_view line) {
+    fields.clear();
+    const char* cursor = line.data();
+    const char* const stop = cursor + line.size();
+    for (;;) {
+      const auto* separator = static_cast<const char*>(std::memchr(cursor, options.separator, static_cast<std::size_t>(stop - cursor)));
+      if (separator == nullptr) {
+        fields.emplace_back(cursor, static_cast<std::size_t>(stop - cursor));
+        return;
+      }
+      fields.emplace_back(cursor, static_cast<std::size_t>(separator - cursor));
+      cursor = separator + 1;
+    }
+  }
+
+  void read_header() {
+    std::string_view line;
+    for (int skipped = 0; skipped < options.skip_lines; ++skipped)
+      if (!next_line(line)) throw DataError(located(path, 0, 0, "empty file"));
+    if (!next_content_line(line)) throw DataError(located(path, 0, 0, "empty file"));
+    header_line = line_number;
+    if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 byte order mark
+    split(line);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      std::string name(trim_spaces(unquote(trim_spaces(fields[i]))));
+      if (name.empty()) throw DataError(located(path, header_line, static_cast<long long>(i + 1), "empty column name in the header"));
+      for (const auto& earlier : header)
+        if (earlier == name) throw DataError(located(path, header_line, static_cast<long long>(i + 1), "duplicate column '" + name + "'"));
+      header.push_back(std::move(name));
+    }
+    if (options.units_row && !next_line(line)) throw DataError(located(path, header_line + 1, 0, "missing units row after the header"));
+    fields.clear();
+  }
+};
+
+CsvReader::CsvReader(const std::string& path, CsvOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->options = options;
+  impl_->file = std::fopen(path.c_str(), "rb");
+  if (impl_->file == nullptr) throw DataError(located(path, 0, 0, std::string("cannot open: ") + std::strerror(errno)));
+  impl_->fields.reserve(64);
+  impl_->read_header();
+}
+
+CsvReader::~CsvReader() = default;
+
+const std::string& CsvReader::path() const { return impl_->path; }
+const std::vector<std::string>& CsvReader::header() const { return impl_->header; }
+
+int CsvReader::column_index(std::string_view name) const {
+  const auto& header = impl_->header;
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+int CsvReader::require_column(std::string_view name) const {
+  const int index = column_index(name);
+  if (index < 0)
+    throw DataError(located(impl_->path, impl_->header_line, 0,
+                            "missing column '" + std::string(name) + "'" + detail::did_you_mean(name, impl_->header)));
+  return index;
+}
+
+bool CsvReader::next() {
+  std::string_view line;
+  if (!impl_->next_content_line(line)) {
+    impl_->fields.clear();
+    return false;
+  }
+  impl_->split(line);
+  if (impl_->fields.size() != impl_->header.size())
+    throw DataError(located(impl_->path, impl_->line_number, 0,
+                            "expected " + std::to_string(impl_->header.size()) + " fields, found " + std::to_string(impl_->fields.size())));
+  return true;
+}
+
+std::int64_t CsvReader::line() const { return impl_->line_number; }
+std::size_t CsvReader::field_count() const { return impl_->fields.size(); }
+
+std::string_view CsvReader::field(int column) const {
+  if (column < 0 || static_cast<std::size_t>(column) >= impl_->fields.size())
+    throw std::out_of_range("CsvReader::field: column " + std::to_string(column) + " of " + std::to_string(impl_->fields.size()));
+  return trim_spaces(impl_->fields[static_cast<std::size_t>(column)]);
+}
+
+double CsvReader::number(int column) const {
+  const std::string_view cell = unquote(field(column));
+  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const char* first = cell.data();
+  const char* const last = first + cell.size();
+  if (*first == '+' && cell.size() > 1) ++first;  // from_chars rejects an explicit plus sign
+  double value = 0.0;
+  const auto [stop, error] = std::from_chars(first, last, value);  // also reads nan, NaN, inf, -inf
+  if (stop == last) {
+    if (error == std::errc()) return value;
+    // Out of range: from_chars leaves `value` alone; strtod gives +-inf or the denormal/zero.
+    if (error == std::errc::result_out_of_range) return std::strtod(std::string(cell).c_str(), nullptr);
+  }
+  throw DataError(located(impl_->path, impl_->line_number, column + 1,
+                          "non-numeric value '" + shortened(cell) + "' in column '" + impl_->header[static_cast<std::size_t>(column)] + "'"));
+}
+
+void append_number(std::string& out, double value) {
+  if (std::isnan(value)) {
+    out += "nan";
+  } else if (std::isinf(value)) {
+    out += value > 0 ? "inf" : "-inf";
+  } else {
+    char text[32];  // the shortest round-trip form of a double fits in 24 characters
+    const auto result = std::to_chars(text, text + sizeof text, value);
+    out.append(text, result.ptr);
+  }
+}
+
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header, char separator)
+    : file_(path), columns_(header.size()), separator_(separator) {
+  if (header.empty()) throw std::invalid_argument("CsvWriter: empty header for " + path);
+  buffer_.reserve(kWriteFlushBytes + 4096);
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i].find(separator) != std::string::npos || header[i].find('\n') != std::string::npos)
+      throw std::invalid_argument("CsvWriter: column name '" + header[i] + "' contains the separator or a newline");
+    if (i > 0) buffer_ += separator_;
+    buffer_ += header[i];
+  }
+  buffer_ += '\n';
+}
+
+void CsvWriter::row(const double* values, std::size_t count) {
+  if (count != columns_)
+    throw std::invalid_argument("CsvWriter: row of " + std::to_string(count) + " values for " + std::to_string(columns_) + " columns in " + file_.path());
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i > 0) buffer_ += separator_;
+    append_number(buffer_, values[i]);
+  }
+  buffer_ += '\n';
+  if (buffer_.size() >= kWriteFlushBytes) {
+    file_.write(buffer_);
+    buffer_.clear();
+  }
+}
+
+void CsvWriter::commit() {
+  file_.write(buffer_);
+  buffer_.clear();
+  file_.commit();
+}
+
+const std::string& CsvWriter::path() const { return file_.path(); }
+
+}  // namespace wavedir::io
