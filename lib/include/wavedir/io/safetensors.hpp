@@ -50,6 +50,10 @@ class SafetensorsFile {
   // values that are not strings. Errors are DataErrors naming the file and the tensor.
   static SafetensorsFile load(const std::string& path);
 
+  // The same two steps on bytes in memory (`source` names them in error messages).
+  std::string serialize() const;
+  static SafetensorsFile parse(const std::string& bytes, const std::string& source);
+
   std::string source;  // the path it was loaded from (for error messages)
 };
 

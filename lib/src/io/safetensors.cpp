@@ -1,0 +1,285 @@
+#include "wavedir/io/safetensors.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/io/atomic_file.hpp"
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "safetensors data is little-endian; wavedir copies it as is");
+
+namespace wavedir::io {
+namespace {
+
+using OrderedJson = nlohmann::ordered_json;
+constexpr const char* kMetadataKey = "__metadata__";
+constexpr DType kAllDTypes[] = {DType::F32, DType::F64, DType::I32, DType::I64, DType::U8, DType::BOOL};
+
+std::string shape_text(const std::vector<std::int64_t>& shape) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + "]";
+}
+
+bool dtype_from_name(const std::string& name, DType& dtype) {
+  for (DType candidate : kAllDTypes)
+    if (name == dtype_name(candidate)) {
+      dtype = candidate;
+      return true;
+    }
+  return false;
+}
+
+// Element count with an overflow check: a hostile header must not wrap the byte count around.
+bool checked_numel(const std::vector<std::int64_t>& shape, std::uint64_t& count) {
+  count = 1;
+  for (std::int64_t extent : shape) {
+    if (extent < 0) return false;
+    const auto e = static_cast<std::uint64_t>(extent);
+    if (e != 0 && count > std::numeric_limits<std::uint64_t>::max() / e) return false;
+    count *= e;
+  }
+  return true;
+}
+
+// Checks one tensor entry of the header and returns its placement in the data buffer.
+struct Placement {
+  std::string name;
+  std::uint64_t begin = 0, end = 0;
+};
+
+class HeaderParser {
+ public:
+  explicit HeaderParser(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& message) const { throw DataError(located(source_, 0, 0, message)); }
+
+  Tensor tensor(const std::string& name, const nlohmann::json& entry, Placement& placement) const {
+    const std::string where = "tensor '" + name + "'";
+    if (!entry.is_object()) fail(where + ": header entry is not an object");
+    for (const auto& item : entry.items())
+      if (item.key() != "dtype" && item.key() != "shape" && item.key() != "data_offsets")
+        fail(where + ": unknown header field '" + item.key() + "'");
+    if (!entry.contains("dtype") || !entry["dtype"].is_string()) fail(where + ": missing or non-string 'dtype'");
+    if (!entry.contains("shape") || !entry["shape"].is_array()) fail(where + ": missing or non-array 'shape'");
+    if (!entry.contains("data_offsets") || !entry["data_offsets"].is_array() || entry["data_offsets"].size() != 2)
+      fail(where + ": 'data_offsets' must be an array [begin, end]");
+
+    Tensor tensor;
+    const std::string dtype = entry["dtype"].get<std::string>();
+    if (!dtype_from_name(dtype, tensor.dtype)) fail(where + ": unsupported dtype '" + dtype + "' (wavedir reads F32, F64, I32, I64, U8, BOOL)");
+    for (const auto& extent : entry["shape"]) {
+      if (!extent.is_number_unsigned()) fail(where + ": shape entries must be non-negative integers");
+      tensor.shape.push_back(static_cast<std::int64_t>(extent.get<std::uint64_t>()));
+    }
+    for (const auto& offset : entry["data_offsets"])
+      if (!offset.is_number_unsigned()) fail(where + ": data_offsets must be non-negative integers");
+    placement.name = name;
+    placement.begin = entry["data_offsets"][0].get<std::uint64_t>();
+    placement.end = entry["data_offsets"][1].get<std::uint64_t>();
+    if (placement.end < placement.begin) fail(where + ": data_offsets end before they begin");
+
+    std::uint64_t count = 0;
+    if (!checked_numel(tensor.shape, count) || count > std::numeric_limits<std::uint64_t>::max() / dtype_size(tensor.dtype))
+      fail(where + ": shape " + shape_text(tensor.shape) + " is too large");
+    const std::uint64_t bytes = count * dtype_size(tensor.dtype);
+    if (bytes != placement.end - placement.begin)
+      fail(where + ": shape " + shape_text(tensor.shape) + " of " + dtype + " needs " + std::to_string(bytes) + " bytes, data_offsets [" +
+           std::to_string(placement.begin) + ", " + std::to_string(placement.end) + "] give " + std::to_string(placement.end - placement.begin));
+    return tensor;
+  }
+
+  // The tensors must tile the data buffer exactly: no overlap, no gap, nothing past its end.
+  void check_layout(std::vector<Placement> placements, std::uint64_t buffer_size) const {
+    for (const auto& p : placements)
+      if (p.end > buffer_size)
+        fail("tensor '" + p.name + "': data_offsets [" + std::to_string(p.begin) + ", " + std::to_string(p.end) +
+             "] run past the end of the data (" + std::to_string(buffer_size) + " bytes; the file is truncated?)");
+    std::sort(placements.begin(), placements.end(),
+              [](const Placement& a, const Placement& b) { return a.begin != b.begin ? a.begin < b.begin : a.end < b.end; });
+    std::uint64_t covered = 0;
+    const Placement* previous = nullptr;
+    for (const auto& p : placements) {
+      if (p.begin < covered) fail("tensors '" + previous->name + "' and '" + p.name + "' overlap in the data buffer");
+      if (p.begin > covered)
+        fail("bytes [" + std::to_string(covered) + ", " + std::to_string(p.begin) + ") of the data buffer belong to no tensor (before tensor '" +
+             p.name + "')");
+      covered = p.end;
+      previous = &p;
+    }
+    if (covered != buffer_size)
+      fail("bytes [" + std::to_string(covered) + ", " + std::to_string(buffer_size) + ") at the end of the data buffer belong to no tensor");
+  }
+
+ private:
+  const std::string& source_;
+};
+
+}  // namespace
+
+const char* dtype_name(DType dtype) {
+  switch (dtype) {
+    case DType::F32: return "F32";
+    case DType::F64: return "F64";
+    case DType::I32: return "I32";
+    case DType::I64: return "I64";
+    case DType::U8: return "U8";
+    case DType::BOOL: return "BOOL";
+  }
+  return "?";
+}
+
+std::size_t dtype_size(DType dtype) {
+  switch (dtype) {
+    case DType::F32: case DType::I32: return 4;
+    case DType::F64: case DType::I64: return 8;
+    case DType::U8: case DType::BOOL: return 1;
+  }
+  return 0;
+}
+
+std::int64_t Tensor::numel() const {
+  std::int64_t count = 1;
+  for (std::int64_t extent : shape) count *= extent;
+  return count;
+}
+
+void SafetensorsFile::add(const std::string& name, DType dtype, std::vector<std::int64_t> shape, const void* data) {
+  if (name == kMetadataKey) throw std::invalid_argument("safetensors: '__metadata__' is not a tensor name");
+  std::uint64_t count = 0;
+  if (!checked_numel(shape, count)) throw std::invalid_argument("safetensors: bad shape " + shape_text(shape) + " for tensor '" + name + "'");
+  Tensor tensor;
+  tensor.dtype = dtype;
+  tensor.shape = std::move(shape);
+  tensor.bytes.resize(count * dtype_size(dtype));
+  if (!tensor.bytes.empty()) std::memcpy(tensor.bytes.data(), data, tensor.bytes.size());
+  tensors[name] = std::move(tensor);
+}
+
+const Tensor& SafetensorsFile::get(const std::string& name, DType dtype, const std::vector<std::int64_t>& expected_shape) const {
+  const auto found = tensors.find(name);
+  if (found == tensors.end()) throw DataError(located(source, 0, 0, "tensor '" + name + "' missing"));
+  const Tensor& tensor = found->second;
+  if (tensor.dtype != dtype)
+    throw DataError(located(source, 0, 0, "tensor '" + name + "' has dtype " + dtype_name(tensor.dtype) + ", expected " + dtype_name(dtype)));
+  if (!expected_shape.empty()) {
+    bool matches = expected_shape.size() == tensor.shape.size();
+    for (std::size_t i = 0; matches && i < expected_shape.size(); ++i)
+      matches = expected_shape[i] == -1 || expected_shape[i] == tensor.shape[i];
+    if (!matches)
+      throw DataError(located(source, 0, 0, "tensor '" + name + "' has shape " + shape_text(tensor.shape) + ", expected " + shape_text(expected_shape)));
+  }
+  return tensor;
+}
+
+namespace {
+template <typename T>
+std::vector<T> copy_out(const Tensor& tensor) {
+  std::vector<T> values(tensor.bytes.size() / sizeof(T));
+  if (!values.empty()) std::memcpy(values.data(), tensor.bytes.data(), tensor.bytes.size());
+  return values;
+}
+}  // namespace
+
+std::vector<float> SafetensorsFile::get_f32(const std::string& name, const std::vector<std::int64_t>& shape) const {
+  return copy_out<float>(get(name, DType::F32, shape));
+}
+std::vector<double> SafetensorsFile::get_f64(const std::string& name, const std::vector<std::int64_t>& shape) const {
+  return copy_out<double>(get(name, DType::F64, shape));
+}
+std::vector<std::int32_t> SafetensorsFile::get_i32(const std::string& name, const std::vector<std::int64_t>& shape) const {
+  return copy_out<std::int32_t>(get(name, DType::I32, shape));
+}
+std::vector<std::int64_t> SafetensorsFile::get_i64(const std::string& name, const std::vector<std::int64_t>& shape) const {
+  return copy_out<std::int64_t>(get(name, DType::I64, shape));
+}
+
+const std::string& SafetensorsFile::meta(const std::string& key) const {
+  const auto found = metadata.find(key);
+  if (found == metadata.end()) throw DataError(located(source, 0, 0, "metadata key '" + key + "' missing"));
+  return found->second;
+}
+
+// Layout of the Python library: compact JSON, "__metadata__" first (left out when empty),
+// tensors by name with data_offsets in that order, the header padded with spaces to a
+// multiple of 8 bytes so that the data starts aligned.
+std::string SafetensorsFile::serialize() const {
+  OrderedJson header = OrderedJson::object();
+  if (!metadata.empty()) {
+    OrderedJson meta = OrderedJson::object();
+    for (const auto& [key, value] : metadata) meta[key] = value;
+    header[kMetadataKey] = std::move(meta);
+  }
+  std::uint64_t offset = 0;
+  for (const auto& [name, tensor] : tensors) {  // std::map: sorted by name
+    OrderedJson entry = OrderedJson::object();
+    entry["dtype"] = dtype_name(tensor.dtype);
+    entry["shape"] = tensor.shape;
+    entry["data_offsets"] = {offset, offset + tensor.bytes.size()};
+    offset += tensor.bytes.size();
+    header[name] = std::move(entry);
+  }
+  std::string header_text = header.dump();
+  header_text.append((8 - header_text.size() % 8) % 8, ' ');
+
+  std::string bytes(8, '\0');
+  const std::uint64_t length = header_text.size();
+  std::memcpy(bytes.data(), &length, 8);
+  bytes.reserve(8 + header_text.size() + offset);
+  bytes += header_text;
+  for (const auto& entry : tensors) bytes.append(reinterpret_cast<const char*>(entry.second.bytes.data()), entry.second.bytes.size());
+  return bytes;
+}
+
+void SafetensorsFile::save(const std::string& path) const { write_file_atomic(path, serialize()); }
+
+SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::string& source) {
+  HeaderParser parser(source);
+  if (bytes.size() < 8) parser.fail("not a safetensors file: " + std::to_string(bytes.size()) + " bytes, shorter than the 8-byte header length");
+  std::uint64_t header_length = 0;
+  std::memcpy(&header_length, bytes.data(), 8);
+  if (header_length > bytes.size() - 8)
+    parser.fail("header length " + std::to_string(header_length) + " runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");
+
+  nlohmann::json header;
+  try {
+    header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_length));
+  } catch (const nlohmann::json::parse_error& error) {
+    parser.fail(std::string("header is not valid JSON: ") + error.what());
+  }
+  if (!header.is_object()) parser.fail("header is not a JSON object");
+
+  SafetensorsFile file;
+  file.source = source;
+  std::vector<Placement> placements;
+  for (const auto& item : header.items()) {
+    if (item.key() == kMetadataKey) {
+      if (!item.value().is_object()) parser.fail("'__metadata__' is not an object");
+      for (const auto& meta : item.value().items()) {
+        if (!meta.value().is_string()) parser.fail("metadata value '" + meta.key() + "' is not a string");
+        file.metadata[meta.key()] = meta.value().get<std::string>();
+      }
+      continue;
+    }
+    Placement placement;
+    Tensor tensor = parser.tensor(item.key(), item.value(), placement);
+    placements.push_back(placement);
+    file.tensors[item.key()] = std::move(tensor);
+  }
+
+  const std::uint64_t data_start = 8 + header_length;
+  parser.check_layout(placements, bytes.size() - data_start);
+  for (const auto& p : placements) {
+    auto& target = file.tensors[p.name].bytes;
+    target.assign(bytes.begin() + static_cast<std::ptrdiff_t>(data_start + p.begin), bytes.begin() + static_cast<std::ptrdiff_t>(data_start + p.end));
+  }
+  return file;
+}
+
+SafetensorsFile SafetensorsFile::load(const std::string& path) { return parse(read_file(path), path); }
+
+}  // namespace wavedir::io

@@ -1,0 +1,148 @@
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "temp_dir.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/io/safetensors.hpp"
+
+using wavedir::DataError;
+using wavedir::io::DType;
+using wavedir::io::SafetensorsFile;
+using wavedir::test::TempDir;
+
+namespace {
+
+// A safetensors file assembled by hand from the format's definition: 8-byte little-endian
+// header length, the JSON header, the raw data.
+std::string assemble(const std::string& header, const std::string& data) {
+  std::string bytes;
+  const std::uint64_t length = header.size();
+  for (int i = 0; i < 8; ++i) bytes += static_cast<char>((length >> (8 * i)) & 0xFF);
+  return bytes + header + data;
+}
+
+std::string float_bytes(std::vector<float> values) {
+  std::string bytes(values.size() * 4, '\0');
+  std::memcpy(bytes.data(), values.data(), bytes.size());
+  return bytes;
+}
+
+std::string parse_error(const std::string& bytes) {
+  try {
+    SafetensorsFile::parse(bytes, "w.safetensors");
+  } catch (const DataError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("safetensors writes the Python library's layout byte for byte", "[io][safetensors]") {
+  SafetensorsFile file;
+  const float b[] = {1.0f, 2.0f};
+  const std::int64_t a[] = {7};
+  file.add_f32("b", {2}, b);
+  file.add_i64("a", {1}, a);
+  file.metadata["n"] = "10";
+
+  // "__metadata__" first, tensors by name, compact JSON, spaces up to a multiple of 8.
+  std::string header =
+      R"({"__metadata__":{"n":"10"},"a":{"dtype":"I64","shape":[1],"data_offsets":[0,8]},)"
+      R"("b":{"dtype":"F32","shape":[2],"data_offsets":[8,16]}})";
+  REQUIRE(header.size() == 134);
+  header += std::string(2, ' ');
+  std::string data(8, '\0');
+  data[0] = 7;
+  data += float_bytes({1.0f, 2.0f});
+  CHECK(file.serialize() == assemble(header, data));
+}
+
+TEST_CASE("safetensors round-trips through a file and checks dtype and shape on access", "[io][safetensors]") {
+  TempDir dir;
+  SafetensorsFile file;
+  std::vector<float> x(2 * 3 * 4);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.5f * static_cast<float>(i);
+  const double t[] = {0.1, 0.2};
+  const std::int32_t k[] = {-1, 5};
+  const std::uint8_t flags[] = {1, 0, 1};
+  file.add_f32("X", {2, 3, 4}, x.data());
+  file.add_f64("time", {2}, t);
+  file.add_i32("transect", {2}, k);
+  file.add("mask", DType::BOOL, {3}, flags);
+  file.add_f32("empty", {0, 4}, nullptr);
+  file.metadata["features"] = "[\"accel_x\"]";
+  const auto path = dir.file("w.safetensors");
+  file.save(path);
+  CHECK(dir.entries() == std::vector<std::string>{"w.safetensors"});
+
+  const auto back = SafetensorsFile::load(path);
+  CHECK(back.source == path);
+  CHECK(back.get_f32("X", {2, -1, 4}) == x);
+  CHECK(back.get_f64("time") == std::vector<double>{0.1, 0.2});
+  CHECK(back.get_i32("transect") == std::vector<std::int32_t>{-1, 5});
+  CHECK(back.get("mask", DType::BOOL).bytes == std::vector<std::uint8_t>{1, 0, 1});
+  CHECK(back.get("empty", DType::F32, {0, 4}).numel() == 0);
+  CHECK(back.meta("features") == "[\"accel_x\"]");
+  CHECK(back.has("X"));
+  CHECK_FALSE(back.has("y"));
+
+  CHECK_THROWS_WITH(back.get_f32("y"), path + ": tensor 'y' missing");
+  CHECK_THROWS_WITH(back.get_f32("time"), path + ": tensor 'time' has dtype F64, expected F32");
+  CHECK_THROWS_WITH(back.get_f32("X", {2, 3, 5}), path + ": tensor 'X' has shape [2, 3, 4], expected [2, 3, 5]");
+  CHECK_THROWS_WITH(back.get_f32("X", {24}), path + ": tensor 'X' has shape [2, 3, 4], expected [24]");
+  CHECK_THROWS_WITH(back.meta("rate_hz"), path + ": metadata key 'rate_hz' missing");
+}
+
+TEST_CASE("safetensors reads a file whose header has no metadata and no padding", "[io][safetensors]") {
+  const auto bytes = assemble(R"({"w":{"dtype":"F32","shape":[1,2],"data_offsets":[0,8]}})", float_bytes({3.0f, -4.0f}));
+  const auto file = SafetensorsFile::parse(bytes, "w.safetensors");
+  CHECK(file.metadata.empty());
+  CHECK(file.get_f32("w", {1, 2}) == std::vector<float>{3.0f, -4.0f});
+}
+
+TEST_CASE("safetensors rejects truncated and inconsistent files, naming file and tensor", "[io][safetensors]") {
+  const std::string data = float_bytes({1, 2});
+  auto entry = [](const std::string& name, const std::string& dtype, const std::string& shape, const std::string& offsets) {
+    return "\"" + name + "\":{\"dtype\":\"" + dtype + "\",\"shape\":" + shape + ",\"data_offsets\":" + offsets + "}";
+  };
+
+  CHECK(parse_error("abc") == "w.safetensors: not a safetensors file: 3 bytes, shorter than the 8-byte header length");
+  std::string claims_too_much = assemble("{}", "");
+  claims_too_much[0] = 100;  // the header length says 100 bytes, the file holds 2
+  CHECK(parse_error(claims_too_much) == "w.safetensors: header length 100 runs past the end of the file (10 bytes)");
+  CHECK_THAT(parse_error(assemble("{\"a\":", "")), Catch::StartsWith("w.safetensors: header is not valid JSON"));
+  CHECK(parse_error(assemble("[1,2]", "")) == "w.safetensors: header is not a JSON object");
+  CHECK(parse_error(assemble("{" + entry("a", "F16", "[2]", "[0,4]") + "}", "1234")) ==
+        "w.safetensors: tensor 'a': unsupported dtype 'F16' (wavedir reads F32, F64, I32, I64, U8, BOOL)");
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[3]", "[0,8]") + "}", data)) ==
+        "w.safetensors: tensor 'a': shape [3] of F32 needs 12 bytes, data_offsets [0, 8] give 8");
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[-2]", "[0,8]") + "}", data)) ==
+        "w.safetensors: tensor 'a': shape entries must be non-negative integers");
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[2]", "[8,0]") + "}", data)) == "w.safetensors: tensor 'a': data_offsets end before they begin");
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[2]", "[0,8]") + "}", data.substr(0, 6))) ==
+        "w.safetensors: tensor 'a': data_offsets [0, 8] run past the end of the data (6 bytes; the file is truncated?)");
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[2]", "[0,8]") + "," + entry("b", "F32", "[1]", "[4,8]") + "}", data)) ==
+        "w.safetensors: tensors 'a' and 'b' overlap in the data buffer");
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[1]", "[4,8]") + "}", data)) ==
+        "w.safetensors: bytes [0, 4) of the data buffer belong to no tensor (before tensor 'a')");
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[1]", "[0,4]") + "}", data)) ==
+        "w.safetensors: bytes [4, 8) at the end of the data buffer belong to no tensor");
+  CHECK(parse_error(assemble(R"({"__metadata__":{"n":10}})", "")) == "w.safetensors: metadata value 'n' is not a string");
+  CHECK(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[0],"data_offsets":[0,0],"extra":1}})", "")) ==
+        "w.safetensors: tensor 'a': unknown header field 'extra'");
+  CHECK(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[0]}})", "")) ==
+        "w.safetensors: tensor 'a': 'data_offsets' must be an array [begin, end]");
+}
+
+TEST_CASE("safetensors load names an unreadable path; a failed save leaves no file", "[io][safetensors]") {
+  TempDir dir;
+  CHECK_THROWS_WITH(SafetensorsFile::load(dir.file("none.safetensors")), Catch::StartsWith(dir.file("none.safetensors") + ": cannot open"));
+  SafetensorsFile file;
+  CHECK_THROWS_AS(file.save(dir.file("no/such/dir/w.safetensors")), DataError);
+  CHECK(dir.entries().empty());
+}
