@@ -1,0 +1,50 @@
+#pragma once
+// `wavedir clean`: removes what a model must not learn from (DESIGN.md §4, issue 2) and adds
+// the sin/cos of the Euler angles. One streaming pass; memory is bounded by the averaging and
+// stationary windows, not by the log's length.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/params.hpp"
+
+namespace wavedir::data {
+
+struct CleanConfig {
+  // Physical bounds per canonical column: rows with a value outside [lo, hi] are dropped.
+  std::map<std::string, std::pair<double, double>> bounds;
+  std::vector<std::string> spike_channels;  // channels of the median/MAD spike test
+  int spike_half_window = 5;                // rows on each side of the tested row
+  double spike_threshold = 8.0;             // in robust standard deviations (1.4826 MAD)
+  double spike_min_scale = 1e-3;            // floor of the robust scale (channel units)
+  double stationary_speed = 0.2;            // m/s, horizontal speed averaged over the window
+  double stationary_window_s = 3.0;         // centred averaging window
+  double stationary_min_duration_s = 5.0;   // a slow run shorter than this is kept
+  double gap_s = 0.5;                       // a larger time step starts a new piece
+};
+
+const params::Section& clean_section();
+CleanConfig clean_config_from_json(const nlohmann::json& resolved_clean_section);
+
+// Reasons in the order they are tested; each dropped row counts once, under the first.
+const std::vector<std::string>& clean_drop_reasons();
+
+struct CleanResult {
+  std::int64_t rows_in = 0, rows_out = 0;
+  std::map<std::string, std::int64_t> dropped;  // reason -> rows
+  int pieces = 0;
+  std::vector<std::int64_t> time_order_lines;   // first offending source lines (at most 10)
+  double duration_in_s = 0.0, duration_out_s = 0.0;
+  nlohmann::json to_json() const;
+};
+
+// Reads `input` (canonical CSV, or through `format_path`), writes the cleaned CSV to `output`
+// atomically. DataError on bad input (nothing is written).
+CleanResult clean_log(const std::string& input, const std::string& format_path, const std::string& output,
+                      const CleanConfig& config);
+
+}  // namespace wavedir::data

@@ -1,0 +1,31 @@
+#pragma once
+// A queue of fixed-width rows addressed by their sequence number (0, 1, 2, ... in push order).
+// Storage grows by doubling and is reused, so a streaming stage allocates only while its
+// look-back/look-ahead window is still widening.
+#include <cstdint>
+#include <vector>
+
+namespace wavedir::data {
+
+class RowRing {
+ public:
+  explicit RowRing(std::size_t width) : width_(width) {}
+
+  std::int64_t push(const double* row);              // returns the new row's sequence number
+  const double* at(std::int64_t seq) const { return storage_.data() + slot(seq) * width_; }
+  double* at(std::int64_t seq) { return storage_.data() + slot(seq) * width_; }
+  void pop_front() { ++front_; }
+  bool empty() const { return front_ == end_; }
+  std::int64_t front_seq() const { return front_; }  // oldest row kept
+  std::int64_t end_seq() const { return end_; }      // one past the newest row
+  std::size_t width() const { return width_; }
+
+ private:
+  std::size_t slot(std::int64_t seq) const { return static_cast<std::size_t>(seq) & (capacity_ - 1); }
+  std::size_t width_;
+  std::size_t capacity_ = 0;  // rows; a power of two
+  std::int64_t front_ = 0, end_ = 0;
+  std::vector<double> storage_;
+};
+
+}  // namespace wavedir::data

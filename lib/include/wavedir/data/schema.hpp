@@ -1,0 +1,26 @@
+#pragma once
+// The canonical log schema and the feature sets (DESIGN.md §4).
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace wavedir::data {
+
+// Raw-log columns in their canonical order (lat, lon and wave_dir_deg are optional).
+const std::vector<std::string>& canonical_columns();
+// Columns that `clean` adds: the sin/cos of the Euler angles and the gap-free piece index.
+const std::vector<std::string>& clean_added_columns();
+
+// Table I of the paper: the 26 model features.
+const std::vector<std::string>& paper_features();
+// The heading-free set: paper features without yaw, magnetometer, quaternion and north/east
+// velocity, plus the horizontal speed `speed`.
+const std::vector<std::string>& body_features();
+
+// "paper", "body" or an explicit list of names; ConfigError naming `pointer` for unknown names.
+std::vector<std::string> resolve_features(const nlohmann::json& spec, const std::string& pointer);
+// Validation for the params declaration: an error message or "".
+std::string check_features(const nlohmann::json& spec);
+
+}  // namespace wavedir::data

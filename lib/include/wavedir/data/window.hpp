@@ -1,0 +1,72 @@
+#pragma once
+// `wavedir window`: fixed-length windows over segmented logs, the learning target, the split
+// and the standardization (DESIGN.md §3, §4; the paper's "Sequence generation").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/params.hpp"
+#include "wavedir/data/window_set.hpp"
+
+namespace wavedir::data {
+
+struct WindowConfig {
+  int n = 10;                          // rows per window: n - 1 inputs, the n-th row is the target
+  int stride = 1;
+  nlohmann::json features = "paper";   // "paper", "body" or a list of names
+  nlohmann::json wave_dir_deg = "column";  // a number, one number per input, or "column"
+  std::string standardize = "train";   // "train" or "per_split"
+  std::string split_method = "random"; // random, block, transect, trajectory
+  double test_fraction = 0.2;
+  std::uint64_t seed = 0;
+  std::vector<int> test_trajectories;  // explicit held-out inputs for the trajectory split
+  double rate_hz = 0.0;                // 0: the median time step of the inputs
+  double gap_factor = 1.5;             // a step longer than gap_factor / rate_hz is a gap
+};
+
+const params::Section& window_section();
+WindowConfig window_config_from_json(const nlohmann::json& resolved_window_section);
+
+// Windows that fit in a gap-free run of `rows` rows: floor((rows - n) / stride) + 1, or 0.
+std::int64_t windows_in_run(std::int64_t rows, int n, int stride);
+
+// One input log, as the window stage keeps it in memory (column-major).
+struct LogColumns {
+  std::string path;
+  std::vector<double> time, yaw, transect, piece, wave_dir_rad;
+  std::vector<std::vector<double>> features;  // [F][rows], `alt` already relative to its transect mean
+  std::int64_t rows() const { return static_cast<std::int64_t>(time.size()); }
+};
+
+// Reads a segmented CSV: the feature columns (computing `speed` and the `alt` deviation),
+// time, yaw, transect, piece and the wave direction of each row.
+LogColumns load_segmented_log(const std::string& path, const std::vector<std::string>& features,
+                              const nlohmann::json& wave_dir_deg, std::size_t input_index);
+
+// A window: the log it comes from and its first row.
+struct WindowRef {
+  std::int32_t trajectory = 0;
+  std::int64_t start = 0;
+  std::int32_t transect = 0;
+};
+// Every window of every log: never across a transect change, a piece change or a time gap.
+std::vector<WindowRef> enumerate_windows(const std::vector<LogColumns>& logs, int n, int stride, double max_step_s);
+
+// Split by method; returns (train, test) indices into `windows`, each ascending.
+struct Split {
+  std::vector<std::size_t> train, test;
+};
+Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& config, int trajectories);
+
+struct WindowResult {
+  WindowSet train, test;
+  nlohmann::json report;  // windows per split, statistics, split, seed, rate_hz
+};
+
+// The whole stage; `write_window_outputs` saves DIR/train.safetensors and DIR/test.safetensors.
+WindowResult make_windows(const std::vector<std::string>& inputs, const WindowConfig& config);
+void write_window_outputs(const WindowResult& result, const std::string& out_dir);
+
+}  // namespace wavedir::data

@@ -1,0 +1,289 @@
+#include "wavedir/data/clean.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <spdlog/spdlog.h>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
+#include "wavedir/data/robust.hpp"
+#include "wavedir/data/row_ring.hpp"
+#include "wavedir/data/schema.hpp"
+#include "wavedir/io/csv.hpp"
+#include "wavedir/io/log_reader.hpp"
+
+namespace wavedir::data {
+
+const std::vector<std::string>& clean_drop_reasons() {
+  static const std::vector<std::string> r = {"non_finite", "out_of_bounds", "time_order", "spike", "stationary"};
+  return r;
+}
+
+nlohmann::json CleanResult::to_json() const {
+  nlohmann::json j;
+  j["rows_in"] = rows_in;
+  j["rows_out"] = rows_out;
+  j["rows_dropped"] = nlohmann::json::object();
+  for (const auto& reason : clean_drop_reasons()) j["rows_dropped"][reason] = dropped.count(reason) ? dropped.at(reason) : 0;
+  j["pieces"] = pieces;
+  j["time_order_lines"] = time_order_lines;
+  j["duration_in_s"] = duration_in_s;
+  j["duration_out_s"] = duration_out_s;
+  return j;
+}
+
+namespace {
+
+int index_of(const std::vector<std::string>& cols, const std::string& name) {
+  const auto it = std::find(cols.begin(), cols.end(), name);
+  return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
+}
+
+// The streaming pipeline. Rows that pass the per-row checks enter a ring; a row is judged once
+// the ring holds its look-ahead (spike neighbours, half the speed window); judged slow rows wait
+// in a run until the run is long enough to be stationary or ends.
+class Cleaner {
+ public:
+  Cleaner(io::LogReader& reader, const std::string& output, const CleanConfig& config)
+      : reader_(reader), config_(config), in_cols_(reader.columns()) {
+    const auto required = {"time", "roll", "pitch", "yaw", "north_vel", "east_vel"};
+    for (const char* name : required) {
+      if (index_of(in_cols_, name) < 0)
+        throw DataError(located(reader.path(), 1, 0, std::string("missing column '") + name + "'"));
+    }
+    t_col_ = index_of(in_cols_, "time");
+    roll_col_ = index_of(in_cols_, "roll");
+    pitch_col_ = index_of(in_cols_, "pitch");
+    yaw_col_ = index_of(in_cols_, "yaw");
+    vn_col_ = index_of(in_cols_, "north_vel");
+    ve_col_ = index_of(in_cols_, "east_vel");
+    for (const auto& [name, range] : config.bounds) {
+      const int c = index_of(in_cols_, name);
+      if (c >= 0) bounds_.push_back({c, range.first, range.second});
+    }
+    for (const auto& name : config.spike_channels) {
+      const int c = index_of(in_cols_, name);
+      if (c >= 0) {
+        spike_cols_.push_back(c);
+      } else {
+        spdlog::warn("{}: spike channel '{}' is not in the log; not tested", reader.path(), name);
+      }
+    }
+    // Output: the input's columns (less any derived columns it already had) + the derived ones.
+    for (std::size_t c = 0; c < in_cols_.size(); ++c) {
+      if (index_of(clean_added_columns(), in_cols_[c]) < 0) {
+        out_header_.push_back(in_cols_[c]);
+        passthrough_.push_back(static_cast<int>(c));
+      }
+    }
+    for (const auto& name : clean_added_columns()) out_header_.push_back(name);
+    writer_ = std::make_unique<io::CsvWriter>(output, out_header_);
+    // Ring rows: the input row, then its speed and flags.
+    width_ = in_cols_.size() + kExtra;
+    ring_ = std::make_unique<RowRing>(width_);
+    scratch_.resize(2 * static_cast<std::size_t>(config.spike_half_window) + 1);
+    neighbours_.resize(scratch_.size());
+    out_row_.resize(out_header_.size());
+  }
+
+  CleanResult run() {
+    std::vector<double> row;
+    double first_t = std::numeric_limits<double>::quiet_NaN(), last_t = first_t;
+    while (reader_.next(row)) {
+      if ((result_.rows_in & 0xffff) == 0) throw_if_interrupted();
+      ++result_.rows_in;
+      const double t = row[t_col_];
+      if (std::isfinite(t)) {
+        if (std::isnan(first_t)) first_t = t;
+        last_t = t;
+      }
+      if (const char* reason = per_row_reason(row)) {
+        drop(reason);
+        continue;
+      }
+      last_accepted_t_ = t;
+      row.resize(width_);
+      row[in_cols_.size() + kSpeed] = std::hypot(row[vn_col_], row[ve_col_]);
+      row[in_cols_.size() + kSpike] = 0.0;
+      ring_->push(row.data());
+      judge_ready(false);
+    }
+    judge_ready(true);
+    finish_run();
+    if (!std::isnan(first_t)) result_.duration_in_s = last_t - first_t;
+    if (written_ > 0) result_.duration_out_s += piece_end_t_ - piece_start_t_;
+    result_.rows_out = written_;
+    result_.pieces = pieces_;
+    if (!result_.time_order_lines.empty()) {
+      std::string lines;
+      for (auto l : result_.time_order_lines) lines += (lines.empty() ? "" : ", ") + std::to_string(l);
+      spdlog::warn("{}: {} rows whose time does not advance were dropped (first at lines {})", reader_.path(),
+                   result_.dropped["time_order"], lines);
+    }
+    writer_->commit();
+    return result_;
+  }
+
+ private:
+  enum { kSpeed = 0, kSpike = 1, kExtra = 2 };
+  struct Bound {
+    int col;
+    double lo, hi;
+  };
+
+  const char* per_row_reason(const std::vector<double>& row) {
+    for (double v : row) {
+      if (!std::isfinite(v)) return "non_finite";
+    }
+    for (const auto& b : bounds_) {
+      if (row[b.col] < b.lo || row[b.col] > b.hi) return "out_of_bounds";
+    }
+    if (row[t_col_] <= last_accepted_t_) {
+      if (result_.time_order_lines.size() < 10) result_.time_order_lines.push_back(reader_.line());
+      return "time_order";
+    }
+    return nullptr;
+  }
+
+  void drop(const char* reason) { ++result_.dropped[reason]; }
+
+  double time_of(std::int64_t seq) const { return ring_->at(seq)[t_col_]; }
+
+  // Judges every row whose look-ahead is complete (or all remaining rows at the end).
+  void judge_ready(bool at_end) {
+    const std::int64_t h = config_.spike_half_window;
+    const double half_w = 0.5 * config_.stationary_window_s;
+    while (next_judge_ < ring_->end_seq()) {
+      const std::int64_t newest = ring_->end_seq() - 1;
+      if (!at_end && (newest - next_judge_ < h || time_of(newest) < time_of(next_judge_) + half_w)) break;
+      judge(next_judge_);
+      ++next_judge_;
+      release_old();
+    }
+  }
+
+  void judge(std::int64_t seq) {
+    double* row = ring_->at(seq);
+    const double t = row[t_col_];
+    // Spike test over the rows within h of this one.
+    const std::int64_t h = config_.spike_half_window;
+    const std::int64_t lo = std::max(ring_->front_seq(), seq - h), hi = std::min(ring_->end_seq() - 1, seq + h);
+    const std::size_t count = static_cast<std::size_t>(hi - lo + 1);
+    if (count >= 3) {
+      for (int c : spike_cols_) {
+        for (std::int64_t s = lo; s <= hi; ++s) neighbours_[static_cast<std::size_t>(s - lo)] = ring_->at(s)[c];
+        if (is_spike(row[c], neighbours_.data(), count, config_.spike_threshold, config_.spike_min_scale,
+                     scratch_.data())) {
+          row[in_cols_.size() + kSpike] = 1.0;
+          break;
+        }
+      }
+    }
+    // Centred moving average of the horizontal speed, maintained incrementally.
+    const double half_w = 0.5 * config_.stationary_window_s;
+    const std::size_t speed = in_cols_.size() + kSpeed;
+    while (avg_hi_ < ring_->end_seq() && time_of(avg_hi_) <= t + half_w) {
+      speed_sum_ += ring_->at(avg_hi_)[speed];
+      ++avg_hi_;
+    }
+    while (avg_lo_ < seq && time_of(avg_lo_) < t - half_w) {
+      speed_sum_ -= ring_->at(avg_lo_)[speed];
+      ++avg_lo_;
+    }
+    const double mean_speed = speed_sum_ / static_cast<double>(avg_hi_ - avg_lo_);
+    const bool slow = mean_speed < config_.stationary_speed;
+    const bool gap = seq > 0 && prev_judged_t_ > -std::numeric_limits<double>::infinity() && t - prev_judged_t_ > config_.gap_s;
+    prev_judged_t_ = t;
+    if (gap) finish_run();
+    if (!slow) {
+      finish_run();
+      emit(seq);
+      return;
+    }
+    if (run_start_ < 0) run_start_ = seq;
+    if (run_stationary_) {
+      discard(seq);
+    } else if (t - time_of(run_start_) >= config_.stationary_min_duration_s) {
+      run_stationary_ = true;
+      for (std::int64_t s = run_start_; s <= seq; ++s) discard(s);
+    }
+  }
+
+  // Ends the current slow run: rows of a short run are kept, a stationary run was already dropped.
+  void finish_run() {
+    if (run_start_ >= 0 && !run_stationary_) {
+      for (std::int64_t s = run_start_; s < next_judge_; ++s) emit(s);
+    }
+    run_start_ = -1;
+    run_stationary_ = false;
+  }
+
+  void discard(std::int64_t seq) { drop(ring_->at(seq)[in_cols_.size() + kSpike] != 0.0 ? "spike" : "stationary"); }
+
+  void emit(std::int64_t seq) {
+    const double* row = ring_->at(seq);
+    if (row[in_cols_.size() + kSpike] != 0.0) {
+      drop("spike");
+      return;
+    }
+    const double t = row[t_col_];
+    if (written_ == 0 || t - last_written_t_ > config_.gap_s) {
+      if (written_ > 0) result_.duration_out_s += piece_end_t_ - piece_start_t_;
+      ++pieces_;
+      piece_start_t_ = t;
+    }
+    piece_end_t_ = t;
+    std::size_t k = 0;
+    for (int c : passthrough_) out_row_[k++] = row[c];
+    const double angles[3] = {row[yaw_col_], row[roll_col_], row[pitch_col_]};
+    for (double a : angles) {
+      out_row_[k++] = std::sin(a);
+      out_row_[k++] = std::cos(a);
+    }
+    out_row_[k++] = pieces_ - 1;
+    writer_->row(out_row_.data(), out_row_.size());
+    last_written_t_ = t;
+    ++written_;
+  }
+
+  // Pops rows that no window (spike neighbours, speed average, current run) needs any more.
+  void release_old() {
+    std::int64_t keep_from = std::min(next_judge_ - config_.spike_half_window, avg_lo_);
+    if (run_start_ >= 0 && !run_stationary_) keep_from = std::min(keep_from, run_start_);
+    while (!ring_->empty() && ring_->front_seq() < keep_from) ring_->pop_front();
+  }
+
+  io::LogReader& reader_;
+  const CleanConfig& config_;
+  std::vector<std::string> in_cols_, out_header_;
+  std::vector<int> passthrough_, spike_cols_;
+  std::vector<Bound> bounds_;
+  int t_col_, roll_col_, pitch_col_, yaw_col_, vn_col_, ve_col_;
+  std::size_t width_ = 0;
+  std::unique_ptr<RowRing> ring_;
+  std::unique_ptr<io::CsvWriter> writer_;
+  std::vector<double> scratch_, neighbours_, out_row_;
+  CleanResult result_;
+  double last_accepted_t_ = -std::numeric_limits<double>::infinity();
+  double prev_judged_t_ = -std::numeric_limits<double>::infinity();
+  std::int64_t next_judge_ = 0, avg_lo_ = 0, avg_hi_ = 0;
+  double speed_sum_ = 0.0;
+  std::int64_t run_start_ = -1;
+  bool run_stationary_ = false;
+  std::int64_t written_ = 0;
+  int pieces_ = 0;
+  double last_written_t_ = 0.0, piece_start_t_ = 0.0, piece_end_t_ = 0.0;
+};
+
+}  // namespace
+
+CleanResult clean_log(const std::string& input, const std::string& format_path, const std::string& output,
+                      const CleanConfig& config) {
+  auto reader = io::open_log(input, format_path);
+  Cleaner cleaner(*reader, output, config);
+  return cleaner.run();
+}
+
+}  // namespace wavedir::data

@@ -1,0 +1,78 @@
+#include "wavedir/data/schema.hpp"
+
+#include <algorithm>
+
+#include "wavedir/core/error.hpp"
+
+namespace wavedir::data {
+
+const std::vector<std::string>& canonical_columns() {
+  static const std::vector<std::string> c = {
+      "time",      "accel_x",  "accel_y",  "accel_z", "gyro_x",       "gyro_y",       "gyro_z",
+      "mag_x",     "mag_y",    "mag_z",    "north_vel", "east_vel",   "down_vel",     "alt",
+      "roll",      "pitch",    "yaw",      "w_quat",  "x_quat",       "y_quat",       "z_quat",
+      "heave_period", "heave_motion", "heave_accel", "lat", "lon", "wave_dir_deg"};
+  return c;
+}
+
+const std::vector<std::string>& clean_added_columns() {
+  static const std::vector<std::string> c = {"yaw_sine",  "yaw_cosine",   "roll_sine", "roll_cosine",
+                                             "pitch_sine", "pitch_cosine", "piece"};
+  return c;
+}
+
+const std::vector<std::string>& paper_features() {
+  static const std::vector<std::string> f = {
+      "accel_x",   "accel_y",    "accel_z",   "gyro_x",      "gyro_y",     "gyro_z",       "mag_x",
+      "mag_y",     "mag_z",      "north_vel", "east_vel",    "down_vel",   "alt",          "yaw_sine",
+      "yaw_cosine", "roll_sine", "roll_cosine", "pitch_sine", "pitch_cosine", "w_quat",     "x_quat",
+      "y_quat",    "z_quat",     "heave_period", "heave_motion", "heave_accel"};
+  return f;
+}
+
+const std::vector<std::string>& body_features() {
+  static const std::vector<std::string> f = [] {
+    const std::vector<std::string> heading = {"mag_x",  "mag_y",  "mag_z",  "north_vel", "east_vel", "yaw_sine",
+                                              "yaw_cosine", "w_quat", "x_quat", "y_quat", "z_quat"};
+    std::vector<std::string> out;
+    for (const auto& name : paper_features()) {
+      if (std::find(heading.begin(), heading.end(), name) == heading.end()) out.push_back(name);
+    }
+    out.push_back("speed");
+    return out;
+  }();
+  return f;
+}
+
+namespace {
+bool known_feature(const std::string& name) {
+  const auto& p = paper_features();
+  if (std::find(p.begin(), p.end(), name) != p.end()) return true;
+  if (name == "speed") return true;
+  const auto& c = canonical_columns();
+  return std::find(c.begin(), c.end(), name) != c.end() && name != "time" && name != "wave_dir_deg";
+}
+}  // namespace
+
+std::string check_features(const nlohmann::json& spec) {
+  if (spec.is_string()) {
+    const auto s = spec.get<std::string>();
+    if (s == "paper" || s == "body") return "";
+    return "expected \"paper\", \"body\" or a list of feature names, got \"" + s + "\"";
+  }
+  if (!spec.is_array() || spec.empty()) return "expected \"paper\", \"body\" or a non-empty list of feature names";
+  for (const auto& v : spec) {
+    if (!v.is_string()) return "feature names must be strings";
+    if (!known_feature(v.get<std::string>())) return "unknown feature \"" + v.get<std::string>() + "\"";
+  }
+  return "";
+}
+
+std::vector<std::string> resolve_features(const nlohmann::json& spec, const std::string& pointer) {
+  const std::string problem = check_features(spec);
+  if (!problem.empty()) throw ConfigError(pointer + ": " + problem);
+  if (spec.is_string()) return spec.get<std::string>() == "paper" ? paper_features() : body_features();
+  return spec.get<std::vector<std::string>>();
+}
+
+}  // namespace wavedir::data

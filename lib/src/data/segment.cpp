@@ -1,0 +1,227 @@
+#include "wavedir/data/segment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
+#include "wavedir/io/csv.hpp"
+
+namespace wavedir::data {
+
+using params::Json;
+using params::Type;
+
+const params::Section& segment_section() {
+  static const params::Section s{
+      "segment",
+      "finds transects: straight runs at a steady heading and speed",
+      {
+          {"speed_mps", Type::Number, 0.3, 0.0, {}, {}, "a transect moves faster than this, m/s (trailing average)", {}},
+          {"speed_window_s", Type::Number, 2.0, 0.0, 600.0, {}, "trailing averaging window of the speed, s", {}},
+          {"heading_tolerance_deg", Type::Number, 15.0, 0.0, 180.0, {},
+           "the yaw stays within this of the circular mean of the run so far, deg", {}},
+          {"min_duration_s", Type::Number, 8.0, 0.0, {}, {}, "shorter runs are not transects, s", {}},
+          {"gap_s", Type::Number, 0.5, 0.0, {}, {}, "a larger time step ends a transect, s", {}},
+      }};
+  return s;
+}
+
+SegmentConfig segment_config_from_json(const Json& j) {
+  SegmentConfig c;
+  c.speed_mps = j.at("speed_mps").get<double>();
+  c.speed_window_s = j.at("speed_window_s").get<double>();
+  c.heading_tolerance_deg = j.at("heading_tolerance_deg").get<double>();
+  c.min_duration_s = j.at("min_duration_s").get<double>();
+  c.gap_s = j.at("gap_s").get<double>();
+  return c;
+}
+
+nlohmann::json SegmentResult::to_json() const {
+  Json j;
+  j["rows_in"] = rows_in;
+  j["rows_out"] = rows_out;
+  j["mode"] = mode;
+  j["transects"] = Json::array();
+  for (const auto& t : transects) {
+    j["transects"].push_back({{"id", t.id},
+                              {"start_s", t.start},
+                              {"end_s", t.end},
+                              {"duration_s", t.end - t.start},
+                              {"rows", t.rows},
+                              {"mean_heading_deg", t.mean_heading_deg}});
+  }
+  return j;
+}
+
+std::vector<std::pair<double, double>> load_manual_transects(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the transects file");
+  Json j;
+  try {
+    j = Json::parse(in);
+  } catch (const Json::parse_error& e) {
+    throw ConfigError(path + ": invalid JSON (" + std::string(e.what()) + ")");
+  }
+  std::string base;
+  if (j.is_object()) {
+    if (!j.contains("transects")) throw ConfigError(path + ": /transects: missing (expected [[start, end], ...])");
+    j = j["transects"];
+    base = "/transects";
+  }
+  if (!j.is_array()) throw ConfigError(path + ": " + (base.empty() ? "/" : base) + ": expected [[start, end], ...]");
+  std::vector<std::pair<double, double>> ranges;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const std::string ptr = base + "/" + std::to_string(i);
+    const auto& e = j[i];
+    if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number())
+      throw ConfigError(path + ": " + ptr + ": expected [start, end] in seconds");
+    const double a = e[0].get<double>(), b = e[1].get<double>();
+    if (!(a < b)) throw ConfigError(path + ": " + ptr + ": start must be before end");
+    if (!ranges.empty() && a <= ranges.back().second)
+      throw ConfigError(path + ": " + ptr + ": overlaps or precedes the previous transect (sort them by time)");
+    ranges.emplace_back(a, b);
+  }
+  return ranges;
+}
+
+void TransectFinder::add(double time, double yaw, double speed, double piece) {
+  ++index_;
+  // Trailing mean speed over speed_window_s (orbital velocity makes the instantaneous one oscillate).
+  speed_window_.emplace_back(time, speed);
+  speed_sum_ += speed;
+  while (speed_window_[speed_front_].first < time - config_.speed_window_s) speed_sum_ -= speed_window_[speed_front_++].second;
+  if (speed_front_ > 4096) {  // compact the queue so memory stays bounded
+    speed_window_.erase(speed_window_.begin(), speed_window_.begin() + static_cast<std::ptrdiff_t>(speed_front_));
+    speed_front_ = 0;
+  }
+  const double mean_speed = speed_sum_ / static_cast<double>(speed_window_.size() - speed_front_);
+  const bool fast = mean_speed > config_.speed_mps;
+  if (run_first_ >= 0) {
+    const double run_mean = std::atan2(sin_sum_, cos_sum_);
+    const bool same_run = fast && piece == last_piece_ && time - last_t_ <= config_.gap_s &&
+                          std::abs(wrap_pi(yaw - run_mean)) <= deg_to_rad(config_.heading_tolerance_deg);
+    if (!same_run) close_run();
+  }
+  if (fast) {
+    if (run_first_ < 0) {
+      run_first_ = index_;
+      run_start_t_ = time;
+      cos_sum_ = sin_sum_ = 0;
+    }
+    cos_sum_ += std::cos(yaw);
+    sin_sum_ += std::sin(yaw);
+  }
+  last_t_ = time;
+  last_piece_ = piece;
+}
+
+void TransectFinder::close_run() {
+  if (run_first_ >= 0 && last_t_ - run_start_t_ >= config_.min_duration_s) found_.push_back({run_first_, index_ - 1});
+  run_first_ = -1;
+}
+
+std::vector<RowRange> TransectFinder::finish() {
+  ++index_;  // close_run ends the run at the last row added
+  close_run();
+  return found_;
+}
+
+namespace {
+
+struct Columns {
+  int time, yaw, vn, ve, piece, transect;
+};
+
+Columns find_columns(const io::CsvReader& r) {
+  Columns c;
+  c.time = r.require_column("time");
+  c.yaw = r.require_column("yaw");
+  c.vn = r.require_column("north_vel");
+  c.ve = r.require_column("east_vel");
+  c.piece = r.column_index("piece");
+  c.transect = r.column_index("transect");
+  return c;
+}
+
+}  // namespace
+
+SegmentResult segment_log(const std::string& input, const std::string& manual_path, const std::string& output,
+                          const SegmentConfig& config) {
+  SegmentResult result;
+  // Ranges to keep, by row index (automatic) or by time (manual).
+  std::vector<RowRange> row_ranges;
+  std::vector<std::pair<double, double>> time_ranges;
+  if (!manual_path.empty()) {
+    result.mode = "manual";
+    time_ranges = load_manual_transects(manual_path);
+  } else {
+    result.mode = "automatic";
+    io::CsvReader pass1(input);
+    const Columns c = find_columns(pass1);
+    TransectFinder finder(config);
+    while (pass1.next()) {
+      finder.add(pass1.number(c.time), pass1.number(c.yaw), std::hypot(pass1.number(c.vn), pass1.number(c.ve)),
+                 c.piece >= 0 ? pass1.number(c.piece) : 0.0);
+    }
+    row_ranges = finder.finish();
+  }
+
+  io::CsvReader reader(input);
+  const Columns c = find_columns(reader);
+  std::vector<std::string> header;
+  std::vector<int> passthrough;
+  for (std::size_t i = 0; i < reader.header().size(); ++i) {
+    if (static_cast<int>(i) == c.transect) continue;  // re-segmenting replaces the old ids
+    header.push_back(reader.header()[i]);
+    passthrough.push_back(static_cast<int>(i));
+  }
+  header.push_back("transect");
+  io::CsvWriter writer(output, header);
+  std::vector<double> row(header.size());
+  std::vector<CircularMean> headings;
+  std::size_t range = 0;
+  std::int64_t index = -1;
+  while (reader.next()) {
+    ++index;
+    if ((index & 0xffff) == 0) throw_if_interrupted();
+    const double t = reader.number(c.time);
+    int id = -1;
+    if (result.mode == "manual") {
+      while (range < time_ranges.size() && t > time_ranges[range].second) ++range;
+      if (range < time_ranges.size() && t >= time_ranges[range].first) id = static_cast<int>(range);
+    } else {
+      while (range < row_ranges.size() && index > row_ranges[range].last) ++range;
+      if (range < row_ranges.size() && index >= row_ranges[range].first) id = static_cast<int>(range);
+    }
+    if (id < 0) continue;
+    // Manual ranges may be empty; ids stay the range's index so they match the user's file.
+    if (headings.size() <= static_cast<std::size_t>(id)) {
+      headings.resize(static_cast<std::size_t>(id) + 1);
+    }
+    if (result.transects.empty() || result.transects.back().id != id) {
+      Transect tr;
+      tr.id = id;
+      tr.start = t;
+      result.transects.push_back(tr);
+    }
+    auto& tr = result.transects.back();
+    tr.end = t;
+    ++tr.rows;
+    const double yaw = reader.number(c.yaw);
+    headings[static_cast<std::size_t>(id)].add(yaw);
+    std::size_t k = 0;
+    for (int col : passthrough) row[k++] = reader.number(col);
+    row[k] = id;
+    writer.row(row.data(), row.size());
+    ++result.rows_out;
+  }
+  result.rows_in = index + 1;
+  for (auto& tr : result.transects) tr.mean_heading_deg = wrap360(rad_to_deg(headings[static_cast<std::size_t>(tr.id)].mean()));
+  writer.commit();
+  return result;
+}
+
+}  // namespace wavedir::data

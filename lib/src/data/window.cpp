@@ -1,0 +1,355 @@
+#include "wavedir/data/window.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
+#include "wavedir/core/rng.hpp"
+#include "wavedir/data/schema.hpp"
+#include "wavedir/io/csv.hpp"
+
+namespace wavedir::data {
+
+std::int64_t windows_in_run(std::int64_t rows, int n, int stride) {
+  if (rows < n) return 0;
+  return (rows - n) / stride + 1;
+}
+
+LogColumns load_segmented_log(const std::string& path, const std::vector<std::string>& features,
+                              const nlohmann::json& wave_dir_deg, std::size_t input_index) {
+  io::CsvReader reader(path);
+  LogColumns log;
+  log.path = path;
+  const int c_time = reader.require_column("time"), c_yaw = reader.require_column("yaw");
+  const int c_transect = reader.require_column("transect");
+  const int c_piece = reader.column_index("piece");
+  int c_wave = -1;
+  double fixed_wave = 0.0;
+  if (wave_dir_deg.is_string()) {
+    c_wave = reader.column_index("wave_dir_deg");
+    if (c_wave < 0)
+      throw DataError(path + ":1: missing column 'wave_dir_deg' (window.wave_dir_deg is \"column\"; set it to the "
+                             "direction the waves come from, e.g. --set window.wave_dir_deg=290)");
+  } else if (wave_dir_deg.is_array()) {
+    fixed_wave = wave_dir_deg.at(input_index).get<double>();
+  } else {
+    fixed_wave = wave_dir_deg.get<double>();
+  }
+  // Feature sources: a column, or derived (speed from the horizontal velocity).
+  std::vector<int> source(features.size(), -1);
+  int c_vn = -1, c_ve = -1;
+  for (std::size_t f = 0; f < features.size(); ++f) {
+    if (features[f] == "speed") {
+      c_vn = reader.require_column("north_vel");
+      c_ve = reader.require_column("east_vel");
+    } else {
+      source[f] = reader.require_column(features[f]);
+    }
+  }
+  log.features.assign(features.size(), {});
+  while (reader.next()) {
+    log.time.push_back(reader.number(c_time));
+    log.yaw.push_back(reader.number(c_yaw));
+    log.transect.push_back(reader.number(c_transect));
+    log.piece.push_back(c_piece >= 0 ? reader.number(c_piece) : 0.0);
+    log.wave_dir_rad.push_back(deg_to_rad(c_wave >= 0 ? reader.number(c_wave) : fixed_wave));
+    for (std::size_t f = 0; f < features.size(); ++f) {
+      log.features[f].push_back(source[f] >= 0 ? reader.number(source[f])
+                                               : std::hypot(reader.number(c_vn), reader.number(c_ve)));
+    }
+  }
+  for (std::size_t i = 0; i < log.time.size(); ++i) {
+    if (!std::isfinite(log.time[i]) || !std::isfinite(log.yaw[i]) || !std::isfinite(log.wave_dir_rad[i]))
+      throw DataError(path + ": data row " + std::to_string(i + 1) + ": non-finite time, yaw or wave direction (run clean first)");
+  }
+  // Absolute altitude says nothing about waves and differs between sites: use its deviation
+  // from the transect mean.
+  const auto alt = std::find(features.begin(), features.end(), "alt");
+  if (alt != features.end()) {
+    auto& a = log.features[static_cast<std::size_t>(alt - features.begin())];
+    std::map<double, std::pair<double, std::int64_t>> sums;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      auto& s = sums[log.transect[i]];
+      s.first += a[i];
+      ++s.second;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto& s = sums[log.transect[i]];
+      a[i] -= s.first / static_cast<double>(s.second);
+    }
+  }
+  return log;
+}
+
+std::vector<WindowRef> enumerate_windows(const std::vector<LogColumns>& logs, int n, int stride, double max_step_s) {
+  std::vector<WindowRef> windows;
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    const auto& log = logs[k];
+    const std::int64_t rows = log.rows();
+    std::int64_t run_start = 0;
+    for (std::int64_t i = 1; i <= rows; ++i) {
+      const bool run_ends = i == rows || log.transect[i] != log.transect[i - 1] || log.piece[i] != log.piece[i - 1] ||
+                            log.time[i] - log.time[i - 1] > max_step_s;
+      if (!run_ends) continue;
+      const std::int64_t count = windows_in_run(i - run_start, n, stride);
+      for (std::int64_t w = 0; w < count; ++w) {
+        windows.push_back({static_cast<std::int32_t>(k), run_start + w * stride,
+                           static_cast<std::int32_t>(log.transect[run_start])});
+      }
+      run_start = i;
+    }
+  }
+  return windows;
+}
+
+namespace {
+
+// Holds out whole groups (transects or trajectories) in a seeded random order until the test
+// share reaches the fraction; at least one group stays in training.
+Split split_by_groups(const std::vector<WindowRef>& windows, const std::vector<std::int64_t>& group_of, double fraction,
+                      std::uint64_t seed, const std::set<std::int64_t>& forced_test) {
+  std::map<std::int64_t, std::int64_t> sizes;
+  for (auto g : group_of) ++sizes[g];
+  std::set<std::int64_t> test_groups = forced_test;
+  if (forced_test.empty()) {
+    std::vector<std::int64_t> order;
+    for (const auto& kv : sizes) order.push_back(kv.first);
+    Rng rng(seed);
+    rng.shuffle(order);
+    const double target = fraction * static_cast<double>(windows.size());
+    std::int64_t taken = 0;
+    for (std::size_t i = 0; i + 1 < order.size() && static_cast<double>(taken) < target; ++i) {
+      test_groups.insert(order[i]);
+      taken += sizes[order[i]];
+    }
+  }
+  Split s;
+  for (std::size_t i = 0; i < windows.size(); ++i) (test_groups.count(group_of[i]) ? s.test : s.train).push_back(i);
+  return s;
+}
+
+}  // namespace
+
+Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& config, int trajectories) {
+  Split s;
+  const double f = config.test_fraction;
+  if (config.split_method == "random") {
+    std::vector<std::size_t> order(windows.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    Rng rng(config.seed);
+    rng.shuffle(order);
+    const auto n_test = static_cast<std::size_t>(std::llround(f * static_cast<double>(windows.size())));
+    s.test.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_test));
+    s.train.assign(order.begin() + static_cast<std::ptrdiff_t>(n_test), order.end());
+  } else if (config.split_method == "block") {
+    // Per transect: the last share of its windows is test; training windows must end before the
+    // first test window starts, so the n-1 windows in between are dropped (no shared rows).
+    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < windows.size(); ++i) groups[{windows[i].trajectory, windows[i].transect}].push_back(i);
+    for (const auto& kv : groups) {
+      const auto& idx = kv.second;
+      const auto n_test = static_cast<std::size_t>(std::llround(f * static_cast<double>(idx.size())));
+      if (n_test == 0) {
+        s.train.insert(s.train.end(), idx.begin(), idx.end());
+        continue;
+      }
+      const std::int64_t cut = windows[idx[idx.size() - n_test]].start;
+      for (std::size_t j = 0; j < idx.size(); ++j) {
+        const auto& w = windows[idx[j]];
+        if (j >= idx.size() - n_test) {
+          s.test.push_back(idx[j]);
+        } else if (w.start + config.n - 1 < cut) {
+          s.train.push_back(idx[j]);
+        }
+      }
+    }
+  } else if (config.split_method == "transect") {
+    std::vector<std::int64_t> group(windows.size());
+    for (std::size_t i = 0; i < windows.size(); ++i)
+      group[i] = (static_cast<std::int64_t>(windows[i].trajectory) << 32) + windows[i].transect;
+    s = split_by_groups(windows, group, f, config.seed, {});
+  } else if (config.split_method == "trajectory") {
+    if (trajectories < 2 && f > 0.0)
+      throw ConfigError("/window/split/method: \"trajectory\" holds out whole input files and needs at least two inputs");
+    std::set<std::int64_t> forced;
+    for (int t : config.test_trajectories) {
+      if (t >= trajectories)
+        throw ConfigError("/window/split/test_trajectories: input " + std::to_string(t) + " does not exist (" +
+                          std::to_string(trajectories) + " inputs)");
+      forced.insert(t);
+    }
+    if (static_cast<int>(forced.size()) >= trajectories)
+      throw ConfigError("/window/split/test_trajectories: every input is held out; none is left for training");
+    std::vector<std::int64_t> group(windows.size());
+    for (std::size_t i = 0; i < windows.size(); ++i) group[i] = windows[i].trajectory;
+    s = split_by_groups(windows, group, f, config.seed, forced);
+  } else {
+    throw ConfigError("/window/split/method: unknown method \"" + config.split_method + "\"");
+  }
+  std::sort(s.train.begin(), s.train.end());
+  std::sort(s.test.begin(), s.test.end());
+  return s;
+}
+
+namespace {
+
+WindowSet build_set(const std::vector<LogColumns>& logs, const std::vector<WindowRef>& windows,
+                    const std::vector<std::size_t>& chosen, int n, const std::vector<std::string>& features) {
+  WindowSet set;
+  set.count = static_cast<std::int64_t>(chosen.size());
+  set.steps = n - 1;
+  set.features = static_cast<std::int64_t>(features.size());
+  set.n = n;
+  set.feature_names = features;
+  set.X.resize(static_cast<std::size_t>(set.count * set.steps * set.features));
+  set.y.resize(static_cast<std::size_t>(set.count * 2));
+  const std::size_t F = features.size();
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const auto& w = windows[chosen[i]];
+    const auto& log = logs[static_cast<std::size_t>(w.trajectory)];
+    float* x = set.X.data() + i * static_cast<std::size_t>(set.steps) * F;
+    for (std::int64_t t = 0; t < set.steps; ++t) {
+      const auto row = static_cast<std::size_t>(w.start + t);
+      for (std::size_t f = 0; f < F; ++f) x[static_cast<std::size_t>(t) * F + f] = static_cast<float>(log.features[f][row]);
+    }
+    const auto target = static_cast<std::size_t>(w.start + n - 1);
+    const double rel = relative_direction(log.yaw[target], log.wave_dir_rad[target]);
+    set.y[2 * i] = static_cast<float>(std::cos(rel));
+    set.y[2 * i + 1] = static_cast<float>(std::sin(rel));
+    set.time.push_back(log.time[target]);
+    set.yaw.push_back(log.yaw[target]);
+    set.transect.push_back(w.transect);
+    set.trajectory.push_back(w.trajectory);
+  }
+  return set;
+}
+
+// Per-feature mean and standard deviation over every (window, step) of `set`. A constant
+// feature gets std 1 so standardization leaves it at zero instead of dividing by zero.
+void feature_statistics(const WindowSet& set, std::vector<double>& mean, std::vector<double>& stddev) {
+  const auto F = static_cast<std::size_t>(set.features);
+  mean.assign(F, 0.0);
+  stddev.assign(F, 1.0);
+  const std::size_t rows = static_cast<std::size_t>(set.count * set.steps);
+  if (rows == 0) return;
+  std::vector<double> sum(F, 0.0), sum2(F, 0.0);
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t f = 0; f < F; ++f) sum[f] += set.X[r * F + f];
+  }
+  for (std::size_t f = 0; f < F; ++f) mean[f] = sum[f] / static_cast<double>(rows);
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t f = 0; f < F; ++f) {
+      const double d = set.X[r * F + f] - mean[f];
+      sum2[f] += d * d;
+    }
+  }
+  for (std::size_t f = 0; f < F; ++f) {
+    const double sd = std::sqrt(sum2[f] / static_cast<double>(rows));
+    stddev[f] = sd > 1e-12 ? sd : 1.0;
+  }
+}
+
+void apply_statistics(WindowSet& set, const std::vector<double>& mean, const std::vector<double>& stddev) {
+  const auto F = static_cast<std::size_t>(set.features);
+  const std::size_t rows = static_cast<std::size_t>(set.count * set.steps);
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t f = 0; f < F; ++f) set.X[r * F + f] = static_cast<float>((set.X[r * F + f] - mean[f]) / stddev[f]);
+  }
+  set.feature_mean = mean;
+  set.feature_std = stddev;
+}
+
+double median_step(const std::vector<LogColumns>& logs) {
+  std::vector<double> steps;
+  for (const auto& log : logs) {
+    for (std::size_t i = 1; i < log.time.size(); ++i) {
+      const double dt = log.time[i] - log.time[i - 1];
+      if (dt > 0 && log.transect[i] == log.transect[i - 1]) steps.push_back(dt);
+    }
+  }
+  if (steps.empty()) return 0.0;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  return steps[steps.size() / 2];
+}
+
+nlohmann::json stats_json(const WindowSet& s) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t f = 0; f < s.feature_names.size(); ++f)
+    j[s.feature_names[f]] = {{"mean", s.feature_mean[f]}, {"std", s.feature_std[f]}};
+  return j;
+}
+
+}  // namespace
+
+WindowResult make_windows(const std::vector<std::string>& inputs, const WindowConfig& config) {
+  if (inputs.empty()) throw ConfigError("window: at least one --input is required");
+  if (config.wave_dir_deg.is_array() && config.wave_dir_deg.size() != inputs.size())
+    throw ConfigError("/window/wave_dir_deg: " + std::to_string(config.wave_dir_deg.size()) + " directions for " +
+                      std::to_string(inputs.size()) + " inputs");
+  const auto features = resolve_features(config.features, "/window/features");
+  std::vector<LogColumns> logs;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    throw_if_interrupted();
+    logs.push_back(load_segmented_log(inputs[k], features, config.wave_dir_deg, k));
+  }
+  double rate = config.rate_hz;
+  if (rate <= 0.0) {
+    const double step = median_step(logs);
+    if (step <= 0.0) throw DataError(inputs[0] + ": cannot estimate the rate: fewer than two rows in a transect");
+    rate = 1.0 / step;
+  }
+  const auto windows = enumerate_windows(logs, config.n, config.stride, config.gap_factor / rate);
+  if (windows.empty())
+    throw DataError("no window of n = " + std::to_string(config.n) + " rows fits in any transect of the inputs");
+  const Split split = split_windows(windows, config, static_cast<int>(inputs.size()));
+  if (split.train.empty()) throw DataError("the split left no training window");
+
+  WindowResult result;
+  result.train = build_set(logs, windows, split.train, config.n, features);
+  result.test = build_set(logs, windows, split.test, config.n, features);
+  std::vector<double> mean, stddev;
+  feature_statistics(result.train, mean, stddev);
+  apply_statistics(result.train, mean, stddev);
+  if (config.standardize == "per_split") feature_statistics(result.test, mean, stddev);
+  apply_statistics(result.test, mean, stddev);
+
+  nlohmann::json provenance = nlohmann::json::array();
+  for (const auto& log : logs) provenance.push_back({{"path", log.path}, {"rows", log.rows()}});
+  nlohmann::json info = {{"split", {{"method", config.split_method},
+                                    {"test_fraction", config.test_fraction},
+                                    {"seed", config.seed}}},
+                         {"standardize", config.standardize},
+                         {"sources", provenance}};
+  for (auto* set : {&result.train, &result.test}) {
+    set->rate_hz = rate;
+    set->info = info;
+  }
+  result.train.info["split_part"] = "train";
+  result.test.info["split_part"] = "test";
+  std::set<std::int32_t> train_traj(result.train.trajectory.begin(), result.train.trajectory.end());
+  std::set<std::int32_t> test_traj(result.test.trajectory.begin(), result.test.trajectory.end());
+  result.report = {{"windows", {{"total", windows.size()}, {"train", split.train.size()}, {"test", split.test.size()},
+                                {"dropped_by_split", windows.size() - split.train.size() - split.test.size()}}},
+                   {"n", config.n},
+                   {"stride", config.stride},
+                   {"features", features},
+                   {"rate_hz", rate},
+                   {"split", info["split"]},
+                   {"test_trajectories", std::vector<std::int32_t>(test_traj.begin(), test_traj.end())},
+                   {"train_trajectories", std::vector<std::int32_t>(train_traj.begin(), train_traj.end())},
+                   {"standardize", config.standardize},
+                   {"statistics", {{"train", stats_json(result.train)}, {"test", stats_json(result.test)}}},
+                   {"sources", provenance}};
+  return result;
+}
+
+void write_window_outputs(const WindowResult& result, const std::string& out_dir) {
+  save_windows(result.train, out_dir + "/train.safetensors");
+  save_windows(result.test, out_dir + "/test.safetensors");
+}
+
+}  // namespace wavedir::data

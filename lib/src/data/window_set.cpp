@@ -1,0 +1,70 @@
+#include "wavedir/data/window_set.hpp"
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/io/safetensors.hpp"
+
+namespace wavedir::data {
+namespace {
+constexpr const char* kFormat = "wavedir.windows";
+constexpr const char* kVersion = "1";
+}  // namespace
+
+void save_windows(const WindowSet& set, const std::string& path) {
+  io::SafetensorsFile f;
+  const std::int64_t N = set.count;
+  f.add_f32("X", {N, set.steps, set.features}, set.X.data());
+  f.add_f32("y", {N, 2}, set.y.data());
+  f.add_f64("time", {N}, set.time.data());
+  f.add_f64("yaw", {N}, set.yaw.data());
+  f.add_i32("transect", {N}, set.transect.data());
+  f.add_i32("trajectory", {N}, set.trajectory.data());
+  f.metadata["format"] = kFormat;
+  f.metadata["format_version"] = kVersion;
+  f.metadata["feature_names"] = nlohmann::json(set.feature_names).dump();
+  f.metadata["n"] = std::to_string(set.n);
+  f.metadata["rate_hz"] = nlohmann::json(set.rate_hz).dump();
+  f.metadata["standardization"] = nlohmann::json{{"mean", set.feature_mean}, {"std", set.feature_std}}.dump();
+  f.metadata["info"] = set.info.dump();
+  f.save(path);
+}
+
+WindowSet load_windows(const std::string& path) {
+  const auto f = io::SafetensorsFile::load(path);
+  if (!f.metadata.count("format") || f.metadata.at("format") != kFormat)
+    throw DataError(path + ": not a wavedir window file (metadata 'format' is not \"" + kFormat + "\")");
+  const std::string version = f.meta("format_version");
+  if (version != kVersion)
+    throw DataError(path + ": window file format_version " + version + " is not supported (this wavedir reads " +
+                    kVersion + ")");
+  WindowSet s;
+  try {
+    s.feature_names = nlohmann::json::parse(f.meta("feature_names")).get<std::vector<std::string>>();
+    s.n = std::stoi(f.meta("n"));
+    s.rate_hz = nlohmann::json::parse(f.meta("rate_hz")).get<double>();
+    const auto st = nlohmann::json::parse(f.meta("standardization"));
+    s.feature_mean = st.at("mean").get<std::vector<double>>();
+    s.feature_std = st.at("std").get<std::vector<double>>();
+    s.info = nlohmann::json::parse(f.meta("info"));
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(path + ": malformed window metadata (" + std::string(e.what()) + ")");
+  } catch (const std::logic_error&) {
+    throw DataError(path + ": malformed window metadata 'n'");
+  }
+  const auto F = static_cast<std::int64_t>(s.feature_names.size());
+  const auto& X = f.get("X", io::DType::F32, {-1, s.n - 1, F});
+  s.count = X.shape[0];
+  s.steps = s.n - 1;
+  s.features = F;
+  s.X = f.get_f32("X");
+  s.y = f.get_f32("y", {s.count, 2});
+  s.time = f.get_f64("time", {s.count});
+  s.yaw = f.get_f64("yaw", {s.count});
+  s.transect = f.get_i32("transect", {s.count});
+  s.trajectory = f.get_i32("trajectory", {s.count});
+  if (!s.feature_mean.empty() && (static_cast<std::int64_t>(s.feature_mean.size()) != F ||
+                                  static_cast<std::int64_t>(s.feature_std.size()) != F))
+    throw DataError(path + ": standardization statistics do not match the " + std::to_string(F) + " features");
+  return s;
+}
+
+}  // namespace wavedir::data
