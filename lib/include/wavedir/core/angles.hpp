@@ -15,6 +15,12 @@ inline double rad_to_deg(double rad) { return rad * kDegPerRad; }
 double wrap_pi(double rad);
 // Wraps degrees into [0, 360).
 double wrap360(double deg);
+// Wraps degrees into (-180, 180], exactly for values that wrap360 keeps exact (no trip
+// through radians): signed differences of directions, sector edges.
+inline double wrap180(double deg) {
+  const double r = wrap360(deg + 180.0) - 180.0;  // [-180, 180)
+  return r == -180.0 ? 180.0 : r;
+}
 
 // The learning target (DESIGN.md §3): rel = wrap(yaw - wave_dir), radians in (-pi, pi].
 // rel = 0: head seas (waves from the bow); rel = +pi/2: waves from port.
