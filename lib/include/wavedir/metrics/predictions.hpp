@@ -1,0 +1,22 @@
+#pragma once
+// The predictions CSV of DESIGN.md §5: one row per sample, in the samples' order.
+#include <string>
+#include <vector>
+
+#include "wavedir/metrics/metrics.hpp"
+#include "wavedir/metrics/samples.hpp"
+
+namespace wavedir::metrics {
+
+// time, yaw_deg, rel_true_deg, rel_pred_deg, cos_pred, sin_pred, confidence,
+// wave_dir_pred_deg, wave_dir_smooth_deg.
+const std::vector<std::string>& prediction_columns();
+
+// Row i: yaw_deg in [0, 360); rel_*_deg in (-180, 180]; confidence = |(cos_pred, sin_pred)|;
+// wave_dir_smooth_deg is NaN (written "nan") when the evaluation ran without smoothing.
+std::vector<double> prediction_row(const EvalSamples& samples, const Evaluation& evaluation, std::size_t i);
+
+// Writes every row atomically through io::CsvWriter (nothing is left behind on failure).
+void write_predictions_csv(const std::string& path, const EvalSamples& samples, const Evaluation& evaluation);
+
+}  // namespace wavedir::metrics

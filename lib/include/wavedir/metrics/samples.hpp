@@ -1,0 +1,27 @@
+#pragma once
+// What an evaluation scores: per sample (one window's target row) the predicted and true
+// (cos rel, sin rel), the yaw, the time and the transect/trajectory it belongs to.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace wavedir::metrics {
+
+struct EvalSamples {
+  std::vector<double> cos_pred, sin_pred;  // model output (not necessarily unit length)
+  std::vector<double> cos_true, sin_true;  // target (cos rel, sin rel)
+  std::vector<double> yaw;                 // rad, of the target row
+  std::vector<double> time;                // s, of the target row
+  std::vector<std::int32_t> transect;      // empty: all samples in one transect
+  std::vector<std::int32_t> trajectory;    // empty: all samples from one log
+
+  std::size_t size() const { return cos_pred.size(); }
+  // Throws DataError when the arrays differ in length or a value is NaN or infinite
+  // (naming the array and the sample index).
+  void check() const;
+
+  std::int32_t transect_of(std::size_t i) const { return transect.empty() ? 0 : transect[i]; }
+  std::int32_t trajectory_of(std::size_t i) const { return trajectory.empty() ? 0 : trajectory[i]; }
+};
+
+}  // namespace wavedir::metrics

@@ -1,0 +1,55 @@
+#include <catch2/catch.hpp>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+
+using namespace wavedir;
+using namespace wavedir::metrics;
+using nlohmann::json;
+
+TEST_CASE("eval section defaults", "[metrics][params]") {
+  const EvalConfig c = eval_config_from_json(json::object());
+  CHECK(c.mape_floor == 0.05);
+  CHECK(c.smooth_s == 16.0);
+  CHECK_FALSE(c.reference_dir_deg.has_value());
+  CHECK_FALSE(c.max_gap_s.has_value());
+  // Every declared name is one of DESIGN.md §5's (plus max_gap_s), declared once.
+  std::vector<std::string> names;
+  for (const auto& p : eval_section().params) names.push_back(p.name);
+  CHECK(names == std::vector<std::string>{"mape_floor", "smooth_s", "reference_dir_deg", "max_gap_s"});
+  CHECK(eval_section().name == "eval");
+}
+
+TEST_CASE("eval section values and validation", "[metrics][params]") {
+  const EvalConfig c =
+      eval_config_from_json(json{{"mape_floor", 0.1}, {"smooth_s", 0}, {"reference_dir_deg", 335}, {"max_gap_s", 2.5}});
+  CHECK(c.mape_floor == 0.1);
+  CHECK(c.smooth_s == 0.0);
+  CHECK(c.reference_dir_deg == 335.0);
+  CHECK(c.max_gap_s == 2.5);
+  // null means "none" for the optional parameters.
+  CHECK_FALSE(eval_config_from_json(json{{"reference_dir_deg", nullptr}}).reference_dir_deg.has_value());
+
+  CHECK_THROWS_WITH(eval_config_from_json(json{{"mape_floor", 0.0}}), Catch::Contains("/eval/mape_floor"));
+  CHECK_THROWS_WITH(eval_config_from_json(json{{"smooth_s", -1}}), Catch::Contains("/eval/smooth_s"));
+  CHECK_THROWS_WITH(eval_config_from_json(json{{"reference_dir_deg", 360}}), Catch::Contains("[0, 360)"));
+  CHECK_THROWS_WITH(eval_config_from_json(json{{"reference_dir_deg", -1}}), Catch::Contains("/eval/reference_dir_deg"));
+  CHECK_THROWS_WITH(eval_config_from_json(json{{"smooth", 4}}), Catch::Contains("did you mean /eval/smooth_s"));
+  // Every problem at once.
+  try {
+    eval_config_from_json(json{{"mape_floor", "x"}, {"max_gap_s", 0}});
+    FAIL("expected a ConfigError");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("/eval/mape_floor") && Catch::Contains("/eval/max_gap_s"));
+  }
+}
+
+TEST_CASE("a config built in code is validated too", "[metrics][params]") {
+  EvalConfig c;
+  CHECK_NOTHROW(validate(c));
+  c.mape_floor = 0.0;
+  CHECK_THROWS_AS(validate(c), ConfigError);
+  c = EvalConfig{};
+  c.reference_dir_deg = 360.0;
+  CHECK_THROWS_AS(validate(c), ConfigError);
+}
