@@ -1,0 +1,115 @@
+#include "wavedir/nn/lstm.hpp"
+
+namespace wavedir::nn {
+
+LstmSizes lstm_sizes(const LstmShape& s) {
+  const Index H = s.hidden, TB = s.steps * s.batch, B = s.batch;
+  return LstmSizes{4 * H * TB, H * (TB + B), H * (TB + B), H * TB, 4 * H * TB, H * B, H * B};
+}
+
+namespace {
+
+// One gate's [H, B] rows inside a step's [4H, B] block.
+template <typename T>
+StridedArr<T> gate(T* step_block, Index k, Index H, Index B) {
+  return StridedArr<T>(step_block + k * H, H, B, Eigen::OuterStride<>(4 * H));
+}
+template <typename T>
+ConstStridedArr<T> gate(const T* step_block, Index k, Index H, Index B) {
+  return ConstStridedArr<T>(step_block + k * H, H, B, Eigen::OuterStride<>(4 * H));
+}
+
+}  // namespace
+
+template <typename T>
+void lstm_forward(const LstmShape& s, const T* x, const LstmParams<T>& p, const LstmCache<T>& cache) {
+  const Index H = s.hidden, B = s.batch, T_ = s.steps, TB = T_ * B, G4 = 4 * H;
+  const Index HB = H * B;
+  MatMap<T> Gates(cache.gates, G4, TB);
+  const ConstWeightMap<T> Wih(p.w_ih, G4, s.input), Whh(p.w_hh, G4, H);
+
+  // Input projection of every step at once, plus both biases.
+  Gates.noalias() = Wih * ConstMatMap<T>(x, s.input, TB);
+  Gates.colwise() += ConstVecMap<T>(p.b_ih, G4) + ConstVecMap<T>(p.b_hh, G4);
+  if (s.zero_initial_state) {
+    ArrMap<T>(cache.h, HB).setZero();
+    ArrMap<T>(cache.c, HB).setZero();
+  }
+
+  for (Index t = 0; t < T_; ++t) {
+    T* g = cache.gates + t * G4 * B;
+    const T* h_prev = cache.h + t * HB;
+    if (t > 0 || !s.zero_initial_state) MatMap<T>(g, G4, B).noalias() += Whh * ConstMatMap<T>(h_prev, H, B);
+
+    // Fused gate nonlinearities and state update, in place over the step's block.
+    auto I = gate(g, 0, H, B), F = gate(g, 1, H, B), Gg = gate(g, 2, H, B), O = gate(g, 3, H, B);
+    I = I.logistic();
+    F = F.logistic();
+    Gg = Gg.tanh();
+    O = O.logistic();
+    const Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>> c_prev(cache.c + t * HB, H, B);
+    Eigen::Map<Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>> c(cache.c + (t + 1) * HB, H, B);
+    Eigen::Map<Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>> tc(cache.tanh_c + t * HB, H, B);
+    Eigen::Map<Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>> h(cache.h + (t + 1) * HB, H, B);
+    c = F * c_prev + I * Gg;
+    tc = c.tanh();
+    h = O * tc;
+  }
+}
+
+template <typename T>
+void lstm_backward(const LstmShape& s, const T* x, const LstmParams<T>& p, const LstmCache<T>& cache,
+                   const T* dy, const T* dh_last, const T* dc_last, T* dx, T* dh0, T* dc0,
+                   const LstmGrads<T>& g, const LstmBackwardWork<T>& work) {
+  using Arr = Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>;
+  const Index H = s.hidden, B = s.batch, T_ = s.steps, TB = T_ * B, G4 = 4 * H, HB = H * B;
+  const ConstWeightMap<T> Wih(p.w_ih, G4, s.input), Whh(p.w_hh, G4, H);
+  Eigen::Map<Arr> dh(work.dh, H, B), dc(work.dc, H, B);
+  if (dh_last) dh = Eigen::Map<const Arr>(dh_last, H, B); else dh.setZero();
+  if (dc_last) dc = Eigen::Map<const Arr>(dc_last, H, B); else dc.setZero();
+
+  for (Index t = T_ - 1; t >= 0; --t) {
+    if (dy) dh += Eigen::Map<const Arr>(dy + t * HB, H, B);
+    const T* gt = cache.gates + t * G4 * B;
+    T* dgt = work.dgates + t * G4 * B;
+    const auto I = gate(gt, 0, H, B), F = gate(gt, 1, H, B), Gg = gate(gt, 2, H, B), O = gate(gt, 3, H, B);
+    auto dI = gate(dgt, 0, H, B), dF = gate(dgt, 1, H, B), dG = gate(dgt, 2, H, B), dO = gate(dgt, 3, H, B);
+    const Eigen::Map<const Arr> tc(cache.tanh_c + t * HB, H, B), c_prev(cache.c + t * HB, H, B);
+
+    // Through h_t = o tanh(c_t) and c_t = f c_{t-1} + i g, into the pre-activations.
+    dO = dh * tc * O * (T(1) - O);
+    dc += dh * O * (T(1) - tc.square());
+    dI = dc * Gg * I * (T(1) - I);
+    dF = dc * c_prev * F * (T(1) - F);
+    dG = dc * I * (T(1) - Gg.square());
+    dc *= F;
+    if (t > 0 || dh0) dh.matrix().noalias() = Whh.transpose() * ConstMatMap<T>(dgt, G4, B);
+  }
+  if (dh0) MatMap<T>(dh0, H, B) = dh.matrix();
+  if (dc0) MatMap<T>(dc0, H, B) = dc.matrix();
+
+  // Weight gradients over all steps at once: three GEMMs (W_ih, W_hh, and dx below).
+  const ConstMatMap<T> dGates(work.dgates, G4, TB);
+  WeightMap<T>(g.w_ih, G4, s.input).noalias() += dGates * ConstMatMap<T>(x, s.input, TB).transpose();
+  const ConstMatMap<T> Hprev(cache.h, H, TB);  // h_{t-1} for every step t
+  if (s.zero_initial_state) {
+    if (T_ > 1)
+      WeightMap<T>(g.w_hh, G4, H).noalias() += dGates.rightCols(TB - B) * Hprev.rightCols(TB - B).transpose();
+  } else {
+    WeightMap<T>(g.w_hh, G4, H).noalias() += dGates * Hprev.transpose();
+  }
+  VecMap<T>(g.b_ih, G4).noalias() += dGates.rowwise().sum();
+  VecMap<T>(g.b_hh, G4).noalias() += dGates.rowwise().sum();
+  if (dx) MatMap<T>(dx, s.input, TB).noalias() = Wih.transpose() * dGates;
+}
+
+#define WAVEDIR_INSTANTIATE(T)                                                                     \
+  template void lstm_forward<T>(const LstmShape&, const T*, const LstmParams<T>&, const LstmCache<T>&); \
+  template void lstm_backward<T>(const LstmShape&, const T*, const LstmParams<T>&, const LstmCache<T>&, \
+                                 const T*, const T*, const T*, T*, T*, T*, const LstmGrads<T>&,       \
+                                 const LstmBackwardWork<T>&);
+WAVEDIR_INSTANTIATE(float)
+WAVEDIR_INSTANTIATE(double)
+#undef WAVEDIR_INSTANTIATE
+
+}  // namespace wavedir::nn
