@@ -1,0 +1,50 @@
+#pragma once
+// The paper's model: a stacked LSTM (PyTorch nn.LSTM, batch_first) over the window and a linear
+// head on the top layer's last hidden state -> (cos, sin). PyTorch twin: LSTMModel in
+// scripts/torch_models.py, state_dict keys lstm.weight_ih_l{k}, lstm.weight_hh_l{k},
+// lstm.bias_ih_l{k}, lstm.bias_hh_l{k}, head.weight, head.bias.
+#include <vector>
+
+#include "wavedir/models/model.hpp"
+#include "wavedir/nn/lstm.hpp"
+
+namespace wavedir::models {
+
+template <typename T>
+class LstmModel final : public Model<T> {
+ public:
+  LstmModel(Index features, Index steps, Index hidden, Index layers);
+
+  std::string type() const override { return "lstm"; }
+  nlohmann::json config() const override;
+  void reset_parameters(Rng& rng) override;
+  void reserve(Index batch) override;
+  const T* forward(const T* x, Index batch) override;
+  void backward(const T* dout) override;
+  double macs_per_window() const override;
+
+  Index hidden() const { return hidden_; }
+  Index layers() const { return layers_; }
+
+ private:
+  nn::LstmShape layer_shape(Index layer, Index batch) const;
+  nn::LstmParams<T> layer_params(Index layer) const;
+  nn::LstmGrads<T> layer_grads(Index layer);
+
+  Index hidden_, layers_;
+  Index batch_ = 0;  // batch of the last forward
+  // Offsets of each layer's first parameter (weight_ih) and of the head in the flat buffers.
+  std::vector<Index> layer_offset_;
+  Index head_offset_ = 0;
+
+  // One arena for all workspaces, carved at reserve() time.
+  std::vector<T> arena_;
+  T* x_tm_ = nullptr;                    // [F, T*B] the input, time-major
+  std::vector<nn::LstmCache<T>> cache_;  // per layer
+  T* out_ = nullptr;                     // [2, B]
+  nn::LstmBackwardWork<T> work_{};       // shared by the layers
+  T* dseq_[2] = {nullptr, nullptr};      // [H, T*B] dL/dh of a layer's output sequence (ping-pong)
+  T* dlast_ = nullptr;                   // [H, B] dL/dh_T from the head
+};
+
+}  // namespace wavedir::models

@@ -1,0 +1,99 @@
+#pragma once
+// The interface every wavedir model implements (DESIGN.md §7): a window batch [B, steps,
+// features] in, [B, 2] (cos, sin) out, a hand-written backward, and parameters and gradients in
+// one flat buffer each, described by a table of PyTorch state_dict names and shapes.
+//
+// Templated on the scalar: float is what the tools train; double serves the gradient checks and
+// the PyTorch cross-check.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/rng.hpp"
+#include "wavedir/nn/tensor.hpp"
+
+namespace wavedir::models {
+
+using nn::Index;
+
+// One tensor of the flat parameter buffer, under its PyTorch state_dict key and shape.
+struct ParamEntry {
+  std::string name;                 // "lstm.weight_ih_l0"
+  std::vector<std::int64_t> shape;  // [4H, F], row-major as in PyTorch
+  Index offset = 0;                 // into params() / grads()
+  Index size = 0;
+};
+
+template <typename T>
+class Model {
+ public:
+  virtual ~Model() = default;
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  // "lstm", ...; and everything needed to rebuild the model: {"type", "features", "steps", ...}.
+  virtual std::string type() const = 0;
+  virtual nlohmann::json config() const = 0;
+
+  // PyTorch's default initialization for every parameter, drawn from `rng` in table order.
+  virtual void reset_parameters(Rng& rng) = 0;
+
+  // Sizes the workspaces for batches of up to `batch` windows: the only place that allocates.
+  // forward() calls it when a larger batch arrives; call it up front to keep training loops
+  // free of allocations.
+  virtual void reserve(Index batch) = 0;
+  Index capacity() const { return capacity_; }
+
+  // x [B, steps, features] row-major (the window file's layout). Returns the output [B, 2]
+  // row-major, owned by the model and valid until the next forward().
+  virtual const T* forward(const T* x, Index batch) = 0;
+  // dout [B, 2] = dL/doutput for the last forward(). Parameter gradients ACCUMULATE into grads().
+  virtual void backward(const T* dout) = 0;
+
+  Index features() const { return features_; }
+  Index steps() const { return steps_; }
+  // Forward multiply-adds per window (matmuls only), for GFLOP/s figures.
+  virtual double macs_per_window() const = 0;
+
+  const std::vector<ParamEntry>& parameter_table() const { return table_; }
+  const ParamEntry& parameter(const std::string& name) const;
+  Index num_params() const { return Index(params_.size()); }
+  T* params() { return params_.data(); }
+  const T* params() const { return params_.data(); }
+  T* grads() { return grads_.data(); }
+  const T* grads() const { return grads_.data(); }
+  void zero_grad();
+
+ protected:
+  Model(Index features, Index steps);
+  // Appends a parameter to the table; call for every tensor, then allocate_parameters().
+  void add_parameter(const std::string& name, std::vector<std::int64_t> shape);
+  void allocate_parameters();
+
+  Index features_, steps_;
+  Index capacity_ = 0;
+
+ private:
+  std::vector<ParamEntry> table_;
+  std::vector<T> params_, grads_;
+};
+
+// The model types of the `train.model.type` choice and which of them are implemented.
+const std::vector<std::string>& model_types();
+bool model_available(const std::string& type);
+
+// Builds a model from its config() JSON: {"type", "features", "steps", and the type's
+// hyperparameters}; parameters are initialized from Rng(seed). ConfigError for an unknown type,
+// a type that is not available yet, or a bad hyperparameter.
+template <typename T>
+std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t seed = 0);
+
+// PyTorch's default bounds: nn.LSTM U(-1/sqrt(H), 1/sqrt(H)); nn.Linear (kaiming-uniform,
+// a = sqrt(5)) weight and bias U(-1/sqrt(fan_in), 1/sqrt(fan_in)).
+template <typename T>
+void fill_uniform(T* data, Index n, double bound, Rng& rng);
+
+}  // namespace wavedir::models

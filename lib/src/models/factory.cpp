@@ -1,0 +1,55 @@
+// make_model: the one place that maps a `type` string to a Model implementation.
+#include <algorithm>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/models/lstm_model.hpp"
+#include "wavedir/models/model.hpp"
+
+namespace wavedir::models {
+
+const std::vector<std::string>& model_types() {
+  static const std::vector<std::string> types = {"lstm", "mlstm", "mlp", "cnn", "resnet18", "transformer"};
+  return types;
+}
+
+bool model_available(const std::string& type) { return type == "lstm"; }
+
+namespace {
+
+Index positive_int(const nlohmann::json& config, const char* key, Index fallback) {
+  if (!config.contains(key)) {
+    if (fallback > 0) return fallback;
+    throw ConfigError(std::string("model config: '") + key + "' is missing");
+  }
+  const auto& v = config.at(key);
+  if (!v.is_number_integer() || v.get<long long>() < 1)
+    throw ConfigError(std::string("model config: '") + key + "' must be an integer >= 1, got " + v.dump());
+  return Index(v.get<long long>());
+}
+
+}  // namespace
+
+template <typename T>
+std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t seed) {
+  if (!config.is_object() || !config.contains("type") || !config.at("type").is_string())
+    throw ConfigError("model config: 'type' (a string) is missing");
+  const std::string type = config.at("type").get<std::string>();
+  const auto& types = model_types();
+  if (std::find(types.begin(), types.end(), type) == types.end())
+    throw ConfigError("model type '" + type + "' is unknown (choices: lstm, mlstm, mlp, cnn, resnet18, transformer)");
+  if (!model_available(type))
+    throw ConfigError("model type '" + type + "' is not available yet (available: lstm)");
+
+  const Index features = positive_int(config, "features", 0);
+  const Index steps = positive_int(config, "steps", 0);
+  std::unique_ptr<Model<T>> model =
+      std::make_unique<LstmModel<T>>(features, steps, positive_int(config, "hidden", 20), positive_int(config, "layers", 1));
+  Rng rng(seed);
+  model->reset_parameters(rng);
+  return model;
+}
+
+template std::unique_ptr<Model<float>> make_model<float>(const nlohmann::json&, std::uint64_t);
+template std::unique_ptr<Model<double>> make_model<double>(const nlohmann::json&, std::uint64_t);
+
+}  // namespace wavedir::models

@@ -1,0 +1,49 @@
+#include "wavedir/models/model.hpp"
+
+#include <algorithm>
+
+#include "wavedir/core/error.hpp"
+
+namespace wavedir::models {
+
+template <typename T>
+Model<T>::Model(Index features, Index steps) : features_(features), steps_(steps) {}
+
+template <typename T>
+void Model<T>::add_parameter(const std::string& name, std::vector<std::int64_t> shape) {
+  Index size = 1;
+  for (auto d : shape) size *= Index(d);
+  const Index offset = table_.empty() ? 0 : table_.back().offset + table_.back().size;
+  table_.push_back(ParamEntry{name, std::move(shape), offset, size});
+}
+
+template <typename T>
+void Model<T>::allocate_parameters() {
+  const Index total = table_.empty() ? 0 : table_.back().offset + table_.back().size;
+  params_.assign(std::size_t(total), T(0));
+  grads_.assign(std::size_t(total), T(0));
+}
+
+template <typename T>
+const ParamEntry& Model<T>::parameter(const std::string& name) const {
+  for (const auto& e : table_)
+    if (e.name == name) return e;
+  throw Error("model has no parameter '" + name + "'", 1);
+}
+
+template <typename T>
+void Model<T>::zero_grad() {
+  std::fill(grads_.begin(), grads_.end(), T(0));
+}
+
+template <typename T>
+void fill_uniform(T* data, Index n, double bound, Rng& rng) {
+  for (Index i = 0; i < n; ++i) data[i] = T(rng.uniform(-bound, bound));
+}
+
+template class Model<float>;
+template class Model<double>;
+template void fill_uniform<float>(float*, Index, double, Rng&);
+template void fill_uniform<double>(double*, Index, double, Rng&);
+
+}  // namespace wavedir::models
