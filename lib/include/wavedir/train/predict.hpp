@@ -1,0 +1,20 @@
+#pragma once
+// Inference: batched over a window set, and one window at a time (the streaming fast path).
+#include <vector>
+
+#include "wavedir/data/window_set.hpp"
+#include "wavedir/models/model.hpp"
+
+namespace wavedir::train {
+
+// [N, 2] (cos, sin) row-major for every window of `set`, in batches of `batch` windows.
+std::vector<float> predict(models::Model<float>& model, const data::WindowSet& set, nn::Index batch = 256);
+
+// One window [steps, F] -> out[2]. Allocation-free once the model has capacity >= 1.
+inline void predict_one(models::Model<float>& model, const float* window, float* out) {
+  const float* y = model.forward(window, 1);
+  out[0] = y[0];
+  out[1] = y[1];
+}
+
+}  // namespace wavedir::train

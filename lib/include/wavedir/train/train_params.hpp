@@ -1,0 +1,38 @@
+#pragma once
+// The `train` config section (DESIGN.md §5), declared once, and its typed form.
+// n, the features and the standardization come from the window file, not from this section.
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/params.hpp"
+
+namespace wavedir::train {
+
+struct TrainConfig {
+  // The model's type and hyperparameters ({"type": "lstm", "hidden": 20, "layers": 1});
+  // features and steps are added from the window file (see model_config()).
+  nlohmann::json model = {{"type", "lstm"}, {"hidden", 20}, {"layers", 1}};
+  double lr = 1e-3;
+  int epochs = 50;
+  int batch_size = 32;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  double clip_grad_norm = 0.0;  // 0: off
+  double val_fraction = 0.0;    // 0: no validation split (unless a validation set is given)
+  int patience = 0;             // epochs without a better validation loss before stopping; 0: off
+  double weight_decay = 0.0;    // Adam's L2 term; 0: off
+};
+
+const params::Section& train_section();
+
+// From a `train` section object (resolved by params::resolve, or partial: the section's
+// defaults fill the gaps). ConfigError naming the key for a value that does not validate,
+// including a model type that is not available yet.
+TrainConfig train_config_from_json(const nlohmann::json& train_section_json);
+
+// The model config for make_model(): the section's model object plus features and steps.
+nlohmann::json model_config(const TrainConfig& config, std::int64_t features, std::int64_t steps);
+
+}  // namespace wavedir::train

@@ -1,0 +1,80 @@
+#pragma once
+// Minibatch training with MSE and Adam (DESIGN.md §7): seeded shuffling, optional validation
+// and early stopping, a NaN/inf guard, per-epoch reports. Deterministic for a seed and a thread
+// count: the same config and data give bit-identical parameters on the same binary and CPU.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "wavedir/data/window_set.hpp"
+#include "wavedir/models/model.hpp"
+#include "wavedir/train/adam.hpp"
+#include "wavedir/train/train_params.hpp"
+
+namespace wavedir::train {
+
+struct EpochStats {
+  int epoch = 0;                    // 1-based
+  double train_loss = 0.0;          // mean over the epoch's windows of the batch MSE
+  std::optional<double> val_loss;   // MSE over the validation windows, when there are any
+  double windows_per_s = 0.0;       // training windows per second of this epoch (steps only)
+  double seconds = 0.0;             // wall time of the epoch, validation included
+};
+
+struct TrainCallbacks {
+  std::function<void(const EpochStats&)> on_epoch;
+  // After each optimizer step: (epoch, batches done in this epoch, batches per epoch), for progress bars.
+  std::function<void(int, std::int64_t, std::int64_t)> on_batch;
+};
+
+struct TrainResult {
+  std::vector<EpochStats> history;
+  int best_epoch = 0;           // epoch of the lowest validation loss (0 without validation)
+  std::optional<double> best_val_loss;
+  bool stopped_early = false;
+  std::int64_t train_windows = 0, val_windows = 0;
+  double seconds = 0.0;
+};
+
+class Trainer {
+ public:
+  // The model keeps its current parameters as the starting point (make_model initializes them).
+  Trainer(models::Model<float>& model, const TrainConfig& config);
+
+  // Trains on `train_set`; validates on `val_set` when given, else on a random val_fraction of
+  // `train_set`. With patience > 0 the model ends with the parameters of the best validation
+  // epoch. Throws DataError for a set that does not fit the model, and for a NaN or infinite
+  // loss: the model then holds the last parameters that gave a finite loss. Polls Ctrl-C
+  // between steps (wavedir::Interrupted; the model holds the parameters of the last step).
+  TrainResult fit(const data::WindowSet& train_set, const data::WindowSet* val_set = nullptr,
+                  const TrainCallbacks& callbacks = {});
+
+  // One optimizer step on a gathered batch: x [B, steps, F], y [B, 2]. Returns the loss; on a
+  // non-finite loss nothing is updated. B <= batch_size: no allocation.
+  double step(const float* x, const float* y, Index batch);
+
+  // Mean MSE of the model over the windows `indices` of `set` (all when empty).
+  double evaluate(const data::WindowSet& set, const std::vector<std::int64_t>& indices = {});
+
+  Adam<float>& optimizer() { return adam_; }
+
+ private:
+  void gather(const data::WindowSet& set, const std::int64_t* idx, Index batch);
+
+  models::Model<float>& model_;
+  TrainConfig config_;
+  Adam<float> adam_;
+  std::vector<float> x_, y_, dout_;
+  std::vector<float> last_good_;  // parameters that gave the last finite loss
+};
+
+// Builds the model for `config` and the shapes of `set` (seeded with config.seed) and trains it.
+struct TrainedModel {
+  std::unique_ptr<models::Model<float>> model;
+  TrainResult result;
+};
+TrainedModel train_model(const data::WindowSet& train_set, const TrainConfig& config,
+                         const data::WindowSet* val_set = nullptr, const TrainCallbacks& callbacks = {});
+
+}  // namespace wavedir::train

@@ -1,0 +1,180 @@
+#include "wavedir/train/trainer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
+#include "wavedir/core/rng.hpp"
+#include "wavedir/nn/loss.hpp"
+#include "wavedir/train/clip.hpp"
+
+namespace wavedir::train {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Independent random streams of one seed.
+constexpr std::uint64_t kShuffleStream = 1, kValidationStream = 2;
+
+void check_fits(const models::Model<float>& model, const data::WindowSet& set, const char* what) {
+  if (set.steps != model.steps() || set.features != model.features())
+    throw DataError(std::string(what) + " windows have " + std::to_string(set.steps) + " steps x " +
+                    std::to_string(set.features) + " features, the model expects " + std::to_string(model.steps()) +
+                    " x " + std::to_string(model.features()));
+  if (std::int64_t(set.X.size()) != set.count * set.steps * set.features || std::int64_t(set.y.size()) != set.count * 2)
+    throw DataError(std::string(what) + " window set is inconsistent: X or y does not match its count");
+}
+
+}  // namespace
+
+Trainer::Trainer(models::Model<float>& model, const TrainConfig& config)
+    : model_(model),
+      config_(config),
+      adam_(model.num_params(), AdamConfig{config.lr, 0.9, 0.999, 1e-8, config.weight_decay}) {
+  if (config.batch_size < 1) throw ConfigError("train.batch_size must be at least 1");
+  const Index B = config.batch_size;
+  model_.reserve(B);
+  x_.assign(std::size_t(B * model.steps() * model.features()), 0.0f);
+  y_.assign(std::size_t(B * 2), 0.0f);
+  dout_.assign(std::size_t(B * 2), 0.0f);
+  last_good_.assign(model.params(), model.params() + model.num_params());
+}
+
+double Trainer::step(const float* x, const float* y, Index batch) {
+  const float* out = model_.forward(x, batch);
+  const double loss = nn::mse_forward(out, y, 2 * batch);
+  if (!std::isfinite(loss)) return loss;
+  std::memcpy(last_good_.data(), model_.params(), sizeof(float) * last_good_.size());
+  nn::mse_backward(dout_.data(), out, y, 2 * batch);
+  model_.zero_grad();
+  model_.backward(dout_.data());
+  if (config_.clip_grad_norm > 0.0) clip_grad_norm(model_.grads(), model_.num_params(), config_.clip_grad_norm);
+  adam_.step(model_.params(), model_.grads());
+  return loss;
+}
+
+void Trainer::gather(const data::WindowSet& set, const std::int64_t* idx, Index batch) {
+  const std::size_t w = std::size_t(set.steps * set.features);
+  for (Index j = 0; j < batch; ++j) {
+    std::memcpy(x_.data() + std::size_t(j) * w, set.window(idx[j]), sizeof(float) * w);
+    y_[std::size_t(2 * j)] = set.y[std::size_t(2 * idx[j])];
+    y_[std::size_t(2 * j + 1)] = set.y[std::size_t(2 * idx[j] + 1)];
+  }
+}
+
+double Trainer::evaluate(const data::WindowSet& set, const std::vector<std::int64_t>& indices) {
+  check_fits(model_, set, "evaluation");
+  std::vector<std::int64_t> all;
+  if (indices.empty()) {
+    all.resize(std::size_t(set.count));
+    std::iota(all.begin(), all.end(), std::int64_t(0));
+  }
+  const std::vector<std::int64_t>& idx = indices.empty() ? all : indices;
+  const Index B = config_.batch_size, N = Index(idx.size());
+  double sum = 0.0;
+  for (Index i = 0; i < N; i += B) {
+    const Index b = std::min(B, N - i);
+    gather(set, idx.data() + i, b);
+    sum += nn::mse_forward(model_.forward(x_.data(), b), y_.data(), 2 * b) * double(b);
+  }
+  return N > 0 ? sum / double(N) : 0.0;
+}
+
+TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet* val_set,
+                         const TrainCallbacks& callbacks) {
+  const auto t_start = Clock::now();
+  Eigen::setNbThreads(config_.threads);
+  check_fits(model_, train_set, "training");
+  if (val_set) check_fits(model_, *val_set, "validation");
+
+  // Training and validation windows.
+  std::vector<std::int64_t> train_idx(std::size_t(train_set.count)), val_idx;
+  std::iota(train_idx.begin(), train_idx.end(), std::int64_t(0));
+  if (!val_set && config_.val_fraction > 0.0 && train_set.count >= 2) {
+    Rng split_rng = Rng::derived(config_.seed, kValidationStream);
+    split_rng.shuffle(train_idx);
+    std::int64_t n_val = std::llround(config_.val_fraction * double(train_set.count));
+    n_val = std::clamp<std::int64_t>(n_val, 1, train_set.count - 1);
+    val_idx.assign(train_idx.begin(), train_idx.begin() + n_val);
+    train_idx.erase(train_idx.begin(), train_idx.begin() + n_val);
+    std::sort(val_idx.begin(), val_idx.end());
+    std::sort(train_idx.begin(), train_idx.end());
+  } else if (val_set) {
+    val_idx.resize(std::size_t(val_set->count));
+    std::iota(val_idx.begin(), val_idx.end(), std::int64_t(0));
+  }
+  const data::WindowSet& vset = val_set ? *val_set : train_set;
+  const bool validate = !val_idx.empty();
+  if (train_idx.empty()) throw DataError("training: no training windows");
+
+  TrainResult result;
+  result.train_windows = std::int64_t(train_idx.size());
+  result.val_windows = std::int64_t(val_idx.size());
+  std::vector<float> best;
+  int since_best = 0;
+  Rng shuffle_rng = Rng::derived(config_.seed, kShuffleStream);
+  const Index B = config_.batch_size, N = Index(train_idx.size());
+  const std::int64_t batches = (N + B - 1) / B;
+
+  for (int epoch = 1; epoch <= config_.epochs; ++epoch) {
+    const auto t_epoch = Clock::now();
+    shuffle_rng.shuffle(train_idx);
+    double sum = 0.0;
+    for (std::int64_t k = 0; k < batches; ++k) {
+      const Index i = Index(k) * B, b = std::min(B, N - i);
+      gather(train_set, train_idx.data() + i, b);
+      const double loss = step(x_.data(), y_.data(), b);
+      if (!std::isfinite(loss)) {
+        std::memcpy(model_.params(), last_good_.data(), sizeof(float) * last_good_.size());
+        throw DataError("training stopped at epoch " + std::to_string(epoch) + ", batch " + std::to_string(k + 1) +
+                        ": the loss is " + (std::isnan(loss) ? "NaN" : "infinite") +
+                        "; the model keeps the last parameters that gave a finite loss (check the data for "
+                        "NaN or huge values, or lower train.lr / set train.clip_grad_norm)");
+      }
+      sum += loss * double(b);
+      if (callbacks.on_batch) callbacks.on_batch(epoch, k + 1, batches);
+      throw_if_interrupted();
+    }
+    EpochStats st;
+    st.epoch = epoch;
+    st.train_loss = sum / double(N);
+    st.windows_per_s = double(N) / seconds_since(t_epoch);
+    if (validate) st.val_loss = evaluate(vset, val_idx);
+    st.seconds = seconds_since(t_epoch);
+    result.history.push_back(st);
+    if (callbacks.on_epoch) callbacks.on_epoch(st);
+
+    if (validate) {
+      if (!result.best_val_loss || *st.val_loss < *result.best_val_loss) {
+        result.best_val_loss = st.val_loss;
+        result.best_epoch = epoch;
+        since_best = 0;
+        if (config_.patience > 0) best.assign(model_.params(), model_.params() + model_.num_params());
+      } else if (config_.patience > 0 && ++since_best >= config_.patience) {
+        result.stopped_early = epoch < config_.epochs;
+        break;
+      }
+    }
+  }
+  if (config_.patience > 0 && !best.empty())
+    std::memcpy(model_.params(), best.data(), sizeof(float) * best.size());
+  result.seconds = seconds_since(t_start);
+  return result;
+}
+
+TrainedModel train_model(const data::WindowSet& train_set, const TrainConfig& config, const data::WindowSet* val_set,
+                         const TrainCallbacks& callbacks) {
+  TrainedModel out;
+  out.model = models::make_model<float>(model_config(config, train_set.features, train_set.steps), config.seed);
+  Trainer trainer(*out.model, config);
+  out.result = trainer.fit(train_set, val_set, callbacks);
+  return out;
+}
+
+}  // namespace wavedir::train
