@@ -1,0 +1,72 @@
+#pragma once
+// The report envelope every subcommand writes (DESIGN.md §4):
+//   schema_version, wavedir_version {version, git_commit, build_flags}, command, config,
+//   config_sha256, inputs [{path, sha256, rows}], seed, threads, metrics, [results],
+//   timings {..., total_s}, created_at.
+// Numbers keep full precision (shortest text that parses back to the same double); NaN and
+// infinities become null, so the file is always valid JSON.
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace wavedir::io {
+
+constexpr int kReportSchemaVersion = 1;
+
+// A copy of `value` with every NaN or infinite number replaced by null.
+nlohmann::json sanitized(nlohmann::json value);
+// Canonical text of a JSON value: keys sorted, no whitespace, shortest round-trip numbers,
+// non-finite numbers as null, invalid UTF-8 replaced. The config hash is taken over this.
+std::string canonical_dump(const nlohmann::json& value);
+// The current UTC time as ISO 8601, "2026-12-12T12:35:18Z".
+std::string utc_now_iso8601();
+
+class Report {
+ public:
+  explicit Report(std::string command);
+
+  // The resolved config (all sections the command read, defaults filled in).
+  void set_config(const nlohmann::json& resolved_config);
+  // Records an input file and hashes it now (streaming); `rows` may be set later with
+  // set_input_rows. Returns the input's index. Throws DataError when the file cannot be read.
+  std::size_t add_input(const std::string& path, std::optional<std::int64_t> rows = std::nullopt);
+  // For inputs already hashed (or not files, e.g. stdin): the sha256 given as it is.
+  std::size_t add_input_hashed(const std::string& path, const std::string& sha256,
+                               std::optional<std::int64_t> rows = std::nullopt);
+  void set_input_rows(std::size_t index, std::int64_t rows);
+  void set_seed(std::uint64_t seed);
+  void set_threads(int threads);
+  // Overrides the creation time (taken when the Report is constructed).
+  void set_created_at(std::string iso8601);
+
+  // Open objects the command fills in. results() is written only once it has been used.
+  nlohmann::json& metrics() { return metrics_; }
+  nlohmann::json& results() { return results_; }
+  nlohmann::json& timings() { return timings_; }
+  // timings()[name] = seconds.
+  void add_timing(const std::string& name, double seconds) { timings_[name] = seconds; }
+
+  // The envelope; timings gains total_s (seconds since construction) unless already set.
+  nlohmann::json to_json() const;
+  // to_json() as indented text with a final newline.
+  std::string dump() const;
+  // Writes dump() atomically (temporary file in the same folder, renamed into place).
+  void write(const std::string& path) const;
+
+ private:
+  std::string command_;
+  nlohmann::json config_ = nlohmann::json::object();
+  nlohmann::json inputs_ = nlohmann::json::array();
+  nlohmann::json seed_;     // null until set
+  nlohmann::json threads_;  // null until set
+  nlohmann::json metrics_ = nlohmann::json::object();
+  nlohmann::json results_;  // null until used
+  nlohmann::json timings_ = nlohmann::json::object();
+  std::string created_at_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace wavedir::io
