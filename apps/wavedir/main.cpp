@@ -1,8 +1,58 @@
+// wavedir: the command-line front end. Parses arguments, maps errors to exit codes
+// (0 ok, 1 bad data / runtime, 2 usage or config, 130 interrupted) and prints; nothing else.
 #include <iostream>
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/version.hpp"
 
-int main() {
-  std::cout << wavedir::version_line() << "\n";
+int main(int argc, char** argv) {
+  using namespace wavedir;
+  // Logs go to stderr; stdout carries results only.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("wavedir"));
+  spdlog::set_pattern("[%l] %v");
+  install_interrupt_handler();
+
+  CLI::App app{"wavedir: wave direction from the motion of unmanned surface vehicles"};
+  app.set_version_flag("--version", version_line());
+  app.require_subcommand(1);
+  app.fallthrough();
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
+
+  app::add_unavailable_command(app, "simulate", "simulate labelled USV logs in waves");
+  app::add_clean_command(app);
+  app::add_segment_command(app);
+  app::add_window_command(app);
+  app::add_unavailable_command(app, "train", "train a model on window files");
+  app::add_unavailable_command(app, "eval", "evaluate a model on windows or logs");
+  app::add_unavailable_command(app, "sweep", "run a hyperparameter grid");
+  app::add_unavailable_command(app, "compare", "train and compare every model on the same windows");
+  app::add_unavailable_command(app, "spectral", "training-free cross-spectral estimate");
+  app::add_unavailable_command(app, "predict", "streaming prediction on a log");
+  app::add_check_command(app);
+
+  std::string command = argc > 1 ? argv[1] : "";
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "wavedir: error: " << e.what() << "\n";
+    return 2;
+  } catch (const Error& e) {
+    for (auto* sub : app.get_subcommands()) command = sub->get_name();
+    std::cerr << "wavedir " << command << ": error: " << e.what() << "\n";
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    std::cerr << "wavedir: internal error: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }

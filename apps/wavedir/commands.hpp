@@ -1,0 +1,12 @@
+#pragma once
+// One add_<name>_command per subcommand, each in its cmd_*.cpp.
+#include <CLI/CLI.hpp>
+
+namespace wavedir::app {
+
+void add_clean_command(CLI::App& app);
+void add_segment_command(CLI::App& app);
+void add_window_command(CLI::App& app);
+void add_check_command(CLI::App& app);
+
+}  // namespace wavedir::app

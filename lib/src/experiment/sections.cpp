@@ -1,0 +1,13 @@
+#include "wavedir/experiment/sections.hpp"
+
+#include "wavedir/data/clean.hpp"
+#include "wavedir/data/segment.hpp"
+#include "wavedir/data/window.hpp"
+
+namespace wavedir::experiment {
+
+std::vector<const params::Section*> all_sections() {
+  return {&data::clean_section(), &data::segment_section(), &data::window_section()};
+}
+
+}  // namespace wavedir::experiment

@@ -1,0 +1,106 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "temp_dir.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/data/clean.hpp"
+#include "wavedir/io/csv.hpp"
+
+using namespace wavedir;
+using namespace wavedir::data;
+
+namespace {
+
+// 480 rows at 8 Hz (dt = 0.125 s is exact in binary, so window edges are exact), with one
+// fault of each kind at known rows:
+//   rows 0..63 speed 0 (stationary start), later 1 m/s
+//   row 100 accel_x NaN; row 150 accel_x 500 (out of bounds); a copy of row 200 right after it
+//   (time_order, file line 203); row 300 accel_x + 50 (spike); +2 s gap before row 400.
+std::string write_faulty_log(test::TempDir& dir) {
+  const std::string path = dir.file("raw.csv");
+  io::CsvWriter w(path, {"time", "roll", "pitch", "yaw", "north_vel", "east_vel", "accel_x"});
+  for (int i = 0; i < 480; ++i) {
+    const double t = i / 8.0 + (i >= 400 ? 2.0 : 0.0);
+    double ax = std::sin(M_PI * t);
+    if (i == 100) ax = std::numeric_limits<double>::quiet_NaN();
+    if (i == 150) ax = 500.0;
+    if (i == 300) ax += 50.0;
+    const double speed = i < 64 ? 0.0 : 1.0;
+    const std::vector<double> row = {t, 0.1, -0.2, 1.0, speed, 0.0, ax};
+    w.row(row);
+    if (i == 200) w.row(row);
+  }
+  w.commit();
+  return path;
+}
+
+CleanConfig test_config() {
+  CleanConfig c = clean_config_from_json(params::with_defaults(clean_section(), nlohmann::json::object()));
+  c.stationary_speed = 0.2;
+  c.stationary_window_s = 3.0;
+  c.stationary_min_duration_s = 5.0;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("clean drops each fault under its reason", "[clean]") {
+  test::TempDir dir;
+  const auto raw = write_faulty_log(dir);
+  const auto out = dir.file("clean.csv");
+  const auto r = clean_log(raw, "", out, test_config());
+  CHECK(r.rows_in == 481);
+  CHECK(r.dropped.at("non_finite") == 1);
+  CHECK(r.dropped.at("out_of_bounds") == 1);
+  CHECK(r.dropped.at("time_order") == 1);
+  REQUIRE(r.time_order_lines.size() == 1);
+  CHECK(r.time_order_lines[0] == 203);  // header is line 1, row i is line i + 2, the copy follows row 200
+  CHECK(r.dropped.at("spike") == 1);
+  // Centred 3 s window = rows i-12..i+12 (25 rows); moving rows in it: i - 51 for i >= 52.
+  // Mean speed (i - 51) / 25 < 0.2 for i <= 55: rows 0..55 are slow for 6.875 s >= 5 s.
+  CHECK(r.dropped.at("stationary") == 56);
+  CHECK(r.rows_out == 481 - 60);
+  CHECK(r.pieces == 2);
+
+  io::CsvReader in(out);
+  const int piece = in.require_column("piece"), ys = in.require_column("yaw_sine"), yc = in.require_column("yaw_cosine");
+  const int rs = in.require_column("roll_sine"), pc = in.require_column("pitch_cosine"), t = in.require_column("time");
+  std::int64_t rows = 0;
+  double first_t = -1;
+  while (in.next()) {
+    if (rows == 0) first_t = in.number(t);
+    ++rows;
+    CHECK(in.number(ys) == Approx(std::sin(1.0)));
+    CHECK(in.number(yc) == Approx(std::cos(1.0)));
+    CHECK(in.number(rs) == Approx(std::sin(0.1)));
+    CHECK(in.number(pc) == Approx(std::cos(-0.2)));
+    CHECK(in.number(piece) == (in.number(t) > 52.0 ? 1.0 : 0.0));
+  }
+  CHECK(rows == r.rows_out);
+  CHECK(first_t == 56 / 8.0);
+}
+
+TEST_CASE("clean keeps a slow period shorter than the minimum", "[clean]") {
+  test::TempDir dir;
+  const auto raw = write_faulty_log(dir);
+  auto c = test_config();
+  c.stationary_min_duration_s = 10.0;  // the 6.875 s slow start no longer counts
+  const auto r = clean_log(raw, "", dir.file("clean.csv"), c);
+  CHECK(r.dropped.at("stationary") == 0);
+  CHECK(r.rows_out == 481 - 4);
+}
+
+TEST_CASE("clean: a missing column is an error naming the file, and nothing is written", "[clean]") {
+  test::TempDir dir;
+  const auto raw = dir.write("raw.csv", "time,roll,pitch,north_vel,east_vel\n0,0,0,1,0\n");
+  const auto out = dir.file("clean.csv");
+  try {
+    clean_log(raw, "", out, test_config());
+    FAIL("expected a DataError");
+  } catch (const DataError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("raw.csv:1: missing column 'yaw'"));
+  }
+  CHECK(dir.entries() == std::vector<std::string>{"raw.csv"});
+}

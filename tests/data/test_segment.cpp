@@ -1,0 +1,75 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "temp_dir.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/data/segment.hpp"
+#include "wavedir/io/csv.hpp"
+
+using namespace wavedir;
+using namespace wavedir::data;
+
+namespace {
+
+// 8 Hz: rows 0..159 heading 0 at 1 m/s, rows 160..319 heading 90 deg at 1 m/s (a sharp turn),
+// rows 320..399 at 0.1 m/s.
+std::string write_two_legs(test::TempDir& dir) {
+  const std::string path = dir.file("clean.csv");
+  io::CsvWriter w(path, {"time", "yaw", "north_vel", "east_vel", "piece"});
+  for (int i = 0; i < 400; ++i) {
+    const double yaw = i < 160 ? 0.0 : M_PI / 2;
+    const double speed = i < 320 ? 1.0 : 0.1;
+    // A small wave-induced yaw oscillation of +-3 deg must not break a transect.
+    w.row({i / 8.0, yaw + 0.05 * std::sin(i * 0.7), speed * std::cos(yaw), speed * std::sin(yaw), 0.0});
+  }
+  w.commit();
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("automatic transects: steady heading above the speed threshold", "[segment]") {
+  test::TempDir dir;
+  const auto in = write_two_legs(dir);
+  SegmentConfig c;  // 0.3 m/s, 2 s trailing average, 15 deg, 8 s
+  const auto r = segment_log(in, "", dir.file("seg.csv"), c);
+  REQUIRE(r.transects.size() == 2);
+  // The 90 deg turn at row 160 ends the first run.
+  CHECK(r.transects[0].rows == 160);
+  CHECK(r.transects[0].start == 0.0);
+  CHECK(r.transects[0].end == 159 / 8.0);
+  // The trailing 2 s mean covers 17 rows; with k slow rows it is (17 - 0.9 k) / 17, above 0.3
+  // while k <= 13: the second transect runs on to row 332.
+  CHECK(r.transects[1].start == 160 / 8.0);
+  CHECK(r.transects[1].end == 332 / 8.0);
+  CHECK(r.transects[1].rows == 173);
+  CHECK(r.transects[0].mean_heading_deg == Approx(0.0).margin(0.5));
+  CHECK(r.transects[1].mean_heading_deg == Approx(90.0).margin(0.5));
+  CHECK(r.rows_out == 333);
+
+  io::CsvReader seg(dir.file("seg.csv"));
+  const int tr = seg.require_column("transect");
+  int rows = 0;
+  while (seg.next()) CHECK(seg.number(tr) == (rows++ < 160 ? 0.0 : 1.0));
+}
+
+TEST_CASE("manual transects win and are validated", "[segment]") {
+  test::TempDir dir;
+  const auto in = write_two_legs(dir);
+  const auto manual = dir.write("manual.json", R"({"transects": [[0, 10], [25, 30]]})");
+  const auto r = segment_log(in, manual, dir.file("seg.csv"), SegmentConfig{});
+  REQUIRE(r.transects.size() == 2);
+  CHECK(r.transects[0].rows == 81);  // t = 0, 0.125, ..., 10
+  CHECK(r.transects[1].rows == 41);  // t = 25 .. 30
+  CHECK(r.mode == "manual");
+
+  const auto bad = dir.write("bad.json", "[[0, 10], [5, 3]]");
+  try {
+    segment_log(in, bad, dir.file("seg2.csv"), SegmentConfig{});
+    FAIL("expected a ConfigError");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("bad.json: /1: start must be before end"));
+  }
+  CHECK_FALSE(test::file_exists(dir.file("seg2.csv")));
+}

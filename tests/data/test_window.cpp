@@ -1,0 +1,196 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "temp_dir.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/data/schema.hpp"
+#include "wavedir/data/window.hpp"
+#include "wavedir/io/csv.hpp"
+
+using namespace wavedir;
+using namespace wavedir::data;
+
+namespace {
+
+// A log with the given transect ids per row, time step 0.125 s and optional gaps (+1 s before
+// the rows listed).
+LogColumns layout(const std::vector<int>& transect_of_row, const std::set<int>& gap_before = {}) {
+  LogColumns log;
+  double t = 0;
+  for (std::size_t i = 0; i < transect_of_row.size(); ++i) {
+    if (gap_before.count(static_cast<int>(i))) t += 1.0;
+    log.time.push_back(t);
+    t += 0.125;
+    log.yaw.push_back(0.0);
+    log.transect.push_back(transect_of_row[i]);
+    log.piece.push_back(0.0);
+    log.wave_dir_rad.push_back(0.0);
+  }
+  return log;
+}
+
+std::vector<int> runs(std::initializer_list<std::pair<int, int>> id_count) {
+  std::vector<int> out;
+  for (auto [id, count] : id_count) out.insert(out.end(), static_cast<std::size_t>(count), id);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("windows_in_run: floor((rows - n) / stride) + 1", "[window]") {
+  CHECK(windows_in_run(25, 10, 1) == 16);
+  CHECK(windows_in_run(25, 10, 3) == 6);  // starts 0, 3, 6, 9, 12, 15 (15 + 9 = 24 is the last row)
+  CHECK(windows_in_run(10, 10, 5) == 1);
+  CHECK(windows_in_run(9, 10, 1) == 0);
+}
+
+TEST_CASE("windows never cross a transect or a time gap", "[window]") {
+  // Transect 0: 25 rows; transect 1: 5 rows (too short); transect 2: 20 rows with a gap after 10.
+  std::vector<LogColumns> logs = {layout(runs({{0, 25}, {1, 5}, {2, 20}}), {40})};
+  const auto w1 = enumerate_windows(logs, 10, 1, 1.5 * 0.125);
+  CHECK(w1.size() == 16 + 0 + 1 + 1);
+  const auto w3 = enumerate_windows(logs, 10, 3, 1.5 * 0.125);
+  CHECK(w3.size() == 6 + 0 + 1 + 1);
+  for (const auto& w : w1) {
+    // Every row of a window belongs to the window's transect and no step inside is a gap.
+    for (std::int64_t r = w.start; r < w.start + 10; ++r) CHECK(logs[0].transect[r] == w.transect);
+    CHECK(logs[0].time[w.start + 9] - logs[0].time[w.start] == Approx(9 * 0.125));
+  }
+}
+
+TEST_CASE("block split holds out each transect's tail with no shared rows", "[window][split]") {
+  std::vector<LogColumns> logs = {layout(runs({{0, 60}, {1, 60}}))};
+  const auto windows = enumerate_windows(logs, 10, 1, 0.2);
+  REQUIRE(windows.size() == 2 * 51);
+  WindowConfig c;
+  c.n = 10;
+  c.split_method = "block";
+  c.test_fraction = 0.2;
+  const auto s = split_windows(windows, c, 1);
+  // Per transect: round(0.2 * 51) = 10 test windows (starts 41..50); training windows must end
+  // before row 41, i.e. start <= 31: 32 windows; starts 32..40 are dropped.
+  CHECK(s.test.size() == 20);
+  CHECK(s.train.size() == 64);
+  for (auto i : s.train) {
+    for (auto j : s.test) {
+      if (windows[i].transect != windows[j].transect) continue;
+      CHECK(windows[i].start + 9 < windows[j].start);
+    }
+  }
+}
+
+TEST_CASE("trajectory and transect splits hold out whole groups", "[window][split]") {
+  std::vector<LogColumns> logs = {layout(runs({{0, 30}, {1, 30}})), layout(runs({{0, 30}})),
+                                  layout(runs({{0, 30}, {1, 30}}))};
+  const auto windows = enumerate_windows(logs, 10, 1, 0.2);
+  WindowConfig c;
+  c.split_method = "trajectory";
+  c.test_trajectories = {1};
+  auto s = split_windows(windows, c, 3);
+  CHECK(s.test.size() == 21);
+  for (auto i : s.test) CHECK(windows[i].trajectory == 1);
+  for (auto i : s.train) CHECK(windows[i].trajectory != 1);
+
+  c.test_trajectories.clear();
+  c.split_method = "transect";
+  c.seed = 3;
+  s = split_windows(windows, c, 3);
+  std::set<std::pair<int, int>> train_groups, test_groups;
+  for (auto i : s.train) train_groups.insert({windows[i].trajectory, windows[i].transect});
+  for (auto i : s.test) test_groups.insert({windows[i].trajectory, windows[i].transect});
+  CHECK(!test_groups.empty());
+  for (const auto& g : test_groups) CHECK(train_groups.count(g) == 0);
+
+  c.split_method = "trajectory";
+  CHECK_THROWS_AS(split_windows(windows, c, 1), ConfigError);
+}
+
+TEST_CASE("random split is seeded and takes the test fraction", "[window][split]") {
+  std::vector<LogColumns> logs = {layout(runs({{0, 109}}))};
+  const auto windows = enumerate_windows(logs, 10, 1, 0.2);
+  REQUIRE(windows.size() == 100);
+  WindowConfig c;
+  c.seed = 5;
+  const auto a = split_windows(windows, c, 1), b = split_windows(windows, c, 1);
+  CHECK(a.test == b.test);
+  CHECK(a.test.size() == 20);
+  c.seed = 6;
+  CHECK(split_windows(windows, c, 1).test != a.test);
+}
+
+namespace {
+// A segmented log: 20 rows at 8 Hz, yaw constant, transect 0, features = accel_x = row index.
+std::string write_segmented(test::TempDir& dir, const std::string& name, double yaw_deg) {
+  const std::string path = dir.file(name);
+  io::CsvWriter w(path, {"time", "yaw", "accel_x", "alt", "north_vel", "east_vel", "transect"});
+  for (int i = 0; i < 20; ++i) {
+    w.row({i / 8.0, yaw_deg * M_PI / 180.0, static_cast<double>(i), 100.0 + (i % 2), 3.0, 4.0, 0.0});
+  }
+  w.commit();
+  return path;
+}
+}  // namespace
+
+TEST_CASE("labels: rel = wrap(yaw - wave_dir) as (cos, sin), sign by side", "[window][conventions]") {
+  test::TempDir dir;
+  // Heading north, waves from the east (starboard): rel = -90 deg -> (0, -1).
+  const auto starboard = write_segmented(dir, "a.csv", 0.0);
+  // Heading north, waves from the west (port): rel = +90 deg -> (0, +1).
+  const auto port = write_segmented(dir, "b.csv", 0.0);
+  WindowConfig c;
+  c.n = 5;
+  c.features = nlohmann::json::array({"accel_x", "alt", "speed"});
+  c.wave_dir_deg = nlohmann::json::array({90.0, 270.0});
+  c.split_method = "trajectory";
+  c.test_trajectories = {1};
+  c.standardize = "per_split";
+  const auto r = make_windows({starboard, port}, c);
+  REQUIRE(r.train.count == 16);
+  REQUIRE(r.test.count == 16);
+  CHECK(r.train.y[0] == Approx(0.0).margin(1e-7));
+  CHECK(r.train.y[1] == Approx(-1.0));
+  CHECK(r.test.y[0] == Approx(0.0).margin(1e-7));
+  CHECK(r.test.y[1] == Approx(1.0));
+  // The target row of window 0 is row 4 (t = 0.5 s); the inputs are rows 0..3.
+  CHECK(r.train.time[0] == Approx(0.5));
+  CHECK(r.train.rate_hz == Approx(8.0));
+  // Statistics over every (window, step): accel_x takes k..k+3 in window k = 0..15: mean 7.5 + 1.5.
+  CHECK(r.train.feature_mean[0] == Approx(9.0));
+  // speed = hypot(3, 4) = 5 everywhere: a constant feature keeps std 1 and standardizes to 0.
+  CHECK(r.train.feature_mean[2] == Approx(5.0));
+  CHECK(r.train.feature_std[2] == Approx(1.0));
+  CHECK(r.train.X[2] == Approx(0.0).margin(1e-6));
+  // alt enters as its deviation from the transect mean (100.5): +-0.5 before standardization.
+  CHECK(r.train.feature_mean[1] == Approx(0.0).margin(0.05));
+}
+
+TEST_CASE("window files round-trip through safetensors", "[window]") {
+  test::TempDir dir;
+  const auto a = write_segmented(dir, "a.csv", 30.0);
+  WindowConfig c;
+  c.n = 4;
+  c.features = "body";
+  c.wave_dir_deg = 290.0;
+  c.test_fraction = 0.25;
+  // "body" needs columns this small log lacks: the error names the file and the column.
+  try {
+    make_windows({a}, c);
+    FAIL("expected a DataError");
+  } catch (const DataError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("a.csv:1: missing column 'accel_y'"));
+  }
+  c.features = nlohmann::json::array({"accel_x", "speed"});
+  const auto r = make_windows({a}, c);
+  write_window_outputs(r, dir.path());
+  const auto back = load_windows(dir.file("train.safetensors"));
+  CHECK(back.count == r.train.count);
+  CHECK(back.X == r.train.X);
+  CHECK(back.y == r.train.y);
+  CHECK(back.feature_names == r.train.feature_names);
+  CHECK(back.feature_mean == r.train.feature_mean);
+  CHECK(back.n == 4);
+  CHECK(back.info["split"]["method"] == "random");
+}
