@@ -28,7 +28,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
-  const std::size_t limit = std::max<std::size_t>(1, name.size() / 3);
+  const std::size_t limit = name.size() / 3;  // a one- or two-letter name suggests nothing
   std::string best;
   std::size_t best_distance = limit + 1;
   for (const auto& candidate : candidates) {

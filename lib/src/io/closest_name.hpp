@@ -7,7 +7,7 @@
 namespace wavedir::io::detail {
 
 // The candidate nearest to `name` by edit distance when it is close enough to be a likely
-// typo (at most a third of the name's length, at least 1), else "".
+// typo (at most a third of the name's length), else "".
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates);
 
 // " (did you mean 'x'?)" or "" when there is no close candidate.

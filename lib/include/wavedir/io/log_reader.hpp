@@ -30,4 +30,8 @@ class LogReader {
 // naming the file and the JSON key).
 std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path = "");
 
+struct LogFormat;
+// The same with a format already loaded (load_format) and possibly adjusted by the caller.
+std::unique_ptr<LogReader> open_log(const std::string& input, const LogFormat& format);
+
 }  // namespace wavedir::io

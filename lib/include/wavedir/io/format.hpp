@@ -1,0 +1,65 @@
+#pragma once
+// Format files (configs/formats/*.json, DESIGN.md §4; how to write one: docs/formats.md)
+// describe an export that is not the canonical CSV: its source files, separators, header and
+// units rows, which source column feeds which canonical column with what scale and offset,
+// the time unit, angle units, quaternion order, frame (NED or ENU) and how sources at
+// different rates are merged onto one time base.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace wavedir::io {
+
+// The canonical raw-log columns (DESIGN.md §4) in their canonical order, `time` first;
+// `lat`, `lon` and `wave_dir_deg` are optional. A format may only produce these names.
+const std::vector<std::string>& canonical_log_columns();
+
+enum class Frame { NED, ENU };
+enum class AngleUnit { Rad, Deg };
+enum class QuaternionOrder { WXYZ, XYZW };
+enum class TimeBase { Primary, Uniform };
+
+struct ColumnMap {
+  std::string source;     // column name in the source file's header
+  std::string canonical;  // canonical column it feeds
+  double scale = 1.0;     // canonical = source * scale + offset (before unit and frame conversion)
+  double offset = 0.0;
+  bool optional = false;  // a source without this column yields no such output column
+};
+
+struct SourceSpec {
+  std::string file;  // relative to the input folder
+  char separator = ',';
+  int skip_lines = 0;
+  bool units_row = false;
+  char comment = '\0';
+  std::string time_column = "time";
+  double time_scale = 1.0;   // seconds = (unwrapped raw time) * time_scale + time_offset
+  double time_offset = 0.0;
+  double time_wrap = 0.0;    // a raw clock that wraps at this value (sbgECom: 2^32 us); 0: none
+  std::vector<ColumnMap> columns;
+  // Four source columns holding a quaternion in `quaternion_order`; empty when the
+  // quaternion (if any) is mapped column by column.
+  std::vector<std::string> quaternion_columns;
+  QuaternionOrder quaternion_order = QuaternionOrder::WXYZ;
+};
+
+struct LogFormat {
+  std::string path;  // the format file, for messages
+  std::string name, description;
+  Frame frame = Frame::NED;
+  AngleUnit angle_unit = AngleUnit::Rad;  // roll, pitch, yaw
+  AngleUnit rate_unit = AngleUnit::Rad;   // gyro_x/y/z (rad/s or deg/s)
+  double rate_hz = 0.0;                   // nominal rate; required for the uniform time base
+  TimeBase time_base = TimeBase::Primary; // grid of sources[0]'s samples, or uniform at rate_hz
+  double max_gap_s = 1.0;  // a source with no sample for longer than this yields NaN cells there
+  std::vector<SourceSpec> sources;        // sources[0] is the primary source
+};
+
+// Reads and validates a format file. ConfigError "file: /json/pointer: what" for a bad file:
+// unknown keys (with a suggestion), wrong types, unknown canonical names, duplicates.
+LogFormat load_format(const std::string& path);
+LogFormat parse_format(const nlohmann::json& json, const std::string& path);
+
+}  // namespace wavedir::io

@@ -1,0 +1,242 @@
+#include "wavedir/io/format.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "closest_name.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/io/atomic_file.hpp"
+
+namespace wavedir::io {
+
+const std::vector<std::string>& canonical_log_columns() {
+  static const std::vector<std::string> columns = {
+      "time",    "accel_x",  "accel_y",  "accel_z",  "gyro_x",       "gyro_y",       "gyro_z",      "mag_x",
+      "mag_y",   "mag_z",    "north_vel", "east_vel", "down_vel",    "alt",          "roll",        "pitch",
+      "yaw",     "w_quat",   "x_quat",   "y_quat",   "z_quat",       "heave_period", "heave_motion", "heave_accel",
+      "lat",     "lon",      "wave_dir_deg"};
+  return columns;
+}
+
+namespace {
+
+using Json = nlohmann::json;
+
+constexpr int kFormatVersion = 1;
+
+// One JSON object of the format file with its JSON pointer: typed getters that name the key
+// in their errors, and a check that every key present is one this reader knows.
+class Section {
+ public:
+  Section(const Json& json, std::string pointer, const std::string& file) : json_(json), pointer_(std::move(pointer)), file_(file) {
+    if (!json_.is_object()) fail(pointer_, "expected an object");
+  }
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    throw ConfigError(located(file_, 0, 0, (pointer.empty() ? "/" : pointer) + ": " + what));
+  }
+  std::string at(const std::string& key) const { return pointer_ + "/" + key; }
+  bool has(const std::string& key) const { return json_.contains(key) && !json_[key].is_null(); }
+  const Json& value(const std::string& key) const { return json_[key]; }
+
+  void allow_only(const std::vector<std::string>& known) const {
+    for (const auto& item : json_.items())
+      if (std::find(known.begin(), known.end(), item.key()) == known.end())
+        fail(at(item.key()), "unknown key '" + item.key() + "'" + detail::did_you_mean(item.key(), known));
+  }
+
+  std::string string(const std::string& key, const std::string& fallback) const {
+    if (!has(key)) return fallback;
+    if (!json_[key].is_string()) fail(at(key), "expected a string");
+    return json_[key].get<std::string>();
+  }
+  std::string required_string(const std::string& key) const {
+    if (!has(key)) fail(at(key), "missing (required)");
+    return string(key, "");
+  }
+  double number(const std::string& key, double fallback) const {
+    if (!has(key)) return fallback;
+    if (!json_[key].is_number()) fail(at(key), "expected a number");
+    const double value = json_[key].get<double>();
+    if (!std::isfinite(value)) fail(at(key), "expected a finite number");
+    return value;
+  }
+  double positive_number(const std::string& key, double fallback) const {
+    const double value = number(key, fallback);
+    if (has(key) && value <= 0) fail(at(key), "must be positive");
+    return value;
+  }
+  bool boolean(const std::string& key, bool fallback) const {
+    if (!has(key)) return fallback;
+    if (!json_[key].is_boolean()) fail(at(key), "expected true or false");
+    return json_[key].get<bool>();
+  }
+  int count(const std::string& key, int fallback) const {
+    if (!has(key)) return fallback;
+    if (!json_[key].is_number_integer() || json_[key].get<long long>() < 0 || json_[key].get<long long>() > 1000000)
+      fail(at(key), "expected a non-negative integer");
+    return json_[key].get<int>();
+  }
+  // A single character; "" allowed where `allow_empty` (meaning: none).
+  char character(const std::string& key, char fallback, bool allow_empty) const {
+    if (!has(key)) return fallback;
+    const std::string text = string(key, "");
+    if (text.empty() && allow_empty) return '\0';
+    if (text.size() != 1 || text[0] == '\n' || text[0] == '\r') fail(at(key), "expected a single character (a tab is \"\\t\")");
+    return text[0];
+  }
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) const {
+    const std::string text = string(key, fallback);
+    if (std::find(choices.begin(), choices.end(), text) == choices.end()) {
+      std::string list;
+      for (const auto& c : choices) list += (list.empty() ? "" : ", ") + std::string("\"") + c + "\"";
+      fail(at(key), "'" + text + "' is not one of " + list + detail::did_you_mean(text, choices));
+    }
+    return text;
+  }
+
+ private:
+  const Json& json_;
+  std::string pointer_;
+  const std::string& file_;
+};
+
+const std::vector<std::string> kSourceKeys = {"separator", "skip_lines", "units_row", "comment", "time"};
+
+// Source-level settings, read from "defaults" first and then from each source, which wins.
+void read_source_settings(const Section& section, SourceSpec& spec, const std::string& file) {
+  spec.separator = section.character("separator", spec.separator, false);
+  spec.skip_lines = section.count("skip_lines", spec.skip_lines);
+  spec.units_row = section.boolean("units_row", spec.units_row);
+  spec.comment = section.character("comment", spec.comment, true);
+  if (section.has("time")) {
+    const Section time(section.value("time"), section.at("time"), file);
+    time.allow_only({"column", "scale", "offset", "wrap"});
+    spec.time_column = time.string("column", spec.time_column);
+    spec.time_scale = time.positive_number("scale", spec.time_scale);
+    spec.time_offset = time.number("offset", spec.time_offset);
+    spec.time_wrap = time.number("wrap", spec.time_wrap);
+    if (spec.time_wrap < 0) time.fail(time.at("wrap"), "must be positive (or 0 for a clock that does not wrap)");
+  }
+}
+
+void check_canonical_name(const Section& section, const std::string& pointer, const std::string& name) {
+  const auto& names = canonical_log_columns();
+  if (name == "time") section.fail(pointer, "'time' comes from the source's \"time\" settings, not from a column");
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    section.fail(pointer, "'" + name + "' is not a canonical column" + detail::did_you_mean(name, names));
+}
+
+SourceSpec read_source(const Json& json, const std::string& pointer, const SourceSpec& defaults, const std::string& file) {
+  const Section section(json, pointer, file);
+  std::vector<std::string> known = kSourceKeys;
+  known.insert(known.end(), {"file", "columns", "quaternion"});
+  section.allow_only(known);
+  SourceSpec spec = defaults;
+  spec.file = section.required_string("file");
+  if (spec.file.empty()) section.fail(section.at("file"), "must not be empty");
+  read_source_settings(section, spec, file);
+
+  if (section.has("columns")) {
+    const Json& columns = section.value("columns");
+    if (!columns.is_array()) section.fail(section.at("columns"), "expected an array of {source, canonical, scale, offset}");
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      const Section column(columns[i], section.at("columns") + "/" + std::to_string(i), file);
+      column.allow_only({"source", "canonical", "scale", "offset", "optional"});
+      ColumnMap map;
+      map.source = column.required_string("source");
+      map.canonical = column.required_string("canonical");
+      check_canonical_name(column, column.at("canonical"), map.canonical);
+      map.scale = column.number("scale", 1.0);
+      map.offset = column.number("offset", 0.0);
+      map.optional = column.boolean("optional", false);
+      spec.columns.push_back(map);
+    }
+  }
+  if (section.has("quaternion")) {
+    const Section quaternion(section.value("quaternion"), section.at("quaternion"), file);
+    quaternion.allow_only({"columns", "order"});
+    const std::string order = quaternion.choice("order", "wxyz", {"wxyz", "xyzw"});
+    spec.quaternion_order = order == "wxyz" ? QuaternionOrder::WXYZ : QuaternionOrder::XYZW;
+    const Json& names = quaternion.has("columns") ? quaternion.value("columns") : Json();
+    if (!names.is_array() || names.size() != 4 || !std::all_of(names.begin(), names.end(), [](const Json& n) { return n.is_string(); }))
+      quaternion.fail(quaternion.at("columns"), "expected four source column names, in the order \"" + order + "\"");
+    for (const auto& name : names) spec.quaternion_columns.push_back(name.get<std::string>());
+  }
+  if (spec.columns.empty() && spec.quaternion_columns.empty()) section.fail(section.at("columns"), "a source must map at least one column");
+  return spec;
+}
+
+// The canonical columns a quaternion block produces.
+const std::vector<std::string> kQuaternionColumns = {"w_quat", "x_quat", "y_quat", "z_quat"};
+
+void check_unique_outputs(const LogFormat& format, const Section& top) {
+  std::set<std::string> seen;
+  for (std::size_t s = 0; s < format.sources.size(); ++s) {
+    const auto& spec = format.sources[s];
+    const std::string pointer = "/sources/" + std::to_string(s);
+    for (std::size_t c = 0; c < spec.columns.size(); ++c)
+      if (!seen.insert(spec.columns[c].canonical).second)
+        top.fail(pointer + "/columns/" + std::to_string(c) + "/canonical", "'" + spec.columns[c].canonical + "' is produced twice");
+    if (!spec.quaternion_columns.empty())
+      for (const auto& name : kQuaternionColumns)
+        if (!seen.insert(name).second) top.fail(pointer + "/quaternion", "'" + name + "' is produced twice");
+  }
+}
+
+}  // namespace
+
+LogFormat parse_format(const Json& json, const std::string& path) {
+  const Section top(json, "", path);
+  top.allow_only({"format_version", "name", "description", "frame", "angle_unit", "rate_unit", "rate_hz", "time_base", "max_gap_s",
+                  "defaults", "sources"});
+  if (top.has("format_version")) {
+    const Json& version = top.value("format_version");
+    if (!version.is_number_integer() || version.get<int>() != kFormatVersion)
+      top.fail("/format_version", "format version " + version.dump() + " is not supported (this wavedir reads version " +
+                                      std::to_string(kFormatVersion) + ")");
+  }
+  LogFormat format;
+  format.path = path;
+  format.name = top.string("name", "");
+  format.description = top.string("description", "");
+  format.frame = top.choice("frame", "NED", {"NED", "ENU"}) == "NED" ? Frame::NED : Frame::ENU;
+  format.angle_unit = top.choice("angle_unit", "rad", {"rad", "deg"}) == "rad" ? AngleUnit::Rad : AngleUnit::Deg;
+  format.rate_unit = top.choice("rate_unit", "rad/s", {"rad/s", "deg/s"}) == "rad/s" ? AngleUnit::Rad : AngleUnit::Deg;
+  format.rate_hz = top.positive_number("rate_hz", 0.0);
+  format.time_base = top.choice("time_base", "primary", {"primary", "uniform"}) == "primary" ? TimeBase::Primary : TimeBase::Uniform;
+  if (format.time_base == TimeBase::Uniform && format.rate_hz <= 0) top.fail("/rate_hz", "required (a positive number) for \"time_base\": \"uniform\"");
+  format.max_gap_s = top.positive_number("max_gap_s", format.max_gap_s);
+
+  SourceSpec defaults;
+  if (top.has("defaults")) {
+    const Section section(top.value("defaults"), "/defaults", path);
+    section.allow_only(kSourceKeys);
+    read_source_settings(section, defaults, path);
+  }
+  if (!top.has("sources") || !top.value("sources").is_array() || top.value("sources").empty())
+    top.fail("/sources", "expected a non-empty array of source files (the first one is the primary source)");
+  const Json& sources = top.value("sources");
+  for (std::size_t i = 0; i < sources.size(); ++i) format.sources.push_back(read_source(sources[i], "/sources/" + std::to_string(i), defaults, path));
+  check_unique_outputs(format, top);
+  return format;
+}
+
+LogFormat load_format(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path);
+  } catch (const DataError& error) {
+    throw ConfigError(error.what());  // a missing format file is a usage error (exit 2)
+  }
+  Json json;
+  try {
+    json = Json::parse(text);
+  } catch (const Json::parse_error& error) {
+    throw ConfigError(located(path, 0, 0, std::string("not valid JSON: ") + error.what()));
+  }
+  return parse_format(json, path);
+}
+
+}  // namespace wavedir::io

@@ -1,0 +1,39 @@
+#include "wavedir/io/log_reader.hpp"
+
+#include "format_log_reader.hpp"
+#include "wavedir/io/csv.hpp"
+#include "wavedir/io/format.hpp"
+
+namespace wavedir::io {
+namespace {
+
+// A canonical CSV: every column of its header, in the header's order; `time` is required.
+class CanonicalLogReader : public LogReader {
+ public:
+  explicit CanonicalLogReader(const std::string& path) : reader_(path) { reader_.require_column("time"); }
+
+  const std::vector<std::string>& columns() const override { return reader_.header(); }
+  std::int64_t line() const override { return reader_.line(); }
+  const std::string& path() const override { return reader_.path(); }
+
+  bool next(std::vector<double>& row) override {
+    if (!reader_.next()) return false;
+    row.resize(reader_.header().size());
+    for (std::size_t i = 0; i < row.size(); ++i) row[i] = reader_.number(static_cast<int>(i));
+    return true;
+  }
+
+ private:
+  CsvReader reader_;
+};
+
+}  // namespace
+
+std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path) {
+  if (format_path.empty()) return std::make_unique<CanonicalLogReader>(input);
+  return detail::open_format_log(input, load_format(format_path));
+}
+
+std::unique_ptr<LogReader> open_log(const std::string& input, const LogFormat& format) { return detail::open_format_log(input, format); }
+
+}  // namespace wavedir::io
