@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "wavedir/core/error.hpp"
 #include "wavedir/experiment/sections.hpp"
 
 namespace wavedir::app {

@@ -76,7 +76,7 @@ TEST_CASE("clean drops each fault under its reason", "[clean]") {
     CHECK(in.number(yc) == Approx(std::cos(1.0)));
     CHECK(in.number(rs) == Approx(std::sin(0.1)));
     CHECK(in.number(pc) == Approx(std::cos(-0.2)));
-    CHECK(in.number(piece) == (in.number(t) > 52.0 ? 1.0 : 0.0));
+    CHECK(in.number(piece) == (in.number(t) >= 52.0 ? 1.0 : 0.0));
   }
   CHECK(rows == r.rows_out);
   CHECK(first_t == 56 / 8.0);

@@ -86,6 +86,7 @@ class Cleaner {
     scratch_.resize(2 * static_cast<std::size_t>(config.spike_half_window) + 1);
     neighbours_.resize(scratch_.size());
     out_row_.resize(out_header_.size());
+    for (const auto& reason : clean_drop_reasons()) result_.dropped[reason] = 0;
   }
 
   CleanResult run() {

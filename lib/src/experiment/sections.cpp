@@ -3,11 +3,12 @@
 #include "wavedir/data/clean.hpp"
 #include "wavedir/data/segment.hpp"
 #include "wavedir/data/window.hpp"
+#include "wavedir/metrics/eval_params.hpp"
 
 namespace wavedir::experiment {
 
 std::vector<const params::Section*> all_sections() {
-  return {&data::clean_section(), &data::segment_section(), &data::window_section()};
+  return {&data::clean_section(), &data::segment_section(), &data::window_section(), &metrics::eval_section()};
 }
 
 }  // namespace wavedir::experiment
