@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""Writes tests/fixtures/torch_lstm.json: a 2-layer LSTM + head (the twin in torch_models.py)
+in float64 with given weights and inputs -> outputs, MSE loss, every gradient, and the
+parameters after 5 Adam steps on the same batch. tests/models/test_torch_fixture.cpp compares
+wavedir against it, so CI does not need torch.
+
+    apt-get install -y python3-torch python3-numpy
+    /usr/bin/python3 scripts/make_torch_fixtures.py
+"""
+import json
+import math
+import os
+
+import torch
+
+from torch_models import LSTMModel
+
+F, H, L, B, T = 4, 3, 2, 3, 5
+ADAM_LR, ADAM_STEPS = 0.01, 5
+
+
+def values(t):
+    return [float(v) for v in t.detach().reshape(-1).tolist()]
+
+
+def main():
+    torch.set_default_dtype(torch.float64)
+    model = LSTMModel(F, H, L).double()
+    # Given weights: a smooth deterministic pattern, not PyTorch's RNG, so the fixture documents itself.
+    with torch.no_grad():
+        for k, (name, p) in enumerate(model.state_dict().items()):
+            idx = torch.arange(p.numel(), dtype=torch.float64)
+            p.copy_((0.45 * torch.sin(1.3 * idx + 0.7 * k + 0.2)).reshape(p.shape))
+    idx = torch.arange(B * T * F, dtype=torch.float64)
+    x = (torch.cos(0.37 * idx) + 0.1 * torch.sin(2.1 * idx)).reshape(B, T, F)
+    ang = torch.tensor([0.3, 2.0, -2.5])
+    y = torch.stack([ang.cos(), ang.sin()], 1)
+
+    params0 = {k: {"shape": list(v.shape), "data": values(v)} for k, v in model.state_dict().items()}
+    out = model(x)
+    loss = torch.nn.functional.mse_loss(out, y)
+    loss.backward()
+    grads = {k: values(p.grad) for k, p in model.named_parameters()}
+
+    opt = torch.optim.Adam(model.parameters(), lr=ADAM_LR)
+    opt.zero_grad()
+    for _ in range(ADAM_STEPS):
+        opt.zero_grad()
+        torch.nn.functional.mse_loss(model(x), y).backward()
+        opt.step()
+    after = {k: values(p) for k, p in model.named_parameters()}
+
+    fixture = {
+        "description": "2-layer LSTM + Linear head in float64 (scripts/make_torch_fixtures.py, torch " + torch.__version__ + ")",
+        "config": {"type": "lstm", "features": F, "steps": T, "hidden": H, "layers": L},
+        "batch": B,
+        "params": params0,
+        "x": values(x),
+        "y": values(y),
+        "output": values(out),
+        "loss": float(loss),
+        "grads": grads,
+        "adam": {"lr": ADAM_LR, "betas": [0.9, 0.999], "eps": 1e-8, "steps": ADAM_STEPS, "params": after},
+    }
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "fixtures", "torch_lstm.json")
+    with open(path, "w") as f:
+        json.dump(fixture, f, indent=1)
+        f.write("\n")
+    print(f"wrote {os.path.normpath(path)}: loss {float(loss):.17g}")
+
+
+if __name__ == "__main__":
+    main()

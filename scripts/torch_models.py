@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""PyTorch twins of wavedir's models (DESIGN.md §7): same parameters under the same
+state_dict keys and layouts as a wavedir checkpoint, so load_state_dict(strict=True) accepts it.
+
+    /usr/bin/python3 scripts/torch_models.py check MODEL.safetensors [--expect EXPECT.json]
+
+loads a wavedir checkpoint into its twin with strict=True, runs it and, given --expect (a JSON
+file {"x": [B][T][F], "output": [B][2]} as tests/models writes), compares the outputs.
+Needs Debian's python3-torch and python3-numpy (run with /usr/bin/python3).
+"""
+import argparse
+import json
+import struct
+import sys
+
+import numpy as np
+import torch
+import torch.nn as nn
+
+
+class LSTMModel(nn.Module):
+    """wavedir's "lstm": nn.LSTM (batch_first) + Linear on the top layer's last hidden state."""
+
+    def __init__(self, features, hidden=20, layers=1):
+        super().__init__()
+        self.lstm = nn.LSTM(features, hidden, num_layers=layers, batch_first=True)
+        self.head = nn.Linear(hidden, 2)
+
+    def forward(self, x):  # x: (B, T, F) -> (B, 2) = (cos, sin)
+        out, _ = self.lstm(x)
+        return self.head(out[:, -1])
+
+
+def build_model(config):
+    """The twin of a wavedir model config ({"type", "features", "steps", ...})."""
+    if config["type"] == "lstm":
+        return LSTMModel(config["features"], config.get("hidden", 20), config.get("layers", 1))
+    raise SystemExit(f"model type {config['type']!r} has no PyTorch twin yet")
+
+
+_DTYPES = {"F32": np.float32, "F64": np.float64, "I32": np.int32, "I64": np.int64, "U8": np.uint8, "BOOL": np.bool_}
+
+
+def read_safetensors(path):
+    """(tensors as numpy arrays, metadata) of a safetensors file, without the safetensors package."""
+    with open(path, "rb") as f:
+        blob = f.read()
+    (n,) = struct.unpack("<Q", blob[:8])
+    header = json.loads(blob[8:8 + n])
+    meta = header.pop("__metadata__", {})
+    data = blob[8 + n:]
+    tensors = {}
+    for name, t in header.items():
+        b, e = t["data_offsets"]
+        tensors[name] = np.frombuffer(data[b:e], dtype=_DTYPES[t["dtype"]]).reshape(t["shape"]).copy()
+    return tensors, meta
+
+
+def load_wavedir_checkpoint(path):
+    tensors, meta = read_safetensors(path)
+    if meta.get("format") != "wavedir.model":
+        raise SystemExit(f"{path}: not a wavedir model checkpoint")
+    config = json.loads(meta["model"])
+    model = build_model(config)
+    model.load_state_dict({k: torch.from_numpy(v) for k, v in tensors.items()}, strict=True)
+    return model, config, meta
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("check", help="load a wavedir checkpoint with strict=True (and compare outputs)")
+    c.add_argument("checkpoint")
+    c.add_argument("--expect", help="JSON {x, output} written by the C++ side")
+    c.add_argument("--tol", type=float, default=1e-5)
+    args = ap.parse_args()
+
+    model, config, meta = load_wavedir_checkpoint(args.checkpoint)
+    print(f"{args.checkpoint}: format_version {meta['format_version']}, model {json.dumps(config)}: "
+          f"load_state_dict(strict=True) OK ({sum(p.numel() for p in model.parameters())} parameters)")
+    if args.expect:
+        with open(args.expect) as f:
+            exp = json.load(f)
+        with torch.no_grad():
+            out = model(torch.tensor(exp["x"], dtype=torch.float32)).numpy()
+        err = float(np.max(np.abs(out - np.array(exp["output"]))))
+        print(f"max |torch - wavedir| over {out.shape[0]} windows: {err:.3g} (tolerance {args.tol:g})")
+        if not err <= args.tol:
+            sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()

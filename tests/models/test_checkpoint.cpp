@@ -1,0 +1,125 @@
+// Checkpoints: round trip, metadata, and the errors a reader gives for files it cannot use.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "temp_dir.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/models/checkpoint.hpp"
+
+using namespace wavedir;
+using namespace wavedir::models;
+
+namespace {
+
+std::unique_ptr<Model<float>> small_model(std::uint64_t seed = 1) {
+  return make_model<float>({{"type", "lstm"}, {"features", 6}, {"steps", 4}, {"hidden", 5}, {"layers", 2}}, seed);
+}
+
+std::vector<float> some_windows(Index count, Index width) {
+  Rng rng(9);
+  std::vector<float> x(std::size_t(count * width));
+  for (auto& v : x) v = float(rng.normal());
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("a checkpoint round trip restores the model exactly", "[models][checkpoint]") {
+  test::TempDir dir;
+  auto m = small_model();
+  const std::string path = dir.file("model.safetensors");
+  save_checkpoint(*m, path, {{"n", "5"}, {"rate_hz", "40"}});
+  Checkpoint ck = load_checkpoint(path);
+  REQUIRE(ck.model->config() == m->config());
+  REQUIRE(ck.model->num_params() == m->num_params());
+  for (Index i = 0; i < m->num_params(); ++i) CHECK(ck.model->params()[i] == m->params()[i]);
+  CHECK(ck.metadata.at("format") == "wavedir.model");
+  CHECK(ck.metadata.at("format_version") == "1");
+  CHECK(ck.metadata.at("model_type") == "lstm");
+  CHECK(nlohmann::json::parse(ck.metadata.at("model")) == m->config());
+  CHECK(ck.metadata.at("n") == "5");
+  CHECK(ck.metadata.at("rate_hz") == "40");
+
+  const auto x = some_windows(3, 4 * 6);
+  const std::vector<float> a(m->forward(x.data(), 3), m->forward(x.data(), 3) + 6);
+  const float* b = ck.model->forward(x.data(), 3);
+  for (int i = 0; i < 6; ++i) CHECK(b[i] == a[std::size_t(i)]);
+
+  // The tensors are stored under their PyTorch keys with their PyTorch shapes.
+  const auto file = io::SafetensorsFile::load(path);
+  CHECK(file.tensors.size() == m->parameter_table().size());
+  CHECK(file.get("lstm.weight_ih_l0", io::DType::F32).shape == std::vector<std::int64_t>{20, 6});
+  CHECK(file.get("lstm.weight_hh_l1", io::DType::F32).shape == std::vector<std::int64_t>{20, 5});
+  CHECK(file.get("head.weight", io::DType::F32).shape == std::vector<std::int64_t>{2, 5});
+}
+
+TEST_CASE("a checkpoint reader names the version it found and the ones it supports", "[models][checkpoint]") {
+  auto file = checkpoint_file(*small_model());
+  file.source = "old.safetensors";
+  file.metadata["format_version"] = "7";
+  CHECK_THROWS_WITH(checkpoint_from_file(file),
+                    "old.safetensors: checkpoint format_version '7' is not supported (this build reads 1)");
+}
+
+TEST_CASE("a checkpoint reader rejects other formats, missing, misshapen and foreign tensors", "[models][checkpoint]") {
+  auto m = small_model();
+  {
+    auto f = checkpoint_file(*m);
+    f.metadata["format"] = "wavedir.windows";
+    CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("format is 'wavedir.windows'"));
+  }
+  {
+    auto f = checkpoint_file(*m);
+    f.metadata.erase("model");
+    CHECK_THROWS_AS(checkpoint_from_file(f), DataError);
+  }
+  {
+    auto f = checkpoint_file(*m);
+    f.tensors.erase("head.bias");
+    CHECK_THROWS_AS(checkpoint_from_file(f), DataError);
+  }
+  {
+    auto f = checkpoint_file(*m);
+    const float zeros[6] = {};
+    f.tensors.erase("head.bias");
+    f.add_f32("head.bias", {3, 2}, zeros);
+    CHECK_THROWS_AS(checkpoint_from_file(f), DataError);
+  }
+  {
+    auto f = checkpoint_file(*m);
+    const float one = 1.0f;
+    f.add_f32("extra", {1}, &one);
+    CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("'extra' is not a parameter"));
+  }
+  {
+    auto f = checkpoint_file(*m);
+    f.metadata["model"] = R"({"type": "mlp", "features": 6, "steps": 4})";
+    CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("not available yet"));
+  }
+  CHECK_THROWS_AS(checkpoint_file(*m, {{"format", "x"}}), ConfigError);
+}
+
+// With WAVEDIR_TORCH_CHECK_DIR set, leaves a checkpoint and the expected outputs there for
+//   /usr/bin/python3 scripts/torch_models.py check DIR/lstm.safetensors --expect DIR/lstm_expect.json
+TEST_CASE("a checkpoint for the PyTorch twin check", "[models][checkpoint]") {
+  test::TempDir tmp;
+  const char* env = std::getenv("WAVEDIR_TORCH_CHECK_DIR");
+  const std::string dir = env ? env : tmp.path();
+  auto m = make_model<float>({{"type", "lstm"}, {"features", 26}, {"steps", 9}, {"hidden", 20}, {"layers", 2}}, 5);
+  const Index B = 4, W = 9 * 26;
+  const auto x = some_windows(B, W);
+  const float* out = m->forward(x.data(), B);
+  nlohmann::json expect = {{"x", nlohmann::json::array()}, {"output", nlohmann::json::array()}};
+  for (Index b = 0; b < B; ++b) {
+    nlohmann::json window = nlohmann::json::array();
+    for (Index t = 0; t < 9; ++t)
+      window.push_back(std::vector<float>(x.begin() + b * W + t * 26, x.begin() + b * W + (t + 1) * 26));
+    expect["x"].push_back(window);
+    expect["output"].push_back({out[2 * b], out[2 * b + 1]});
+  }
+  save_checkpoint(*m, dir + "/lstm.safetensors");
+  std::ofstream(dir + "/lstm_expect.json") << expect.dump();
+  CHECK(load_checkpoint(dir + "/lstm.safetensors").model->config() == m->config());
+}
