@@ -1,5 +1,6 @@
 #include "wavedir/io/csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -208,16 +209,22 @@ double CsvReader::number(int column) const {
                           "non-numeric value '" + shortened(cell) + "' in column '" + impl_->header[static_cast<std::size_t>(column)] + "'"));
 }
 
+namespace {
+
+constexpr std::size_t kMaxNumberChars = 24;  // the longest shortest-round-trip double: "-2.2250738585072014e-308"
+
+// Writes the number at `out` (room for kMaxNumberChars) and returns the end.
+char* write_number(char* out, double value) {
+  if (std::isnan(value)) return std::copy_n("nan", 3, out);
+  if (std::isinf(value)) return value > 0 ? std::copy_n("inf", 3, out) : std::copy_n("-inf", 4, out);
+  return std::to_chars(out, out + kMaxNumberChars, value).ptr;
+}
+
+}  // namespace
+
 void append_number(std::string& out, double value) {
-  if (std::isnan(value)) {
-    out += "nan";
-  } else if (std::isinf(value)) {
-    out += value > 0 ? "inf" : "-inf";
-  } else {
-    char text[32];  // the shortest round-trip form of a double fits in 24 characters
-    const auto result = std::to_chars(text, text + sizeof text, value);
-    out.append(text, result.ptr);
-  }
+  char text[kMaxNumberChars];
+  out.append(text, write_number(text, value));
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header, char separator)
@@ -236,11 +243,16 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
 void CsvWriter::row(const double* values, std::size_t count) {
   if (count != columns_)
     throw std::invalid_argument("CsvWriter: row of " + std::to_string(count) + " values for " + std::to_string(columns_) + " columns in " + file_.path());
+  // Format straight into the buffer: one resize per row instead of a growth check per character.
+  const std::size_t start = buffer_.size();
+  buffer_.resize(start + count * (kMaxNumberChars + 1) + 1);
+  char* out = buffer_.data() + start;
   for (std::size_t i = 0; i < count; ++i) {
-    if (i > 0) buffer_ += separator_;
-    append_number(buffer_, values[i]);
+    if (i > 0) *out++ = separator_;
+    out = write_number(out, values[i]);
   }
-  buffer_ += '\n';
+  *out++ = '\n';
+  buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
   if (buffer_.size() >= kWriteFlushBytes) {
     file_.write(buffer_);
     buffer_.clear();
