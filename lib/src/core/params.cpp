@@ -207,8 +207,9 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
       best = c;
     }
   }
-  // Close enough to be a typo: at most a third of the word's length, and at least 1 edit allowed.
-  const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
+  // Close enough to be a typo: at most a third of the word's length, and at least 2 edits
+  // allowed (a dropped suffix such as "gap" for "gap_s").
+  const std::size_t allowed = std::max<std::size_t>(2, word.size() / 3);
   return best_d <= allowed ? best : "";
 }
 

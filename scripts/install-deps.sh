@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of wavedir from Debian's packages.
+# Does nothing when they are all present. Run as root (or with sudo available).
+set -euo pipefail
+
+packages=(build-essential cmake ninja-build ccache git libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
+          catch2 libbenchmark-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
