@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/suggest.hpp"
 
 namespace wavedir::params {
 namespace {
@@ -164,20 +165,6 @@ std::string format_problems(const std::vector<Problem>& problems) {
   return out;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 std::string default_text(const Param& p) {
   if (p.default_value.is_null()) return "(none)";
   return p.default_value.dump();
@@ -198,19 +185,7 @@ std::string range_text(const Param& p) {
 }  // namespace
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_d = std::string::npos;
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
-  // Close enough to be a typo: at most a third of the word's length, and at least 2 edits
-  // allowed (a dropped suffix such as "gap" for "gap_s").
-  const std::size_t allowed = std::max<std::size_t>(2, word.size() / 3);
-  return best_d <= allowed ? best : "";
+  return closest_name(word, candidates);
 }
 
 std::vector<Problem> validate(const std::vector<const Section*>& sections, const Json& config, const std::string& source) {

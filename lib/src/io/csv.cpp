@@ -9,7 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "closest_name.hpp"
+#include "wavedir/core/suggest.hpp"
 #include "wavedir/core/error.hpp"
 
 namespace wavedir::io {
@@ -166,7 +166,7 @@ int CsvReader::require_column(std::string_view name) const {
   const int index = column_index(name);
   if (index < 0)
     throw DataError(located(impl_->path, impl_->header_line, 0,
-                            "missing column '" + std::string(name) + "'" + detail::did_you_mean(name, impl_->header)));
+                            "missing column '" + std::string(name) + "'" + did_you_mean_suffix(name, impl_->header)));
   return index;
 }
 

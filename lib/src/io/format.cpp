@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "closest_name.hpp"
+#include "wavedir/core/suggest.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
@@ -43,7 +43,7 @@ class Section {
   void allow_only(const std::vector<std::string>& known) const {
     for (const auto& item : json_.items())
       if (std::find(known.begin(), known.end(), item.key()) == known.end())
-        fail(at(item.key()), "unknown key '" + item.key() + "'" + detail::did_you_mean(item.key(), known));
+        fail(at(item.key()), "unknown key '" + item.key() + "'" + did_you_mean_suffix(item.key(), known));
   }
 
   std::string string(const std::string& key, const std::string& fallback) const {
@@ -91,7 +91,7 @@ class Section {
     if (std::find(choices.begin(), choices.end(), text) == choices.end()) {
       std::string list;
       for (const auto& c : choices) list += (list.empty() ? "" : ", ") + std::string("\"") + c + "\"";
-      fail(at(key), "'" + text + "' is not one of " + list + detail::did_you_mean(text, choices));
+      fail(at(key), "'" + text + "' is not one of " + list + did_you_mean_suffix(text, choices));
     }
     return text;
   }
@@ -125,7 +125,7 @@ void check_canonical_name(const Section& section, const std::string& pointer, co
   const auto& names = canonical_log_columns();
   if (name == "time") section.fail(pointer, "'time' comes from the source's \"time\" settings, not from a column");
   if (std::find(names.begin(), names.end(), name) == names.end())
-    section.fail(pointer, "'" + name + "' is not a canonical column" + detail::did_you_mean(name, names));
+    section.fail(pointer, "'" + name + "' is not a canonical column" + did_you_mean_suffix(name, names));
 }
 
 SourceSpec read_source(const Json& json, const std::string& pointer, const SourceSpec& defaults, const std::string& file) {

@@ -1,9 +1,9 @@
-#include "closest_name.hpp"
+#include "wavedir/core/suggest.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace wavedir::io::detail {
+namespace wavedir {
 namespace {
 
 char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
@@ -28,7 +28,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
-  const std::size_t limit = name.size() / 3;  // a one- or two-letter name suggests nothing
+  // A one- or two-letter name suggests nothing; "gap" still finds "gap_s".
+  if (name.size() < 3) return "";
+  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
   std::string best;
   std::size_t best_distance = limit + 1;
   for (const auto& candidate : candidates) {
@@ -41,9 +43,9 @@ std::string closest_name(std::string_view name, const std::vector<std::string>& 
   return best;
 }
 
-std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
+std::string did_you_mean_suffix(std::string_view name, const std::vector<std::string>& candidates) {
   const std::string best = closest_name(name, candidates);
   return best.empty() ? "" : " (did you mean '" + best + "'?)";
 }
 
-}  // namespace wavedir::io::detail
+}  // namespace wavedir
