@@ -1,0 +1,22 @@
+#pragma once
+// The `simulate` config section: every parameter declared once (name, type, default, range,
+// help) for validation, --help and docs/parameters.md; and its conversion into a SimConfig.
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/params.hpp"
+#include "wavedir/sim/sim_config.hpp"
+
+namespace wavedir::sim {
+
+const params::Section& simulate_section();
+
+// From the resolved `simulate` section (params::resolve fills the defaults; a parameter that
+// is absent here also takes its declared default). Throws ConfigError naming the JSON
+// pointer for a malformed `trajectories` list.
+SimConfig sim_config_from_json(const nlohmann::json& resolved_simulate_section);
+
+// The trajectory list's own parser (used by the section's check): throws ConfigError with a
+// message naming the entry and key, e.g. "/trajectories/2/kind: ...".
+std::vector<TrajectorySpec> parse_trajectories(const nlohmann::json& list);
+
+}  // namespace wavedir::sim

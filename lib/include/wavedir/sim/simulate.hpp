@@ -1,0 +1,64 @@
+#pragma once
+// The `simulate` command as a library function (DESIGN §2): a SimConfig in, one raw log per
+// trajectory (canonical columns of DESIGN §4 plus lat, lon, wave_dir_deg) and the ground
+// truth out. The CLI only parses arguments and shows the progress.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/sim/faults.hpp"
+#include "wavedir/sim/mission.hpp"
+#include "wavedir/sim/sim_config.hpp"
+#include "wavedir/sim/waves.hpp"
+
+namespace wavedir::sim {
+
+// Called from the simulation threads (serialized: one call at a time) with the rows done so
+// far and the total, at least at the end of every trajectory.
+using ProgressCallback = std::function<void(std::size_t rows_done, std::size_t rows_total)>;
+
+// The column order every log is written in.
+const std::vector<std::string>& log_columns();
+
+struct TrajectoryResult {
+  std::string name;             // "traj_00": the log is traj_00.csv
+  LogTable log;                 // after fault injection
+  std::vector<FaultRecord> faults;
+  std::vector<LegRecord> legs;
+  double wave_height_m = 0.0, wave_period_s = 0.0;  // the regular wave of this run (regular scenario)
+  double wave_time_offset_s = 0.0;  // sea time at the log's t = 0 (irregular: runs follow each other)
+  double duration_s = 0.0;          // total logged time, s
+  double mission_start_s = 0.0, mission_end_s = 0.0;  // autopilot engaged / stop command
+  double mean_speed_mps = 0.0;      // mean horizontal speed over ground during the mission
+  std::size_t rows_before_faults = 0;
+};
+
+struct SimResult {
+  SimConfig config;
+  WaveField sea;  // the irregular sea (empty for the regular scenario: one wave per run)
+  std::vector<TrajectoryResult> trajectories;
+  std::size_t total_rows() const;
+};
+
+// Runs every trajectory (in parallel over config.threads; the result does not depend on the
+// thread count). Throws Interrupted when Ctrl-C was pressed.
+SimResult simulate(const SimConfig& config, const ProgressCallback& progress = {});
+
+// DIR/truth.json: seed, rate, wave parameters and mean direction (the irregular sea's
+// components too), vehicle, sensor and fault parameters, per trajectory the file, rows,
+// durations, route and legs flown with their headings, and every injected fault.
+// `resolved_config` (the resolved simulate section) is stored under "config" when not null.
+nlohmann::json truth_json(const SimResult& result, const nlohmann::json& resolved_config = nullptr);
+
+// Writes DIR/traj_NN.csv (one per trajectory) and DIR/truth.json, each atomically. DIR must
+// exist.
+void write_simulation(const SimResult& result, const std::string& out_dir,
+                      const nlohmann::json& resolved_config = nullptr);
+// simulate() then write_simulation().
+void write_simulation(const SimConfig& config, const std::string& out_dir, const ProgressCallback& progress = {},
+                      const nlohmann::json& resolved_config = nullptr);
+
+}  // namespace wavedir::sim

@@ -1,0 +1,33 @@
+// Writing a simulation: one CSV per trajectory and truth.json, each atomically (DESIGN §4).
+#include <filesystem>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/io/atomic_file.hpp"
+#include "wavedir/io/csv.hpp"
+#include "wavedir/sim/simulate.hpp"
+
+namespace wavedir::sim {
+
+void write_simulation(const SimResult& res, const std::string& out_dir, const nlohmann::json& resolved_config) {
+  if (!std::filesystem::is_directory(out_dir)) throw DataError(out_dir + ": output folder does not exist");
+  const std::filesystem::path dir(out_dir);
+  // All files go to temporaries first; nothing is renamed before every CSV is complete.
+  std::vector<io::CsvWriter> writers;
+  writers.reserve(res.trajectories.size());
+  for (const auto& tr : res.trajectories) {
+    writers.emplace_back((dir / (tr.name + ".csv")).string(), tr.log.columns);
+    const std::size_t ncol = tr.log.columns.size();
+    for (std::size_t r = 0; r < tr.log.rows(); ++r) writers.back().row(tr.log.cells.data() + r * ncol, ncol);
+  }
+  const std::string truth = truth_json(res, resolved_config).dump(2) + "\n";
+  for (auto& w : writers) w.commit();
+  io::write_file_atomic((dir / "truth.json").string(), truth);
+}
+
+void write_simulation(const SimConfig& config, const std::string& out_dir, const ProgressCallback& progress,
+                      const nlohmann::json& resolved_config) {
+  if (!std::filesystem::is_directory(out_dir)) throw DataError(out_dir + ": output folder does not exist");
+  write_simulation(simulate(config, progress), out_dir, resolved_config);
+}
+
+}  // namespace wavedir::sim
