@@ -1,0 +1,95 @@
+// The simulate section: declarations, defaults, and the shipped scenario configs.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/params.hpp"
+#include "wavedir/sim/sim_params.hpp"
+
+using namespace wavedir;
+using namespace wavedir::sim;
+
+namespace {
+nlohmann::json load_section(const std::string& name) {
+  std::ifstream in(std::string(WAVEDIR_SOURCE_DIR) + "/configs/sim/" + name);
+  REQUIRE(in.good());
+  return nlohmann::json::parse(in);
+}
+
+double expected_rows(const SimConfig& c) {
+  double rows = 0.0;
+  for (const auto& t : c.trajectories)
+    rows += std::round((c.faults.stationary_start_s + t.duration_s + c.faults.stationary_end_s) * c.rate_hz);
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("simulate section: every parameter has help, a default, and a default within its range",
+          "[sim][params]") {
+  const params::Section& s = simulate_section();
+  CHECK(s.name == "simulate");
+  for (const auto& p : s.params) {
+    INFO(p.name);
+    CHECK(!p.help.empty());
+    CHECK(!p.default_value.is_null());
+    if (p.min && p.default_value.is_number()) CHECK(p.default_value.get<double>() >= *p.min);
+    if (p.max && p.default_value.is_number()) CHECK(p.default_value.get<double>() <= *p.max);
+    if (p.check) CHECK(!p.check(p.default_value).has_value());
+  }
+  const SimConfig c = sim_config_from_json(nlohmann::json::object());
+  CHECK(c.rate_hz == 40.0);
+  CHECK(c.wave_dir_deg == 290.0);
+  CHECK(c.vehicle.mass_kg == 80.0);
+  CHECK(c.vehicle.hull.length_m == 2.0);
+  CHECK(c.sea.components >= 300);
+  CHECK(c.mag.inclination_rad == Approx(63.5 * M_PI / 180));
+}
+
+TEST_CASE("scenario configs validate and have the intended sizes", "[sim][params]") {
+  struct Case {
+    const char* file;
+    double rows;
+    bool irregular;
+  } cases[] = {{"pool.json", 43000, false}, {"sea.json", 136000, true}, {"pool-small.json", 4800, false}};
+  for (const auto& k : cases) {
+    INFO(k.file);
+    const nlohmann::json cfg = load_section(k.file);
+    const auto problems = params::validate({&simulate_section()}, cfg, k.file);
+    for (const auto& p : problems) FAIL_CHECK(p.pointer << ": " << p.message);
+    const SimConfig c = sim_config_from_json(cfg.at("simulate"));
+    CHECK(c.irregular == k.irregular);
+    // Before dropouts remove a few hundred rows.
+    CHECK(expected_rows(c) == Approx(k.rows).epsilon(0.03));
+  }
+  const SimConfig pool = sim_config_from_json(load_section("pool.json").at("simulate"));
+  CHECK(pool.trajectories.size() == 10);
+  for (const auto& t : pool.trajectories) {
+    CHECK(*t.wave_height_m >= 0.10);
+    CHECK(*t.wave_height_m <= 0.20);
+    CHECK((*t.wave_period_s == 2.0 || *t.wave_period_s == 2.5));
+  }
+  const SimConfig sea = sim_config_from_json(load_section("sea.json").at("simulate"));
+  CHECK(sea.trajectories.size() == 6);
+  for (const auto& t : sea.trajectories) {
+    CHECK(t.kind == RouteKind::Flower);
+    CHECK(t.duration_s >= 360.0);
+    CHECK(t.duration_s <= 840.0);
+  }
+  CHECK(sea.wave_dir_deg == 335.0);
+}
+
+TEST_CASE("a malformed trajectory names the entry and the key", "[sim][params]") {
+  const auto bad = nlohmann::json::parse(R"([{"kind": "transects", "headings_deg": [0]}, {"kind": "spiral"}])");
+  try {
+    parse_trajectories(bad);
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(std::string(e.what()).find("/trajectories/1/kind") != std::string::npos);
+  }
+  const auto typo = nlohmann::json::parse(R"([{"kind": "flower", "petal": 4}])");
+  CHECK_THROWS_WITH(parse_trajectories(typo), Catch::Contains("/trajectories/0/petal: unknown key"));
+  const auto gains = nlohmann::json::parse(R"([{"kind": "flower", "heading_pid": {"kp": -1}}])");
+  CHECK_THROWS_WITH(parse_trajectories(gains), Catch::Contains("heading_pid/kp"));
+}
