@@ -13,7 +13,7 @@ import os
 
 import torch
 
-from torch_models import LSTMModel
+from torch_models import CNNModel, LSTMModel, MLPModel
 
 F, H, L, B, T = 4, 3, 2, 3, 5
 ADAM_LR, ADAM_STEPS = 0.01, 5
@@ -69,5 +69,50 @@ def main():
     print(f"wrote {os.path.normpath(path)}: loss {float(loss):.17g}")
 
 
+def baseline_fixture(name, model, config, batch, description):
+    """tests/fixtures/torch_<name>.json for a baseline model, in the LSTM fixture's layout."""
+    T, F = config["steps"], config["features"]
+    model = model.double()
+    with torch.no_grad():
+        for k, (_, p) in enumerate(model.named_parameters()):
+            idx = torch.arange(p.numel(), dtype=torch.float64)
+            p.copy_((0.45 * torch.sin(1.3 * idx + 0.7 * k + 0.2)).reshape(p.shape))
+    idx = torch.arange(batch * T * F, dtype=torch.float64)
+    x = (torch.cos(0.37 * idx) + 0.1 * torch.sin(2.1 * idx)).reshape(batch, T, F)
+    ang = torch.linspace(-2.5, 2.9, batch)
+    y = torch.stack([ang.cos(), ang.sin()], 1)
+    params0 = {k: {"shape": list(p.shape), "data": values(p)} for k, p in model.named_parameters()}
+    out = model(x)
+    loss = torch.nn.functional.mse_loss(out, y)
+    loss.backward()
+    grads = {k: values(p.grad) for k, p in model.named_parameters()}
+    opt = torch.optim.Adam(model.parameters(), lr=ADAM_LR)
+    for _ in range(ADAM_STEPS):
+        opt.zero_grad()
+        torch.nn.functional.mse_loss(model(x), y).backward()
+        opt.step()
+    fixture = {
+        "description": description + " in float64 (scripts/make_torch_fixtures.py, torch " + torch.__version__ + ")",
+        "config": config, "batch": batch, "params": params0, "x": values(x), "y": values(y),
+        "output": values(out), "loss": float(loss), "grads": grads,
+        "adam": {"lr": ADAM_LR, "betas": [0.9, 0.999], "eps": 1e-8, "steps": ADAM_STEPS,
+                 "params": {k: values(p) for k, p in model.named_parameters()}},
+    }
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "fixtures", f"torch_{name}.json")
+    with open(path, "w") as f:
+        json.dump(fixture, f, indent=1)
+        f.write("\n")
+    print(f"wrote {os.path.normpath(path)}: loss {float(loss):.17g}")
+
+
+def baselines():
+    torch.set_default_dtype(torch.float64)
+    cfg = {"type": "mlp", "features": 4, "steps": 3, "units": [5, 4]}
+    baseline_fixture("mlp", MLPModel(4, 3, [5, 4]), cfg, 3, "MLP 12 -> 5 -> 4 -> 2")
+    cfg = {"type": "cnn", "features": 3, "steps": 5, "channels": [4, 3], "kernel": 3}
+    baseline_fixture("cnn", CNNModel(3, [4, 3], 3), cfg, 3, "CNN conv 4, conv 3 (k 3), mean pool, head")
+
+
 if __name__ == "__main__":
     main()
+    baselines()

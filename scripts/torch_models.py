@@ -31,10 +31,47 @@ class LSTMModel(nn.Module):
         return self.head(out[:, -1])
 
 
+class MLPModel(nn.Module):
+    """wavedir's "mlp": the flattened window through Linear + ReLU layers, then a Linear head."""
+
+    def __init__(self, features, steps, units=(64, 64)):
+        super().__init__()
+        widths = [features * steps] + list(units)
+        self.layers = nn.ModuleList(nn.Linear(a, b) for a, b in zip(widths[:-1], widths[1:]))
+        self.head = nn.Linear(widths[-1], 2)
+
+    def forward(self, x):  # x: (B, T, F) -> (B, 2)
+        z = x.flatten(1)
+        for layer in self.layers:
+            z = torch.relu(layer(z))
+        return self.head(z)
+
+
+class CNNModel(nn.Module):
+    """wavedir's "cnn": Conv1d (features as channels, padding k//2) + ReLU layers, global average
+    pool over time, Linear head."""
+
+    def __init__(self, features, channels=(32, 64), kernel=3):
+        super().__init__()
+        widths = [features] + list(channels)
+        self.convs = nn.ModuleList(nn.Conv1d(a, b, kernel, padding=kernel // 2) for a, b in zip(widths[:-1], widths[1:]))
+        self.head = nn.Linear(widths[-1], 2)
+
+    def forward(self, x):  # x: (B, T, F) -> (B, 2)
+        z = x.transpose(1, 2)
+        for conv in self.convs:
+            z = torch.relu(conv(z))
+        return self.head(z.mean(-1))
+
+
 def build_model(config):
     """The twin of a wavedir model config ({"type", "features", "steps", ...})."""
     if config["type"] == "lstm":
         return LSTMModel(config["features"], config.get("hidden", 20), config.get("layers", 1))
+    if config["type"] == "mlp":
+        return MLPModel(config["features"], config["steps"], config.get("units", (64, 64)))
+    if config["type"] == "cnn":
+        return CNNModel(config["features"], config.get("channels", (32, 64)), config.get("kernel", 3))
     raise SystemExit(f"model type {config['type']!r} has no PyTorch twin yet")
 
 

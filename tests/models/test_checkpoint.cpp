@@ -95,7 +95,7 @@ TEST_CASE("a checkpoint reader rejects other formats, missing, misshapen and for
   }
   {
     auto f = checkpoint_file(*m);
-    f.metadata["model"] = R"({"type": "mlp", "features": 6, "steps": 4})";
+    f.metadata["model"] = R"({"type": "resnet18", "features": 6, "steps": 4})";
     CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("not available yet"));
   }
   CHECK_THROWS_AS(checkpoint_file(*m, {{"format", "x"}}), ConfigError);

@@ -94,9 +94,8 @@ TEST_CASE("the factory names unknown and not yet available model types", "[model
     return c;
   };
   CHECK_THROWS_WITH(make_model<float>(with_type("gru")), Catch::Contains("'gru' is unknown"));
-  for (const char* t : {"mlstm", "mlp", "cnn", "resnet18", "transformer"})
-    CHECK_THROWS_AS(make_model<float>(with_type(t)), ConfigError);
-  CHECK_THROWS_WITH(make_model<float>(with_type("mlp")), Catch::Contains("not available yet"));
+  for (const auto& t : model_types())
+    if (!model_available(t)) CHECK_THROWS_WITH(make_model<float>(with_type(t.c_str())), Catch::Contains("not available yet"));
   auto bad = with_type("lstm");
   bad["hidden"] = 0;
   CHECK_THROWS_AS(make_model<float>(bad), ConfigError);

@@ -2,7 +2,9 @@
 #include <algorithm>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/models/cnn_model.hpp"
 #include "wavedir/models/lstm_model.hpp"
+#include "wavedir/models/mlp_model.hpp"
 #include "wavedir/models/model.hpp"
 
 namespace wavedir::models {
@@ -12,9 +14,23 @@ const std::vector<std::string>& model_types() {
   return types;
 }
 
-bool model_available(const std::string& type) { return type == "lstm"; }
+bool model_available(const std::string& type) {
+  const auto& a = available_model_types();
+  return std::find(a.begin(), a.end(), type) != a.end();
+}
+
+const std::vector<std::string>& available_model_types() {
+  static const std::vector<std::string> types = {"lstm", "mlp", "cnn"};
+  return types;
+}
 
 namespace {
+
+std::string available_list() {
+  std::string s;
+  for (const auto& t : available_model_types()) s += (s.empty() ? "" : ", ") + t;
+  return s;
+}
 
 Index positive_int(const nlohmann::json& config, const char* key, Index fallback) {
   if (!config.contains(key)) {
@@ -25,6 +41,21 @@ Index positive_int(const nlohmann::json& config, const char* key, Index fallback
   if (!v.is_number_integer() || v.get<long long>() < 1)
     throw ConfigError(std::string("model config: '") + key + "' must be an integer >= 1, got " + v.dump());
   return Index(v.get<long long>());
+}
+
+// A list of integers >= 1 (e.g. "units": [64, 64]), or `fallback` when absent.
+std::vector<Index> positive_int_list(const nlohmann::json& config, const char* key, std::vector<Index> fallback) {
+  if (!config.contains(key)) return fallback;
+  const auto& v = config.at(key);
+  std::vector<Index> out;
+  bool ok = v.is_array() && !v.empty();
+  if (ok)
+    for (const auto& e : v) {
+      if (!e.is_number_integer() || e.get<long long>() < 1) ok = false;
+      else out.push_back(Index(e.get<long long>()));
+    }
+  if (!ok) throw ConfigError(std::string("model config: '") + key + "' must be a non-empty list of integers >= 1, got " + v.dump());
+  return out;
 }
 
 }  // namespace
@@ -38,12 +69,18 @@ std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t
   if (std::find(types.begin(), types.end(), type) == types.end())
     throw ConfigError("model type '" + type + "' is unknown (choices: lstm, mlstm, mlp, cnn, resnet18, transformer)");
   if (!model_available(type))
-    throw ConfigError("model type '" + type + "' is not available yet (available: lstm)");
+    throw ConfigError("model type '" + type + "' is not available yet (available: " + available_list() + ")");
 
   const Index features = positive_int(config, "features", 0);
   const Index steps = positive_int(config, "steps", 0);
-  std::unique_ptr<Model<T>> model =
-      std::make_unique<LstmModel<T>>(features, steps, positive_int(config, "hidden", 20), positive_int(config, "layers", 1));
+  std::unique_ptr<Model<T>> model;
+  if (type == "lstm")
+    model = std::make_unique<LstmModel<T>>(features, steps, positive_int(config, "hidden", 20), positive_int(config, "layers", 1));
+  else if (type == "mlp")
+    model = std::make_unique<MlpModel<T>>(features, steps, positive_int_list(config, "units", {64, 64}));
+  else if (type == "cnn")
+    model = std::make_unique<CnnModel<T>>(features, steps, positive_int_list(config, "channels", {32, 64}),
+                                          positive_int(config, "kernel", 3));
   Rng rng(seed);
   model->reset_parameters(rng);
   return model;

@@ -78,12 +78,13 @@ class Model {
 
  private:
   std::vector<ParamEntry> table_;
-  std::vector<T> params_, grads_;
+  nn::AlignedVector<T> params_, grads_;
 };
 
 // The model types of the `train.model.type` choice and which of them are implemented.
 const std::vector<std::string>& model_types();
 bool model_available(const std::string& type);
+const std::vector<std::string>& available_model_types();
 
 // Builds a model from its config() JSON: {"type", "features", "steps", and the type's
 // hyperparameters}; parameters are initialized from Rng(seed). ConfigError for an unknown type,

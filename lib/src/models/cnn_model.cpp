@@ -1,0 +1,145 @@
+#include "wavedir/models/cnn_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/nn/activations.hpp"
+#include "wavedir/nn/linear.hpp"
+#include "wavedir/nn/pooling.hpp"
+
+namespace wavedir::models {
+
+template <typename T>
+CnnModel<T>::CnnModel(Index features, Index steps, std::vector<Index> channels, Index kernel)
+    : Model<T>(features, steps), channels_(std::move(channels)), kernel_(kernel) {
+  if (features < 1 || steps < 1 || channels_.empty())
+    throw ConfigError("cnn: features and steps must be at least 1 and there must be at least one convolution");
+  if (kernel < 1 || kernel % 2 == 0) throw ConfigError("cnn: the kernel must be odd (padding kernel/2 keeps the length)");
+  for (Index c : channels_)
+    if (c < 1) throw ConfigError("cnn: every convolution needs at least 1 channel");
+  const Index L = Index(channels_.size());
+  for (Index l = 0; l < L; ++l) {
+    this->add_parameter("convs." + std::to_string(l) + ".weight", {channels_[std::size_t(l)], in_channels(l), kernel});
+    this->add_parameter("convs." + std::to_string(l) + ".bias", {channels_[std::size_t(l)]});
+  }
+  this->add_parameter("head.weight", {2, channels_.back()});
+  this->add_parameter("head.bias", {2});
+  this->allocate_parameters();
+  for (Index l = 0; l < L; ++l) offset_.push_back(this->parameter("convs." + std::to_string(l) + ".weight").offset);
+  offset_.push_back(this->parameter("head.weight").offset);
+}
+
+template <typename T>
+nlohmann::json CnnModel<T>::config() const {
+  return {{"type", "cnn"}, {"features", this->features_}, {"steps", this->steps_}, {"channels", channels_},
+          {"kernel", kernel_}};
+}
+
+template <typename T>
+nn::Conv1dShape CnnModel<T>::conv_shape(Index layer, Index batch) const {
+  return {in_channels(layer), channels_[std::size_t(layer)], kernel_, 1, kernel_ / 2, this->steps_, batch};
+}
+
+template <typename T>
+void CnnModel<T>::reset_parameters(Rng& rng) {
+  // nn.Conv1d and nn.Linear: weight and bias U(-1/sqrt(fan_in), 1/sqrt(fan_in)), fan_in = Cin * k.
+  const Index L = Index(channels_.size());
+  for (Index l = 0; l < L; ++l) {
+    const Index fan_in = in_channels(l) * kernel_;
+    fill_uniform(this->params() + offset_[std::size_t(l)], channels_[std::size_t(l)] * (fan_in + 1),
+                 1.0 / std::sqrt(double(fan_in)), rng);
+  }
+  fill_uniform(this->params() + offset_.back(), 2 * (channels_.back() + 1), 1.0 / std::sqrt(double(channels_.back())), rng);
+}
+
+template <typename T>
+double CnnModel<T>::macs_per_window() const {
+  double m = 0;
+  for (Index l = 0; l < Index(channels_.size()); ++l) m += nn::conv1d_macs_per_window(conv_shape(l, 1));
+  return m + 2.0 * double(channels_.back());
+}
+
+template <typename T>
+void CnnModel<T>::reserve(Index batch) {
+  if (batch <= this->capacity_) return;
+  const Index TB = this->steps_ * batch, L = Index(channels_.size());
+  Index total = this->features_ * TB + 2 * channels_.back() * batch + 2 * batch, widest = 1, dcols = 0, dw = 0;
+  for (Index l = 0; l < L; ++l) {
+    const auto z = nn::conv1d_sizes(conv_shape(l, batch));
+    total += z.cols + z.wpack + channels_[std::size_t(l)] * TB;
+    dcols = std::max(dcols, z.dcols);
+    dw = std::max(dw, z.dwpack);
+    widest = std::max(widest, channels_[std::size_t(l)]);
+  }
+  total += dcols + dw + 2 * widest * TB;
+  arena_.assign(std::size_t(total), T(0));
+  T* p = arena_.data();
+  auto take = [&p](Index n) { T* q = p; p += n; return q; };
+  x_tm_ = take(this->features_ * TB);
+  cache_.resize(std::size_t(L));
+  act_.resize(std::size_t(L));
+  for (Index l = 0; l < L; ++l) {
+    const auto z = nn::conv1d_sizes(conv_shape(l, batch));
+    cache_[std::size_t(l)].cols = take(z.cols);
+    cache_[std::size_t(l)].wpack = take(z.wpack);
+    act_[std::size_t(l)] = take(channels_[std::size_t(l)] * TB);
+  }
+  pooled_ = take(channels_.back() * batch);
+  dpooled_ = take(channels_.back() * batch);
+  out_ = take(2 * batch);
+  work_.dcols = take(dcols);
+  work_.dwpack = take(dw);
+  dact_[0] = take(widest * TB);
+  dact_[1] = take(widest * TB);
+  this->capacity_ = batch;
+}
+
+template <typename T>
+const T* CnnModel<T>::forward(const T* x, Index batch) {
+  reserve(batch);
+  batch_ = batch;
+  const Index F = this->features_, Tn = this->steps_, L = Index(channels_.size());
+  // [B, T, F] row-major -> [F, T*B] with time steps as column blocks.
+  for (Index b = 0; b < batch; ++b)
+    for (Index t = 0; t < Tn; ++t)
+      std::memcpy(x_tm_ + (t * batch + b) * F, x + (b * Tn + t) * F, sizeof(T) * std::size_t(F));
+  const T* in = x_tm_;
+  for (Index l = 0; l < L; ++l) {
+    const T* w = this->params() + offset_[std::size_t(l)];
+    const auto s = conv_shape(l, batch);
+    T* a = act_[std::size_t(l)];
+    nn::conv1d_forward(s, a, in, w, w + s.out_channels * s.in_channels * kernel_, cache_[std::size_t(l)]);
+    nn::relu_forward(a, a, s.out_channels * Tn * batch);
+    in = a;
+  }
+  const Index C = channels_.back();
+  nn::mean_pool_forward(pooled_, in, C, Tn, batch);
+  const T* w = this->params() + offset_.back();
+  nn::linear_forward(out_, pooled_, w, w + 2 * C, C, Index(2), batch);
+  return out_;
+}
+
+template <typename T>
+void CnnModel<T>::backward(const T* dout) {
+  const Index B = batch_, Tn = this->steps_, L = Index(channels_.size()), C = channels_.back();
+  const T* w = this->params() + offset_.back();
+  T* g = this->grads() + offset_.back();
+  nn::linear_backward(dpooled_, g, g + 2 * C, dout, pooled_, w, C, Index(2), B);
+  T* dcur = dact_[0];
+  nn::mean_pool_backward(dcur, dpooled_, C, Tn, B);
+  for (Index l = L - 1; l >= 0; --l) {
+    const auto s = conv_shape(l, B);
+    nn::relu_backward(dcur, dcur, act_[std::size_t(l)], s.out_channels * Tn * B);
+    T* dnext = l == 0 ? nullptr : dact_[(L - l) % 2];  // the window's own gradient is not needed
+    T* gl = this->grads() + offset_[std::size_t(l)];
+    nn::conv1d_backward(s, dnext, gl, gl + s.out_channels * s.in_channels * kernel_, dcur, cache_[std::size_t(l)], work_);
+    dcur = dnext;
+  }
+}
+
+template class CnnModel<float>;
+template class CnnModel<double>;
+
+}  // namespace wavedir::models

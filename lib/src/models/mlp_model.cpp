@@ -1,0 +1,113 @@
+#include "wavedir/models/mlp_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/nn/activations.hpp"
+#include "wavedir/nn/linear.hpp"
+
+namespace wavedir::models {
+
+template <typename T>
+MlpModel<T>::MlpModel(Index features, Index steps, std::vector<Index> units)
+    : Model<T>(features, steps), units_(std::move(units)) {
+  if (features < 1 || steps < 1) throw ConfigError("mlp: features and steps must be at least 1");
+  for (Index u : units_)
+    if (u < 1) throw ConfigError("mlp: every hidden layer needs at least 1 unit");
+  const Index L = Index(units_.size());
+  for (Index l = 0; l < L; ++l) {
+    this->add_parameter("layers." + std::to_string(l) + ".weight", {units_[std::size_t(l)], width(l)});
+    this->add_parameter("layers." + std::to_string(l) + ".bias", {units_[std::size_t(l)]});
+  }
+  this->add_parameter("head.weight", {2, width(L)});
+  this->add_parameter("head.bias", {2});
+  this->allocate_parameters();
+  for (Index l = 0; l < L; ++l) offset_.push_back(this->parameter("layers." + std::to_string(l) + ".weight").offset);
+  offset_.push_back(this->parameter("head.weight").offset);
+}
+
+template <typename T>
+nlohmann::json MlpModel<T>::config() const {
+  return {{"type", "mlp"}, {"features", this->features_}, {"steps", this->steps_}, {"units", units_}};
+}
+
+template <typename T>
+void MlpModel<T>::reset_parameters(Rng& rng) {
+  // nn.Linear: weight and bias U(-1/sqrt(fan_in), 1/sqrt(fan_in)), layer by layer in table order.
+  for (Index l = 0; l <= Index(units_.size()); ++l) {
+    const Index out = l == Index(units_.size()) ? 2 : units_[std::size_t(l)];
+    fill_uniform(this->params() + offset_[std::size_t(l)], out * (width(l) + 1), 1.0 / std::sqrt(double(width(l))), rng);
+  }
+}
+
+template <typename T>
+double MlpModel<T>::macs_per_window() const {
+  double m = 0;
+  for (Index l = 0; l < Index(units_.size()); ++l) m += double(width(l)) * double(units_[std::size_t(l)]);
+  return m + 2.0 * double(width(Index(units_.size())));
+}
+
+template <typename T>
+void MlpModel<T>::reserve(Index batch) {
+  if (batch <= this->capacity_) return;
+  Index total = 2 * batch, widest = 1;
+  for (Index u : units_) {
+    total += u * batch;
+    widest = std::max(widest, u);
+  }
+  total += 2 * widest * batch;
+  arena_.assign(std::size_t(total), T(0));
+  T* p = arena_.data();
+  auto take = [&p](Index n) { T* q = p; p += n; return q; };
+  act_.clear();
+  for (Index u : units_) act_.push_back(take(u * batch));
+  out_ = take(2 * batch);
+  dact_[0] = take(widest * batch);
+  dact_[1] = take(widest * batch);
+  this->capacity_ = batch;
+}
+
+template <typename T>
+const T* MlpModel<T>::forward(const T* x, Index batch) {
+  reserve(batch);
+  batch_ = batch;
+  x_ = x;  // [B, T, F] row-major is [T*F, B] column-major: no copy
+  const T* in = x;
+  const Index L = Index(units_.size());
+  for (Index l = 0; l < L; ++l) {
+    const Index u = units_[std::size_t(l)];
+    const T* w = this->params() + offset_[std::size_t(l)];
+    nn::linear_forward(act_[std::size_t(l)], in, w, w + u * width(l), width(l), u, batch);
+    nn::relu_forward(act_[std::size_t(l)], act_[std::size_t(l)], u * batch);
+    in = act_[std::size_t(l)];
+  }
+  const T* w = this->params() + offset_.back();
+  nn::linear_forward(out_, in, w, w + 2 * width(L), width(L), Index(2), batch);
+  return out_;
+}
+
+template <typename T>
+void MlpModel<T>::backward(const T* dout) {
+  const Index B = batch_, L = Index(units_.size());
+  const T* in = L == 0 ? x_ : act_.back();
+  const T* w = this->params() + offset_.back();
+  T* g = this->grads() + offset_.back();
+  T* dcur = L == 0 ? nullptr : dact_[0];
+  nn::linear_backward(dcur, g, g + 2 * width(L), dout, in, w, width(L), Index(2), B);
+  for (Index l = L - 1; l >= 0; --l) {
+    const Index u = units_[std::size_t(l)];
+    nn::relu_backward(dcur, dcur, act_[std::size_t(l)], u * B);
+    const T* inl = l == 0 ? x_ : act_[std::size_t(l - 1)];
+    T* dnext = l == 0 ? nullptr : dact_[(L - l) % 2];  // the window's own gradient is not needed
+    const T* wl = this->params() + offset_[std::size_t(l)];
+    T* gl = this->grads() + offset_[std::size_t(l)];
+    nn::linear_backward(dnext, gl, gl + u * width(l), dcur, inl, wl, width(l), u, B);
+    dcur = dnext;
+  }
+}
+
+template class MlpModel<float>;
+template class MlpModel<double>;
+
+}  // namespace wavedir::models

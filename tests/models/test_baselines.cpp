@@ -1,0 +1,99 @@
+// The baseline models (mlp, cnn, ...): parameter tables, factory defaults, whole-model gradients
+// with the MSE loss against central differences (double), and batch independence.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "../nn/gradcheck.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/models/model.hpp"
+#include "wavedir/nn/loss.hpp"
+
+using namespace wavedir;
+using namespace wavedir::models;
+
+namespace {
+
+// Every parameter's gradient of L = MSE(model(x), y) against central differences.
+void check_model_gradients(const nlohmann::json& config, std::uint64_t seed, double scale = 1.0) {
+  auto m = make_model<double>(config, seed);
+  for (Index i = 0; i < m->num_params(); ++i) m->params()[i] *= scale;
+  const Index B = 3;
+  Rng rng(seed + 100);
+  auto x = gradcheck::random_vector(std::size_t(B * m->steps() * m->features()), rng);
+  auto y = gradcheck::random_vector(std::size_t(2 * B), rng);
+  auto loss = [&] { return nn::mse_forward(m->forward(x.data(), B), y.data(), 2 * B); };
+  std::vector<double> dout(std::size_t(2 * B));
+  nn::mse_backward(dout.data(), m->forward(x.data(), B), y.data(), 2 * B);
+  m->zero_grad();
+  m->backward(dout.data());
+  for (const auto& e : m->parameter_table()) {
+    std::vector<double> analytic(m->grads() + e.offset, m->grads() + e.offset + e.size);
+    gradcheck::check(config.at("type").get<std::string>() + " " + e.name, m->params() + e.offset, std::size_t(e.size),
+                     analytic, loss);
+  }
+}
+
+void check_batch_independence(const nlohmann::json& config) {
+  auto m = make_model<float>(config, 3);
+  const Index B = 5, W = m->steps() * m->features();
+  Rng rng(4);
+  std::vector<float> x(std::size_t(B * W));
+  for (auto& v : x) v = float(rng.normal());
+  const float* out = m->forward(x.data(), B);
+  const std::vector<float> batched(out, out + 2 * B);
+  for (Index b = 0; b < B; ++b) {
+    const float* one = m->forward(x.data() + b * W, 1);
+    CHECK(one[0] == Approx(batched[std::size_t(2 * b)]).margin(1e-5));
+    CHECK(one[1] == Approx(batched[std::size_t(2 * b + 1)]).margin(1e-5));
+  }
+}
+
+std::vector<std::pair<std::string, std::vector<std::int64_t>>> table_of(const Model<float>& m) {
+  std::vector<std::pair<std::string, std::vector<std::int64_t>>> t;
+  for (const auto& e : m.parameter_table()) t.emplace_back(e.name, e.shape);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("the MLP has PyTorch's keys and the 2 x 64 default", "[models][mlp]") {
+  auto m = make_model<float>({{"type", "mlp"}, {"features", 26}, {"steps", 9}});
+  const std::vector<std::pair<std::string, std::vector<std::int64_t>>> expected = {
+      {"layers.0.weight", {64, 234}}, {"layers.0.bias", {64}}, {"layers.1.weight", {64, 64}},
+      {"layers.1.bias", {64}},        {"head.weight", {2, 64}}, {"head.bias", {2}}};
+  CHECK(table_of(*m) == expected);
+  CHECK(m->config()["units"] == nlohmann::json::array({64, 64}));
+  CHECK(m->macs_per_window() == 234.0 * 64 + 64 * 64 + 128);
+  // Bounds: 1/sqrt(fan_in) per layer.
+  double max0 = 0, max2 = 0;
+  for (Index i = 0; i < 64 * 234; ++i) max0 = std::max(max0, std::abs(double(m->params()[i])));
+  const auto& head = m->parameter("head.weight");
+  for (Index i = 0; i < head.size; ++i) max2 = std::max(max2, std::abs(double(m->params()[head.offset + i])));
+  CHECK(max0 <= 1 / std::sqrt(234.0));
+  CHECK(max0 > 0.9 / std::sqrt(234.0));
+  CHECK(max2 <= 1 / std::sqrt(64.0));
+  CHECK_THROWS_AS(make_model<float>({{"type", "mlp"}, {"features", 26}, {"steps", 9}, {"units", {64, 0}}}), ConfigError);
+}
+
+TEST_CASE("the MLP's gradients match central differences", "[models][mlp]") {
+  check_model_gradients({{"type", "mlp"}, {"features", 3}, {"steps", 4}, {"units", {5, 4}}}, 1, 2.0);
+  check_model_gradients({{"type", "mlp"}, {"features", 3}, {"steps", 2}, {"units", {3}}}, 2, 2.0);
+  check_batch_independence({{"type", "mlp"}, {"features", 4}, {"steps", 3}});
+}
+
+TEST_CASE("the CNN has PyTorch's keys and the 32, 64 channel default", "[models][cnn]") {
+  auto m = make_model<float>({{"type", "cnn"}, {"features", 26}, {"steps", 9}});
+  const std::vector<std::pair<std::string, std::vector<std::int64_t>>> expected = {
+      {"convs.0.weight", {32, 26, 3}}, {"convs.0.bias", {32}}, {"convs.1.weight", {64, 32, 3}},
+      {"convs.1.bias", {64}},          {"head.weight", {2, 64}}, {"head.bias", {2}}};
+  CHECK(table_of(*m) == expected);
+  CHECK(m->macs_per_window() == 9.0 * (32 * 78 + 64 * 96) + 128);
+  CHECK_THROWS_AS(make_model<float>({{"type", "cnn"}, {"features", 26}, {"steps", 9}, {"kernel", 2}}), ConfigError);
+}
+
+TEST_CASE("the CNN's gradients match central differences", "[models][cnn]") {
+  check_model_gradients({{"type", "cnn"}, {"features", 3}, {"steps", 5}, {"channels", {4, 3}}}, 3, 2.0);
+  check_model_gradients({{"type", "cnn"}, {"features", 2}, {"steps", 4}, {"channels", {3}}, {"kernel", 5}}, 4, 2.0);
+  check_batch_independence({{"type", "cnn"}, {"features", 4}, {"steps", 6}, {"channels", {8, 5}}});
+}

@@ -1,0 +1,108 @@
+// The baseline models against their PyTorch twins (scripts/torch_models.py): committed float64
+// fixtures from scripts/make_torch_fixtures.py with outputs, MSE loss, every gradient and the
+// parameters after a few Adam steps. The double build must agree to round-off; the float build
+// within 1e-4 |b| + 1e-6 (DESIGN.md §7).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "wavedir/models/model.hpp"
+#include "wavedir/nn/loss.hpp"
+
+using namespace wavedir;
+using namespace wavedir::models;
+
+namespace {
+
+nlohmann::json load_fixture(const std::string& name) {
+  std::ifstream f(std::string(WAVEDIR_SOURCE_DIR) + "/tests/fixtures/torch_" + name + ".json");
+  REQUIRE(f.good());
+  return nlohmann::json::parse(f);
+}
+
+template <typename T>
+void check_close(const T* got, const nlohmann::json& expected, double rel, double abs, const std::string& what) {
+  INFO(what);
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const double b = expected[i];
+    const double a = double(got[i]);
+    if (!(std::abs(a - b) <= rel * std::abs(b) + abs)) {
+      INFO("index " << i << ": wavedir " << a << ", torch " << b);
+      CHECK(false);
+      return;
+    }
+  }
+  CHECK(true);
+}
+
+// PyTorch's Adam (amsgrad off, no weight decay) over the flat buffer; the trainer's Adam lives in
+// wavedir_train, which this area does not link.
+template <typename T>
+void adam_steps(Model<T>& m, const std::vector<T>& x, const std::vector<T>& y, Index batch, const nlohmann::json& cfg) {
+  const double lr = cfg.at("lr"), b1 = cfg.at("betas")[0], b2 = cfg.at("betas")[1], eps = cfg.at("eps");
+  const int steps = cfg.at("steps");
+  std::vector<double> mom(std::size_t(m.num_params()), 0.0), var(mom.size(), 0.0);
+  std::vector<T> dout(std::size_t(2 * batch));
+  for (int t = 1; t <= steps; ++t) {
+    m.zero_grad();
+    nn::mse_backward(dout.data(), m.forward(x.data(), batch), y.data(), 2 * batch);
+    m.backward(dout.data());
+    const double c1 = 1 - std::pow(b1, t), c2 = std::sqrt(1 - std::pow(b2, t));
+    for (Index i = 0; i < m.num_params(); ++i) {
+      const double g = double(m.grads()[i]);
+      mom[std::size_t(i)] = b1 * mom[std::size_t(i)] + (1 - b1) * g;
+      var[std::size_t(i)] = b2 * var[std::size_t(i)] + (1 - b2) * g * g;
+      m.params()[i] = T(double(m.params()[i]) - (lr / c1) * mom[std::size_t(i)] / (std::sqrt(var[std::size_t(i)]) / c2 + eps));
+    }
+  }
+}
+
+template <typename T>
+void check_against_torch(const std::string& name, double rel, double abs) {
+  const auto fx = load_fixture(name);
+  auto m = make_model<T>(fx.at("config"));
+  const Index B = fx.at("batch").get<Index>();
+  // The parameter table equals the twin's state_dict: same keys, same order, same shapes.
+  const auto& table = m->parameter_table();
+  REQUIRE(table.size() == fx.at("params").size());
+  for (const auto& e : table) {
+    INFO(e.name);
+    REQUIRE(fx.at("params").contains(e.name));
+    const nlohmann::json& p = fx.at("params").at(e.name);
+    const std::vector<std::int64_t> shape = p.at("shape");
+    REQUIRE(shape == e.shape);
+    const std::vector<double> data = p.at("data");
+    for (Index i = 0; i < e.size; ++i) m->params()[e.offset + i] = T(data[std::size_t(i)]);
+  }
+  std::vector<T> x, y;
+  for (double v : fx.at("x").get<std::vector<double>>()) x.push_back(T(v));
+  for (double v : fx.at("y").get<std::vector<double>>()) y.push_back(T(v));
+  REQUIRE(Index(x.size()) == B * m->steps() * m->features());
+
+  const T* out = m->forward(x.data(), B);
+  check_close(out, fx.at("output"), rel, abs, name + " output");
+  const double loss = nn::mse_forward(out, y.data(), 2 * B), expected_loss = fx.at("loss");
+  CHECK(std::abs(loss - expected_loss) <= rel * std::abs(expected_loss) + abs);
+  std::vector<T> dout(std::size_t(2 * B));
+  nn::mse_backward(dout.data(), out, y.data(), 2 * B);
+  m->zero_grad();
+  m->backward(dout.data());
+  for (const auto& e : table) check_close(m->grads() + e.offset, fx.at("grads").at(e.name), rel, abs, name + " grad " + e.name);
+
+  adam_steps(*m, x, y, B, fx.at("adam"));
+  for (const auto& e : table)
+    check_close(m->params() + e.offset, fx.at("adam").at("params").at(e.name), rel, abs, name + " after Adam " + e.name);
+}
+
+}  // namespace
+
+TEST_CASE("the MLP matches its PyTorch twin", "[models][mlp][torch]") {
+  check_against_torch<double>("mlp", 1e-10, 1e-12);
+  check_against_torch<float>("mlp", 1e-4, 1e-6);
+}
+
+TEST_CASE("the CNN matches its PyTorch twin", "[models][cnn][torch]") {
+  check_against_torch<double>("cnn", 1e-10, 1e-12);
+  check_against_torch<float>("cnn", 1e-4, 1e-6);
+}
