@@ -1,5 +1,7 @@
 #include "wavedir/nn/linear.hpp"
 
+#include "wavedir/nn/gemm.hpp"
+
 namespace wavedir::nn {
 
 template <typename T>
@@ -7,7 +9,7 @@ void linear_forward(T* y, const T* x, const T* w, const T* b, Index in, Index ou
   MatMap<T> Y(y, out, batch);
   const ConstMatMap<T> X(x, in, batch);
   const ConstWeightMap<T> W(w, out, in);
-  Y.noalias() = W * X;
+  gemm(Y, W, X, false);
   if (b) Y.colwise() += ConstVecMap<T>(b, out);
 }
 
@@ -16,9 +18,9 @@ void linear_backward(T* dx, T* dw, T* db, const T* dy, const T* x, const T* w, I
                      Index batch) {
   const ConstMatMap<T> dY(dy, out, batch);
   const ConstMatMap<T> X(x, in, batch);
-  WeightMap<T>(dw, out, in).noalias() += dY * X.transpose();
+  gemm(WeightMap<T>(dw, out, in), dY, X.transpose(), true);
   if (db) VecMap<T>(db, out).noalias() += dY.rowwise().sum();
-  if (dx) MatMap<T>(dx, in, batch).noalias() = ConstWeightMap<T>(w, out, in).transpose() * dY;
+  if (dx) gemm(MatMap<T>(dx, in, batch), ConstWeightMap<T>(w, out, in).transpose(), dY, false);
 }
 
 #define WAVEDIR_INSTANTIATE(T)                                                                   \

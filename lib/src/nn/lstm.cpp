@@ -1,5 +1,7 @@
 #include "wavedir/nn/lstm.hpp"
 
+#include "wavedir/nn/gemm.hpp"
+
 namespace wavedir::nn {
 
 LstmSizes lstm_sizes(const LstmShape& s) {
@@ -29,8 +31,10 @@ void lstm_forward(const LstmShape& s, const T* x, const LstmParams<T>& p, const 
   const ConstWeightMap<T> Wih(p.w_ih, G4, s.input), Whh(p.w_hh, G4, H);
 
   // Input projection of every step at once, plus both biases.
-  Gates.noalias() = Wih * ConstMatMap<T>(x, s.input, TB);
-  Gates.colwise() += ConstVecMap<T>(p.b_ih, G4) + ConstVecMap<T>(p.b_hh, G4);
+  gemm(Gates, Wih, ConstMatMap<T>(x, s.input, TB), false);
+  // Column by column: colwise() += (b_ih + b_hh) would evaluate the sum into a heap temporary.
+  const ConstVecMap<T> bih(p.b_ih, G4), bhh(p.b_hh, G4);
+  for (Index j = 0; j < TB; ++j) Gates.col(j) += bih + bhh;
   if (s.zero_initial_state) {
     ArrMap<T>(cache.h, HB).setZero();
     ArrMap<T>(cache.c, HB).setZero();
@@ -39,7 +43,7 @@ void lstm_forward(const LstmShape& s, const T* x, const LstmParams<T>& p, const 
   for (Index t = 0; t < T_; ++t) {
     T* g = cache.gates + t * G4 * B;
     const T* h_prev = cache.h + t * HB;
-    if (t > 0 || !s.zero_initial_state) MatMap<T>(g, G4, B).noalias() += Whh * ConstMatMap<T>(h_prev, H, B);
+    if (t > 0 || !s.zero_initial_state) gemm(MatMap<T>(g, G4, B), Whh, ConstMatMap<T>(h_prev, H, B), true);
 
     // Fused gate nonlinearities and state update, in place over the step's block.
     auto I = gate(g, 0, H, B), F = gate(g, 1, H, B), Gg = gate(g, 2, H, B), O = gate(g, 3, H, B);
@@ -83,24 +87,24 @@ void lstm_backward(const LstmShape& s, const T* x, const LstmParams<T>& p, const
     dF = dc * c_prev * F * (T(1) - F);
     dG = dc * I * (T(1) - Gg.square());
     dc *= F;
-    if (t > 0 || dh0) dh.matrix().noalias() = Whh.transpose() * ConstMatMap<T>(dgt, G4, B);
+    if (t > 0 || dh0) gemm(MatMap<T>(work.dh, H, B), Whh.transpose(), ConstMatMap<T>(dgt, G4, B), false);
   }
   if (dh0) MatMap<T>(dh0, H, B) = dh.matrix();
   if (dc0) MatMap<T>(dc0, H, B) = dc.matrix();
 
   // Weight gradients over all steps at once: three GEMMs (W_ih, W_hh, and dx below).
   const ConstMatMap<T> dGates(work.dgates, G4, TB);
-  WeightMap<T>(g.w_ih, G4, s.input).noalias() += dGates * ConstMatMap<T>(x, s.input, TB).transpose();
+  gemm(WeightMap<T>(g.w_ih, G4, s.input), dGates, ConstMatMap<T>(x, s.input, TB).transpose(), true);
   const ConstMatMap<T> Hprev(cache.h, H, TB);  // h_{t-1} for every step t
   if (s.zero_initial_state) {
     if (T_ > 1)
-      WeightMap<T>(g.w_hh, G4, H).noalias() += dGates.rightCols(TB - B) * Hprev.rightCols(TB - B).transpose();
+      gemm(WeightMap<T>(g.w_hh, G4, H), dGates.rightCols(TB - B), Hprev.rightCols(TB - B).transpose(), true);
   } else {
-    WeightMap<T>(g.w_hh, G4, H).noalias() += dGates * Hprev.transpose();
+    gemm(WeightMap<T>(g.w_hh, G4, H), dGates, Hprev.transpose(), true);
   }
   VecMap<T>(g.b_ih, G4).noalias() += dGates.rowwise().sum();
   VecMap<T>(g.b_hh, G4).noalias() += dGates.rowwise().sum();
-  if (dx) MatMap<T>(dx, s.input, TB).noalias() = Wih.transpose() * dGates;
+  if (dx) gemm(MatMap<T>(dx, s.input, TB), Wih.transpose(), dGates, false);
 }
 
 #define WAVEDIR_INSTANTIATE(T)                                                                     \

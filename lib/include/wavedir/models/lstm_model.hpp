@@ -38,7 +38,7 @@ class LstmModel final : public Model<T> {
   Index head_offset_ = 0;
 
   // One arena for all workspaces, carved at reserve() time.
-  std::vector<T> arena_;
+  nn::AlignedVector<T> arena_;
   T* x_tm_ = nullptr;                    // [F, T*B] the input, time-major
   std::vector<nn::LstmCache<T>> cache_;  // per layer
   T* out_ = nullptr;                     // [2, B]

@@ -7,6 +7,7 @@
 //     window b is column t * batch + b, so one step is a contiguous [features, batch] block;
 //   * weights keep PyTorch's row-major [out, in] layout, so a checkpoint is a plain copy.
 #include <cstdint>
+#include <vector>
 
 // GCC 12 reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics (_mm512_undefined_*,
 // GCC bug 105593, fixed in 13) whenever Eigen vectorizes with -march=native; the warning state
@@ -45,6 +46,12 @@ template <typename T>
 using VecMap = Eigen::Map<Vector<T>>;
 template <typename T>
 using ConstVecMap = Eigen::Map<const Vector<T>>;
+// Buffers behind the maps. Eigen's vectorized loops process the unaligned head of a buffer with
+// scalar code, and its scalar and packet tanh / logistic / exp differ in the last bits: buffers
+// aligned to 64 bytes make the split, and so the results, the same from run to run.
+template <typename T>
+using AlignedVector = std::vector<T, Eigen::aligned_allocator<T>>;
+
 // Flat elementwise views.
 template <typename T>
 using ArrMap = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>>;
