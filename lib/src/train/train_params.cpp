@@ -83,7 +83,10 @@ TrainConfig train_config_from_json(const nlohmann::json& given) {
   }
   const nlohmann::json s = params::with_defaults(section, given);
   TrainConfig c;
-  c.model = s.at("model");
+  // null marks a hyperparameter that was not given: the model type's default applies.
+  c.model = nlohmann::json::object();
+  for (const auto& [key, value] : s.at("model").items())
+    if (!value.is_null()) c.model[key] = value;
   c.lr = params::at(s, "lr").get<double>();
   c.epochs = params::at(s, "epochs").get<int>();
   c.batch_size = params::at(s, "batch_size").get<int>();

@@ -116,7 +116,7 @@ TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet
   TrainResult result;
   result.train_windows = std::int64_t(train_idx.size());
   result.val_windows = std::int64_t(val_idx.size());
-  std::vector<float> best;
+  nn::AlignedVector<float> best;
   int since_best = 0;
   Rng shuffle_rng = Rng::derived(config_.seed, kShuffleStream);
   const Index B = config_.batch_size, N = Index(train_idx.size());

@@ -30,13 +30,13 @@ class Adam {
   const AdamConfig& config() const { return config_; }
   void set_lr(double lr) { config_.lr = lr; }
   // Moment buffers, for tests and for saving optimizer state.
-  const std::vector<T>& first_moment() const { return m_; }
-  const std::vector<T>& second_moment() const { return v_; }
+  const nn::AlignedVector<T>& first_moment() const { return m_; }
+  const nn::AlignedVector<T>& second_moment() const { return v_; }
 
  private:
   AdamConfig config_;
   long long t_ = 0;
-  std::vector<T> m_, v_;
+  nn::AlignedVector<T> m_, v_;
 };
 
 }  // namespace wavedir::train

@@ -65,8 +65,8 @@ class Trainer {
   models::Model<float>& model_;
   TrainConfig config_;
   Adam<float> adam_;
-  std::vector<float> x_, y_, dout_;
-  std::vector<float> last_good_;  // parameters that gave the last finite loss
+  nn::AlignedVector<float> x_, y_, dout_;
+  nn::AlignedVector<float> last_good_;  // parameters that gave the last finite loss
 };
 
 // Builds the model for `config` and the shapes of `set` (seeded with config.seed) and trains it.
