@@ -1,0 +1,89 @@
+// No heap allocation inside the training loop (DESIGN.md §9): global operator new is replaced
+// by a counting one, and on glibc malloc too (Eigen allocates its temporaries with malloc, not
+// new), and several training steps, a partial batch and one-window predictions must count zero.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "synthetic.hpp"
+#include "wavedir/train/predict.hpp"
+#include "wavedir/train/trainer.hpp"
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> new_calls{0}, malloc_calls{0};
+}  // namespace
+
+// The replacements allocate with malloc and release with free, consistently for every form.
+void* operator new(std::size_t n) {
+  if (counting) ++new_calls;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  if (counting) ++new_calls;
+  return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* malloc(std::size_t n) {
+  if (counting) ++malloc_calls;
+  return __libc_malloc(n);
+}
+#define WAVEDIR_COUNTS_MALLOC 1
+#endif
+
+using namespace wavedir;
+
+namespace {
+
+void expect_no_allocation(const nlohmann::json& model, std::int64_t steps, std::int64_t features) {
+  train::TrainConfig cfg;
+  cfg.model = model;
+  cfg.batch_size = 32;
+  cfg.clip_grad_norm = 1.0;  // exercise the clipping path too
+  auto m = models::make_model<float>(train::model_config(cfg, features, steps), 1);
+  train::Trainer trainer(*m, cfg);
+  Rng rng(2);
+  std::vector<float> x(std::size_t(32 * steps * features)), y(64);
+  for (auto& v : x) v = float(rng.normal());
+  for (auto& v : y) v = float(rng.uniform(-1, 1));
+  float out[2];
+  trainer.step(x.data(), y.data(), 32);  // warm-up outside the count
+
+  new_calls = 0;
+  malloc_calls = 0;
+  counting = true;
+  for (int s = 0; s < 5; ++s) trainer.step(x.data(), y.data(), 32);
+  trainer.step(x.data(), y.data(), 7);  // the last, partial batch of an epoch
+  train::predict_one(*m, x.data(), out);
+  counting = false;
+  INFO("model " << model.dump());
+  CHECK(new_calls == 0);
+  CHECK(malloc_calls == 0);
+}
+
+}  // namespace
+
+TEST_CASE("training steps and one-window predictions do not allocate", "[train][alloc]") {
+#ifdef WAVEDIR_COUNTS_MALLOC
+  // The counter works: a vector allocates.
+  counting = true;
+  { std::vector<int> v(10); }
+  counting = false;
+  REQUIRE(new_calls > 0);
+  REQUIRE(malloc_calls > 0);
+#endif
+  expect_no_allocation({{"type", "lstm"}, {"hidden", 20}, {"layers", 1}}, 9, 26);  // the paper's
+  expect_no_allocation({{"type", "lstm"}, {"hidden", 10}, {"layers", 5}}, 29, 26);
+  expect_no_allocation({{"type", "lstm"}, {"hidden", 100}, {"layers", 2}}, 29, 26);
+}

@@ -1,0 +1,48 @@
+#include <catch2/catch.hpp>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/train/train_params.hpp"
+
+using namespace wavedir;
+using namespace wavedir::train;
+
+TEST_CASE("the train section's defaults are the paper's choice", "[train][params]") {
+  const TrainConfig c = train_config_from_json(nlohmann::json::object());
+  CHECK(c.model == nlohmann::json{{"type", "lstm"}, {"hidden", 20}, {"layers", 1}});
+  CHECK(c.lr == 0.001);
+  CHECK(c.epochs == 50);
+  CHECK(c.batch_size == 32);
+  CHECK(c.threads == 1);
+  CHECK(c.seed == 0);
+  CHECK(c.clip_grad_norm == 0.0);
+  CHECK(c.val_fraction == 0.0);
+  CHECK(c.patience == 0);
+  CHECK(c.weight_decay == 0.0);
+  const auto defaults = params::with_defaults(train_section(), nlohmann::json::object());
+  CHECK(defaults.at("model").at("type") == "lstm");
+}
+
+TEST_CASE("train config values override the defaults", "[train][params]") {
+  const TrainConfig c = train_config_from_json(
+      {{"model", {{"hidden", 100}, {"layers", 5}}}, {"lr", 1e-4}, {"epochs", 3}, {"seed", 42}, {"patience", 4}});
+  CHECK(c.model.at("hidden") == 100);
+  CHECK(c.model.at("layers") == 5);
+  CHECK(c.model.at("type") == "lstm");
+  CHECK(c.lr == 1e-4);
+  CHECK(c.epochs == 3);
+  CHECK(c.seed == 42);
+  CHECK(c.patience == 4);
+  const auto m = model_config(c, 26, 9);
+  CHECK(m.at("features") == 26);
+  CHECK(m.at("steps") == 9);
+}
+
+TEST_CASE("train config errors name the key", "[train][params]") {
+  CHECK_THROWS_WITH(train_config_from_json({{"model", {{"type", "transformer"}}}}),
+                    Catch::Contains("/train/model/type") && Catch::Contains("not available yet"));
+  CHECK_THROWS_WITH(train_config_from_json({{"model", {{"type", "gru"}}}}), Catch::Contains("is not one of"));
+  CHECK_THROWS_WITH(train_config_from_json({{"lr", 0}}), Catch::Contains("/train/lr"));
+  CHECK_THROWS_WITH(train_config_from_json({{"batch_sise", 8}}), Catch::Contains("did you mean /train/batch_size"));
+  CHECK_THROWS_AS(train_config_from_json({{"model", {{"hidden", 0}}}}), ConfigError);
+  CHECK_THROWS_AS(train_config_from_json({{"val_fraction", 0.95}}), ConfigError);
+}

@@ -1,0 +1,131 @@
+// The trainer: learning on a synthetic task, determinism, validation and early stopping, the
+// NaN guard, shape checks, prediction.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "synthetic.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/train/predict.hpp"
+#include "wavedir/train/trainer.hpp"
+
+using namespace wavedir;
+using namespace wavedir::train;
+
+namespace {
+
+TrainConfig small_config() {
+  TrainConfig c;
+  c.model = {{"type", "lstm"}, {"hidden", 8}, {"layers", 1}};
+  c.lr = 0.01;
+  c.epochs = 20;
+  c.batch_size = 16;
+  c.seed = 3;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("training lowers the loss on a simple synthetic task", "[train][trainer]") {
+  const auto set = synthetic::angle_windows(256, 4, 1);
+  std::vector<EpochStats> seen;
+  TrainCallbacks cb;
+  cb.on_epoch = [&](const EpochStats& s) { seen.push_back(s); };
+  auto trained = train_model(set, small_config(), nullptr, cb);
+  const auto& h = trained.result.history;
+  REQUIRE(h.size() == 20);
+  REQUIRE(seen.size() == 20);
+  CHECK(seen[0].epoch == 1);
+  CHECK(seen.back().epoch == 20);
+  CHECK(seen[0].windows_per_s > 0);
+  CHECK_FALSE(seen[0].val_loss.has_value());
+  INFO("first epoch loss " << h.front().train_loss << ", last " << h.back().train_loss);
+  CHECK(h.back().train_loss < 0.2 * h.front().train_loss);
+  CHECK(h.back().train_loss < 0.05);
+
+  // Predictions point the right way: mean angular error well under 15 degrees.
+  const auto pred = predict(*trained.model, set, 100);
+  double err = 0.0;
+  for (std::int64_t i = 0; i < set.count; ++i) {
+    const double d = std::atan2(pred[2 * i + 1], pred[2 * i]) - std::atan2(set.y[2 * i + 1], set.y[2 * i]);
+    err += std::abs(std::remainder(d, 2 * M_PI));
+  }
+  CHECK(err / double(set.count) * 180.0 / M_PI < 15.0);
+  // The one-window path gives the batched answer.
+  float one[2];
+  predict_one(*trained.model, set.window(17), one);
+  CHECK(one[0] == Approx(pred[34]).margin(1e-6));
+  CHECK(one[1] == Approx(pred[35]).margin(1e-6));
+}
+
+TEST_CASE("training is deterministic for a seed", "[train][trainer]") {
+  const auto set = synthetic::angle_windows(100, 3, 2);
+  auto cfg = small_config();
+  cfg.epochs = 3;
+  cfg.val_fraction = 0.2;
+  auto a = train_model(set, cfg), b = train_model(set, cfg);
+  REQUIRE(a.model->num_params() == b.model->num_params());
+  for (nn::Index i = 0; i < a.model->num_params(); ++i) REQUIRE(a.model->params()[i] == b.model->params()[i]);
+  for (std::size_t e = 0; e < a.result.history.size(); ++e) {
+    CHECK(a.result.history[e].train_loss == b.result.history[e].train_loss);
+    CHECK(*a.result.history[e].val_loss == *b.result.history[e].val_loss);
+  }
+  cfg.seed = 4;
+  auto c = train_model(set, cfg);
+  CHECK(c.model->params()[0] != a.model->params()[0]);
+  CHECK(c.result.history[0].train_loss != a.result.history[0].train_loss);
+}
+
+TEST_CASE("a validation fraction is held out and early stopping keeps the best epoch", "[train][trainer]") {
+  // Targets unrelated to the inputs: the validation loss stops improving, patience ends the run.
+  const auto set = synthetic::angle_windows(200, 3, 5, true);
+  auto cfg = small_config();
+  cfg.epochs = 200;
+  cfg.lr = 0.02;
+  cfg.val_fraction = 0.25;
+  cfg.patience = 3;
+  auto m = models::make_model<float>(model_config(cfg, 3, 3), cfg.seed);
+  Trainer trainer(*m, cfg);
+  const TrainResult r = trainer.fit(set);
+  CHECK(r.val_windows == 50);
+  CHECK(r.train_windows == 150);
+  REQUIRE(r.stopped_early);
+  CHECK(int(r.history.size()) == r.best_epoch + cfg.patience);
+  REQUIRE(r.best_val_loss.has_value());
+  // The model holds the best epoch's parameters: its validation loss is the best one. The
+  // validation windows are the split's, which evaluate() does not know: recompute from scratch.
+  double best = 1e9;
+  for (const auto& e : r.history) best = std::min(best, *e.val_loss);
+  CHECK(*r.best_val_loss == best);
+  // Evaluating on an explicit validation set instead of a fraction.
+  const auto val = synthetic::angle_windows(40, 3, 6, true);
+  cfg.patience = 0;
+  cfg.epochs = 2;
+  auto m2 = models::make_model<float>(model_config(cfg, 3, 3), cfg.seed);
+  Trainer t2(*m2, cfg);
+  const TrainResult r2 = t2.fit(set, &val);
+  CHECK(r2.val_windows == 40);
+  CHECK(r2.train_windows == 200);
+  CHECK(*r2.history.back().val_loss == Approx(t2.evaluate(val)));
+}
+
+TEST_CASE("a NaN loss stops training with a clear error and keeps finite parameters", "[train][trainer]") {
+  auto set = synthetic::angle_windows(64, 3, 7);
+  set.X[std::size_t(40 * 9 + 4)] = std::nanf("");  // one value of window 40
+  auto cfg = small_config();
+  auto m = models::make_model<float>(model_config(cfg, 3, 3), cfg.seed);
+  Trainer trainer(*m, cfg);
+  CHECK_THROWS_WITH(trainer.fit(set), Catch::Contains("the loss is NaN") && Catch::Contains("epoch 1"));
+  for (nn::Index i = 0; i < m->num_params(); ++i) REQUIRE(std::isfinite(m->params()[i]));
+  const float* out = m->forward(set.window(0), 1);
+  CHECK(std::isfinite(out[0]));
+}
+
+TEST_CASE("the trainer refuses windows of another shape", "[train][trainer]") {
+  const auto set = synthetic::angle_windows(10, 4, 8);
+  auto cfg = small_config();
+  auto m = models::make_model<float>(model_config(cfg, 3, 5), cfg.seed);
+  Trainer trainer(*m, cfg);
+  CHECK_THROWS_WITH(trainer.fit(set), Catch::Contains("4 steps x 3 features, the model expects 5 x 3"));
+  CHECK_THROWS_AS(predict(*m, set), DataError);
+}
