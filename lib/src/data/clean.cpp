@@ -78,6 +78,7 @@ class Cleaner {
         passthrough_.push_back(static_cast<int>(c));
       }
     }
+    verbatim_ = passthrough_.size() == in_cols_.size();
     for (const auto& name : clean_added_columns()) out_header_.push_back(name);
     writer_ = std::make_unique<io::CsvWriter>(output, out_header_);
     // Ring rows: the input row, then its speed and flags.
@@ -108,7 +109,14 @@ class Cleaner {
       row.resize(width_);
       row[in_cols_.size() + kSpeed] = std::hypot(row[vn_col_], row[ve_col_]);
       row[in_cols_.size() + kSpike] = 0.0;
-      ring_->push(row.data());
+      // Unchanged values pass through verbatim when the source offers its text: no re-formatting.
+      const std::string_view text = verbatim_ ? reader_.row_text() : std::string_view();
+      if (verbatim_ && !text.empty()) {
+        ring_->push(row.data(), text);
+      } else {
+        verbatim_ = false;
+        ring_->push(row.data());
+      }
       judge_ready(false);
     }
     judge_ready(true);
@@ -237,14 +245,21 @@ class Cleaner {
     }
     piece_end_t_ = t;
     std::size_t k = 0;
-    for (int c : passthrough_) out_row_[k++] = row[c];
+    if (!verbatim_) {
+      for (int c : passthrough_) out_row_[k++] = row[c];
+    }
+    const std::size_t derived = k;
     const double angles[3] = {row[yaw_col_], row[roll_col_], row[pitch_col_]};
     for (double a : angles) {
       out_row_[k++] = std::sin(a);
       out_row_[k++] = std::cos(a);
     }
     out_row_[k++] = pieces_ - 1;
-    writer_->row(out_row_.data(), out_row_.size());
+    if (verbatim_) {
+      writer_->row_after_text(ring_->text(seq), out_row_.data() + derived, k - derived);
+    } else {
+      writer_->row(out_row_.data(), k);
+    }
     last_written_t_ = t;
     ++written_;
   }
@@ -263,6 +278,7 @@ class Cleaner {
   std::vector<Bound> bounds_;
   int t_col_, roll_col_, pitch_col_, yaw_col_, vn_col_, ve_col_;
   std::size_t width_ = 0;
+  bool verbatim_ = false;  // rows carry their source text, written unchanged
   std::unique_ptr<RowRing> ring_;
   std::unique_ptr<io::CsvWriter> writer_;
   std::vector<double> scratch_, neighbours_, out_row_;

@@ -15,10 +15,28 @@ std::int64_t RowRing::push(const double* row) {
       std::copy(at(s), at(s) + width_, grown.data() + to * width_);
     }
     storage_.swap(grown);
+    if (!texts_.empty()) {
+      std::vector<std::string> grown_texts(new_capacity);
+      for (std::int64_t s = front_; s < end_; ++s)
+        grown_texts[static_cast<std::size_t>(s) & (new_capacity - 1)].swap(texts_[slot(s)]);
+      texts_.swap(grown_texts);
+    }
     capacity_ = new_capacity;
   }
   std::copy(row, row + width_, storage_.data() + slot(end_) * width_);
   return end_++;
+}
+
+}  // namespace wavedir::data
+
+namespace wavedir::data {
+
+std::int64_t RowRing::push(const double* row, std::string_view text) {
+  if (texts_.size() != capacity_) texts_.resize(capacity_);
+  const std::int64_t seq = push(row);
+  if (texts_.size() != capacity_) texts_.resize(capacity_);  // push may have grown the ring
+  texts_[slot(seq)].assign(text.data(), text.size());
+  return seq;
 }
 
 }  // namespace wavedir::data

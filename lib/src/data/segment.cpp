@@ -212,10 +212,16 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
     ++tr.rows;
     const double yaw = reader.number(c.yaw);
     headings[static_cast<std::size_t>(id)].add(yaw);
-    std::size_t k = 0;
-    for (int col : passthrough) row[k++] = reader.number(col);
-    row[k] = id;
-    writer.row(row.data(), row.size());
+    if (c.transect < 0) {
+      // Every input field passes through verbatim: only the transect id is formatted.
+      const double transect = id;
+      writer.row_after_text(reader.line_text(), &transect, 1);
+    } else {
+      std::size_t k = 0;
+      for (int col : passthrough) row[k++] = reader.number(col);
+      row[k] = id;
+      writer.row(row.data(), row.size());
+    }
     ++result.rows_out;
   }
   result.rows_in = index + 1;

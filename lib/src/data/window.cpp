@@ -197,25 +197,89 @@ Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& c
 
 namespace {
 
+// Per-feature mean and standard deviation over every (window, step) of the chosen windows.
+// Overlapping windows share rows, so each row counts as often as chosen windows contain it as
+// an input row: the same statistics as over the window tensor, at the cost of one pass over
+// the rows. A constant feature gets std 1 so standardization leaves it at zero.
+void feature_statistics(const std::vector<LogColumns>& logs, const std::vector<WindowRef>& windows,
+                        const std::vector<std::size_t>& chosen, int n, std::size_t F, std::vector<double>& mean,
+                        std::vector<double>& stddev) {
+  mean.assign(F, 0.0);
+  stddev.assign(F, 1.0);
+  std::vector<std::vector<std::int64_t>> weight(logs.size());
+  for (std::size_t k = 0; k < logs.size(); ++k) weight[k].assign(static_cast<std::size_t>(logs[k].rows()) + 1, 0);
+  for (auto i : chosen) {  // difference array: +1 at the first input row, -1 after the last
+    auto& w = weight[static_cast<std::size_t>(windows[i].trajectory)];
+    w[static_cast<std::size_t>(windows[i].start)] += 1;
+    w[static_cast<std::size_t>(windows[i].start + n - 1)] -= 1;
+  }
+  double total = 0.0;
+  std::vector<double> sum(F, 0.0), sum2(F, 0.0);
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    auto& w = weight[k];
+    for (std::size_t r = 1; r < w.size(); ++r) w[r] += w[r - 1];
+    for (std::size_t r = 0; r + 1 < w.size(); ++r) total += static_cast<double>(w[r]);
+    for (std::size_t f = 0; f < F; ++f) {
+      const auto& x = logs[k].features[f];
+      double s = 0.0;
+      for (std::size_t r = 0; r < x.size(); ++r) s += static_cast<double>(w[r]) * x[r];
+      sum[f] += s;
+    }
+  }
+  if (total == 0.0) return;
+  for (std::size_t f = 0; f < F; ++f) mean[f] = sum[f] / total;
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    for (std::size_t f = 0; f < F; ++f) {
+      const auto& x = logs[k].features[f];
+      double s = 0.0;
+      for (std::size_t r = 0; r < x.size(); ++r) {
+        const double d = x[r] - mean[f];
+        s += static_cast<double>(weight[k][r]) * d * d;
+      }
+      sum2[f] += s;
+    }
+  }
+  for (std::size_t f = 0; f < F; ++f) {
+    const double sd = std::sqrt(sum2[f] / total);
+    stddev[f] = sd > 1e-12 ? sd : 1.0;
+  }
+}
+
+// The standardized features of one log, row-major [rows, F] float, so that a window's input
+// is one contiguous block of (n - 1) * F values.
+std::vector<float> standardized_rows(const LogColumns& log, const std::vector<double>& mean,
+                                     const std::vector<double>& stddev) {
+  const std::size_t F = log.features.size(), rows = static_cast<std::size_t>(log.rows());
+  std::vector<float> out(rows * F);
+  for (std::size_t f = 0; f < F; ++f) {
+    const auto& x = log.features[f];
+    const double m = mean[f], inv = 1.0 / stddev[f];
+    for (std::size_t r = 0; r < rows; ++r) out[r * F + f] = static_cast<float>((x[r] - m) * inv);
+  }
+  return out;
+}
+
 WindowSet build_set(const std::vector<LogColumns>& logs, const std::vector<WindowRef>& windows,
-                    const std::vector<std::size_t>& chosen, int n, const std::vector<std::string>& features) {
+                    const std::vector<std::size_t>& chosen, int n, const std::vector<std::string>& features,
+                    const std::vector<double>& mean, const std::vector<double>& stddev) {
   WindowSet set;
   set.count = static_cast<std::int64_t>(chosen.size());
   set.steps = n - 1;
   set.features = static_cast<std::int64_t>(features.size());
   set.n = n;
   set.feature_names = features;
-  set.X.resize(static_cast<std::size_t>(set.count * set.steps * set.features));
+  set.feature_mean = mean;
+  set.feature_std = stddev;
+  const std::size_t F = features.size(), block = static_cast<std::size_t>(set.steps) * F;
+  set.X.resize(static_cast<std::size_t>(set.count) * block);
   set.y.resize(static_cast<std::size_t>(set.count * 2));
-  const std::size_t F = features.size();
+  std::vector<std::vector<float>> rows(logs.size());
   for (std::size_t i = 0; i < chosen.size(); ++i) {
     const auto& w = windows[chosen[i]];
-    const auto& log = logs[static_cast<std::size_t>(w.trajectory)];
-    float* x = set.X.data() + i * static_cast<std::size_t>(set.steps) * F;
-    for (std::int64_t t = 0; t < set.steps; ++t) {
-      const auto row = static_cast<std::size_t>(w.start + t);
-      for (std::size_t f = 0; f < F; ++f) x[static_cast<std::size_t>(t) * F + f] = static_cast<float>(log.features[f][row]);
-    }
+    const auto k = static_cast<std::size_t>(w.trajectory);
+    const auto& log = logs[k];
+    if (rows[k].empty()) rows[k] = standardized_rows(log, mean, stddev);
+    std::copy_n(rows[k].data() + static_cast<std::size_t>(w.start) * F, block, set.X.data() + i * block);
     const auto target = static_cast<std::size_t>(w.start + n - 1);
     const double rel = relative_direction(log.yaw[target], log.wave_dir_rad[target]);
     set.y[2 * i] = static_cast<float>(std::cos(rel));
@@ -226,41 +290,6 @@ WindowSet build_set(const std::vector<LogColumns>& logs, const std::vector<Windo
     set.trajectory.push_back(w.trajectory);
   }
   return set;
-}
-
-// Per-feature mean and standard deviation over every (window, step) of `set`. A constant
-// feature gets std 1 so standardization leaves it at zero instead of dividing by zero.
-void feature_statistics(const WindowSet& set, std::vector<double>& mean, std::vector<double>& stddev) {
-  const auto F = static_cast<std::size_t>(set.features);
-  mean.assign(F, 0.0);
-  stddev.assign(F, 1.0);
-  const std::size_t rows = static_cast<std::size_t>(set.count * set.steps);
-  if (rows == 0) return;
-  std::vector<double> sum(F, 0.0), sum2(F, 0.0);
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t f = 0; f < F; ++f) sum[f] += set.X[r * F + f];
-  }
-  for (std::size_t f = 0; f < F; ++f) mean[f] = sum[f] / static_cast<double>(rows);
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t f = 0; f < F; ++f) {
-      const double d = set.X[r * F + f] - mean[f];
-      sum2[f] += d * d;
-    }
-  }
-  for (std::size_t f = 0; f < F; ++f) {
-    const double sd = std::sqrt(sum2[f] / static_cast<double>(rows));
-    stddev[f] = sd > 1e-12 ? sd : 1.0;
-  }
-}
-
-void apply_statistics(WindowSet& set, const std::vector<double>& mean, const std::vector<double>& stddev) {
-  const auto F = static_cast<std::size_t>(set.features);
-  const std::size_t rows = static_cast<std::size_t>(set.count * set.steps);
-  for (std::size_t r = 0; r < rows; ++r) {
-    for (std::size_t f = 0; f < F; ++f) set.X[r * F + f] = static_cast<float>((set.X[r * F + f] - mean[f]) / stddev[f]);
-  }
-  set.feature_mean = mean;
-  set.feature_std = stddev;
 }
 
 double median_step(const std::vector<LogColumns>& logs) {
@@ -309,13 +338,12 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
   if (split.train.empty()) throw DataError("the split left no training window");
 
   WindowResult result;
-  result.train = build_set(logs, windows, split.train, config.n, features);
-  result.test = build_set(logs, windows, split.test, config.n, features);
   std::vector<double> mean, stddev;
-  feature_statistics(result.train, mean, stddev);
-  apply_statistics(result.train, mean, stddev);
-  if (config.standardize == "per_split") feature_statistics(result.test, mean, stddev);
-  apply_statistics(result.test, mean, stddev);
+  feature_statistics(logs, windows, split.train, config.n, features.size(), mean, stddev);
+  result.train = build_set(logs, windows, split.train, config.n, features, mean, stddev);
+  if (config.standardize == "per_split")
+    feature_statistics(logs, windows, split.test, config.n, features.size(), mean, stddev);
+  result.test = build_set(logs, windows, split.test, config.n, features, mean, stddev);
 
   nlohmann::json provenance = nlohmann::json::array();
   for (const auto& log : logs) provenance.push_back({{"path", log.path}, {"rows", log.rows()}});

@@ -51,6 +51,7 @@ struct CsvReader::Impl {
   std::int64_t header_line = 0;
   std::vector<std::string> header;
   std::vector<std::string_view> fields;  // views into `buffer`, valid until the next refill
+  std::string_view current_line;         // the row handed out by next(), also a view
 
   ~Impl() {
     if (file != nullptr) std::fclose(file);
@@ -177,6 +178,7 @@ bool CsvReader::next() {
     return false;
   }
   impl_->split(line);
+  impl_->current_line = line;
   if (impl_->fields.size() != impl_->header.size())
     throw DataError(located(impl_->path, impl_->line_number, 0,
                             "expected " + std::to_string(impl_->header.size()) + " fields, found " + std::to_string(impl_->fields.size())));
@@ -184,6 +186,7 @@ bool CsvReader::next() {
 }
 
 std::int64_t CsvReader::line() const { return impl_->line_number; }
+std::string_view CsvReader::line_text() const { return impl_->current_line; }
 std::size_t CsvReader::field_count() const { return impl_->fields.size(); }
 
 std::string_view CsvReader::field(int column) const {
@@ -249,6 +252,24 @@ void CsvWriter::row(const double* values, std::size_t count) {
   char* out = buffer_.data() + start;
   for (std::size_t i = 0; i < count; ++i) {
     if (i > 0) *out++ = separator_;
+    out = write_number(out, values[i]);
+  }
+  *out++ = '\n';
+  buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
+  if (buffer_.size() >= kWriteFlushBytes) {
+    file_.write(buffer_);
+    buffer_.clear();
+  }
+}
+
+void CsvWriter::row_after_text(std::string_view fields_text, const double* values, std::size_t count) {
+  const std::size_t start = buffer_.size();
+  buffer_.resize(start + fields_text.size() + count * (kMaxNumberChars + 1) + 1);
+  char* out = buffer_.data() + start;
+  std::memcpy(out, fields_text.data(), fields_text.size());
+  out += fields_text.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    *out++ = separator_;
     out = write_number(out, values[i]);
   }
   *out++ = '\n';

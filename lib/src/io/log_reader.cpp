@@ -15,6 +15,7 @@ class CanonicalLogReader : public LogReader {
   const std::vector<std::string>& columns() const override { return reader_.header(); }
   std::int64_t line() const override { return reader_.line(); }
   const std::string& path() const override { return reader_.path(); }
+  std::string_view row_text() const override { return reader_.line_text(); }
 
   bool next(std::vector<double>& row) override {
     if (!reader_.next()) return false;

@@ -207,7 +207,10 @@ const std::string& SafetensorsFile::meta(const std::string& key) const {
 // Layout of the Python library: compact JSON, "__metadata__" first (left out when empty),
 // tensors by name with data_offsets in that order, the header padded with spaces to a
 // multiple of 8 bytes so that the data starts aligned.
-std::string SafetensorsFile::serialize() const {
+namespace {
+// The 8-byte length and the JSON header (padded with spaces to a multiple of 8), as the Python
+// library writes them; the tensors' bytes follow in name order.
+std::string header_block(const std::map<std::string, std::string>& metadata, const std::map<std::string, Tensor>& tensors) {
   OrderedJson header = OrderedJson::object();
   if (!metadata.empty()) {
     OrderedJson meta = OrderedJson::object();
@@ -225,17 +228,26 @@ std::string SafetensorsFile::serialize() const {
   }
   std::string header_text = header.dump();
   header_text.append((8 - header_text.size() % 8) % 8, ' ');
-
-  std::string bytes(8, '\0');
+  std::string block(8, '\0');
   const std::uint64_t length = header_text.size();
-  std::memcpy(bytes.data(), &length, 8);
-  bytes.reserve(8 + header_text.size() + offset);
-  bytes += header_text;
+  std::memcpy(block.data(), &length, 8);
+  return block + header_text;
+}
+}  // namespace
+
+std::string SafetensorsFile::serialize() const {
+  std::string bytes = header_block(metadata, tensors);
   for (const auto& entry : tensors) bytes.append(reinterpret_cast<const char*>(entry.second.bytes.data()), entry.second.bytes.size());
   return bytes;
 }
 
-void SafetensorsFile::save(const std::string& path) const { write_file_atomic(path, serialize()); }
+// Streams the tensors to the file instead of building the whole file in memory first.
+void SafetensorsFile::save(const std::string& path) const {
+  AtomicFile file(path);
+  file.write(header_block(metadata, tensors));
+  for (const auto& entry : tensors) file.write(entry.second.bytes.data(), entry.second.bytes.size());
+  file.commit();
+}
 
 SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::string& source) {
   HeaderParser parser(source);

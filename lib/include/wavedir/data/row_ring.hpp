@@ -3,6 +3,8 @@
 // Storage grows by doubling and is reused, so a streaming stage allocates only while its
 // look-back/look-ahead window is still widening.
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace wavedir::data {
@@ -12,6 +14,9 @@ class RowRing {
   explicit RowRing(std::size_t width) : width_(width) {}
 
   std::int64_t push(const double* row);              // returns the new row's sequence number
+  // The same, keeping a copy of the row's source text (string capacity is reused per slot).
+  std::int64_t push(const double* row, std::string_view text);
+  std::string_view text(std::int64_t seq) const { return texts_[slot(seq)]; }
   const double* at(std::int64_t seq) const { return storage_.data() + slot(seq) * width_; }
   double* at(std::int64_t seq) { return storage_.data() + slot(seq) * width_; }
   void pop_front() { ++front_; }
@@ -26,6 +31,7 @@ class RowRing {
   std::size_t capacity_ = 0;  // rows; a power of two
   std::int64_t front_ = 0, end_ = 0;
   std::vector<double> storage_;
+  std::vector<std::string> texts_;  // per slot; empty unless push(row, text) is used
 };
 
 }  // namespace wavedir::data

@@ -41,6 +41,8 @@ class CsvReader {
   // The cell as a number. Empty cells, "nan" and "NaN" give NaN; "inf"/"-inf" give infinities.
   // DataError "file:L:C: non-numeric value 'abc' in column 'x'" otherwise.
   double number(int column) const;
+  // The current row's text as it is in the file (without the line break), valid until next().
+  std::string_view line_text() const;
 
  private:
   struct Impl;
@@ -57,6 +59,10 @@ class CsvWriter {
   CsvWriter(const std::string& path, const std::vector<std::string>& header, char separator = ',');
   void row(const double* values, std::size_t count);  // count must equal the header's size
   void row(const std::vector<double>& values) { row(values.data(), values.size()); }
+  // A row whose leading fields are `fields_text` verbatim (already separated, e.g. an input
+  // line passed through unchanged), followed by `count` numbers. The caller guarantees that
+  // the text holds header-size - count fields.
+  void row_after_text(std::string_view fields_text, const double* values, std::size_t count);
   void commit();
   const std::string& path() const;
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wavedir::io {
@@ -22,6 +23,9 @@ class LogReader {
   virtual const std::string& path() const = 0;
   // Nominal rate of the log in Hz when the source states it (format's rate_hz), else 0.
   virtual double rate_hz() const { return 0.0; }
+  // The current row's text when the source is a comma-separated canonical CSV (so a stage can
+  // pass unchanged values through verbatim instead of re-formatting them); empty otherwise.
+  virtual std::string_view row_text() const { return {}; }
 };
 
 // Opens `input`: a canonical CSV when `format_path` is empty, else an export described by the
