@@ -48,6 +48,17 @@ MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, cons
   s.north = guidance.waypoints()[0].north;
   s.east = guidance.waypoints()[0].east;
   s.yaw = guidance.leg_heading(0);
+  {
+    // Start on the waves' quasi-static solution (floating with the surface, carried by the
+    // orbital velocity) rather than level and still in a moving sea, which would kick the
+    // first seconds of the log.
+    const HullForcing f0 = hull_forcing(waves, cfg.vehicle.hull, s.north, s.east, s.yaw, wave_time_offset_s);
+    s.heave = -f0.eta;
+    s.roll = -f0.slope_y;
+    s.pitch = f0.slope_x;
+    s.drift_n = f0.vel_n;
+    s.drift_e = f0.vel_e;
+  }
 
   const auto& cols = log_columns();
   out.log.columns = cols;
