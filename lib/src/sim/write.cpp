@@ -7,9 +7,18 @@
 #include "wavedir/sim/simulate.hpp"
 
 namespace wavedir::sim {
+namespace {
+
+void make_output_dir(const std::string& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (!std::filesystem::is_directory(out_dir)) throw DataError(out_dir + ": cannot create the output folder");
+}
+
+}  // namespace
 
 void write_simulation(const SimResult& res, const std::string& out_dir, const nlohmann::json& resolved_config) {
-  if (!std::filesystem::is_directory(out_dir)) throw DataError(out_dir + ": output folder does not exist");
+  make_output_dir(out_dir);
   const std::filesystem::path dir(out_dir);
   // All files go to temporaries first; nothing is renamed before every CSV is complete.
   std::vector<io::CsvWriter> writers;
@@ -26,7 +35,7 @@ void write_simulation(const SimResult& res, const std::string& out_dir, const nl
 
 void write_simulation(const SimConfig& config, const std::string& out_dir, const ProgressCallback& progress,
                       const nlohmann::json& resolved_config) {
-  if (!std::filesystem::is_directory(out_dir)) throw DataError(out_dir + ": output folder does not exist");
+  make_output_dir(out_dir);  // before the work, so a bad --out fails at once
   write_simulation(simulate(config, progress), out_dir, resolved_config);
 }
 

@@ -53,8 +53,8 @@ SimResult simulate(const SimConfig& config, const ProgressCallback& progress = {
 // `resolved_config` (the resolved simulate section) is stored under "config" when not null.
 nlohmann::json truth_json(const SimResult& result, const nlohmann::json& resolved_config = nullptr);
 
-// Writes DIR/traj_NN.csv (one per trajectory) and DIR/truth.json, each atomically. DIR must
-// exist.
+// Writes DIR/traj_NN.csv (one per trajectory) and DIR/truth.json, each atomically (DIR is
+// created when missing; DataError when it cannot be).
 void write_simulation(const SimResult& result, const std::string& out_dir,
                       const nlohmann::json& resolved_config = nullptr);
 // simulate() then write_simulation().
