@@ -13,7 +13,7 @@ import os
 
 import torch
 
-from torch_models import CNNModel, LSTMModel, MLPModel
+from torch_models import CNNModel, LSTMModel, MLPModel, MLSTMModel
 
 F, H, L, B, T = 4, 3, 2, 3, 5
 ADAM_LR, ADAM_STEPS = 0.01, 5
@@ -111,6 +111,8 @@ def baselines():
     baseline_fixture("mlp", MLPModel(4, 3, [5, 4]), cfg, 3, "MLP 12 -> 5 -> 4 -> 2")
     cfg = {"type": "cnn", "features": 3, "steps": 5, "channels": [4, 3], "kernel": 3}
     baseline_fixture("cnn", CNNModel(3, [4, 3], 3), cfg, 3, "CNN conv 4, conv 3 (k 3), mean pool, head")
+    cfg = {"type": "mlstm", "features": 4, "steps": 5, "hidden": 3, "layers": 2}
+    baseline_fixture("mlstm", MLSTMModel(4, 3, 2), cfg, 3, "2-layer mLSTM + Linear head")
 
 
 if __name__ == "__main__":

@@ -64,10 +64,53 @@ class CNNModel(nn.Module):
         return self.head(z.mean(-1))
 
 
+class MLSTMCell(nn.Module):
+    """One multiplicative LSTM layer (Krause et al. 2016), zero initial state:
+    m_t = (W_mx x_t) * (W_mh h_{t-1}); [i f g o] = W_x x_t + b + W_m m_t (nn.LSTM's gate order)."""
+
+    def __init__(self, inputs, hidden):
+        super().__init__()
+        self.wmx = nn.Linear(inputs, hidden, bias=False)
+        self.wmh = nn.Linear(hidden, hidden, bias=False)
+        self.wx = nn.Linear(inputs, 4 * hidden)
+        self.wm = nn.Linear(hidden, 4 * hidden, bias=False)
+
+    def forward(self, x):  # (B, T, In) -> (B, T, H)
+        B, T, _ = x.shape
+        H = self.wmh.weight.shape[0]
+        mx, gx = self.wmx(x), self.wx(x)
+        h = x.new_zeros(B, H)
+        c = x.new_zeros(B, H)
+        out = []
+        for t in range(T):
+            m = mx[:, t] * self.wmh(h)
+            i, f, g, o = (gx[:, t] + self.wm(m)).chunk(4, 1)
+            c = torch.sigmoid(f) * c + torch.sigmoid(i) * torch.tanh(g)
+            h = torch.sigmoid(o) * torch.tanh(c)
+            out.append(h)
+        return torch.stack(out, 1)
+
+
+class MLSTMModel(nn.Module):
+    """wavedir's "mlstm": stacked MLSTMCell layers + Linear on the top layer's last hidden state."""
+
+    def __init__(self, features, hidden=20, layers=1):
+        super().__init__()
+        self.cells = nn.ModuleList(MLSTMCell(features if k == 0 else hidden, hidden) for k in range(layers))
+        self.head = nn.Linear(hidden, 2)
+
+    def forward(self, x):
+        for cell in self.cells:
+            x = cell(x)
+        return self.head(x[:, -1])
+
+
 def build_model(config):
     """The twin of a wavedir model config ({"type", "features", "steps", ...})."""
     if config["type"] == "lstm":
         return LSTMModel(config["features"], config.get("hidden", 20), config.get("layers", 1))
+    if config["type"] == "mlstm":
+        return MLSTMModel(config["features"], config.get("hidden", 20), config.get("layers", 1))
     if config["type"] == "mlp":
         return MLPModel(config["features"], config["steps"], config.get("units", (64, 64)))
     if config["type"] == "cnn":

@@ -97,3 +97,20 @@ TEST_CASE("the CNN's gradients match central differences", "[models][cnn]") {
   check_model_gradients({{"type", "cnn"}, {"features", 2}, {"steps", 4}, {"channels", {3}}, {"kernel", 5}}, 4, 2.0);
   check_batch_independence({{"type", "cnn"}, {"features", 4}, {"steps", 6}, {"channels", {8, 5}}});
 }
+
+TEST_CASE("the mLSTM has the twin's keys and hidden 20, 1 layer by default", "[models][mlstm]") {
+  auto m = make_model<float>({{"type", "mlstm"}, {"features", 26}, {"steps", 9}});
+  const std::vector<std::pair<std::string, std::vector<std::int64_t>>> expected = {
+      {"cells.0.wmx.weight", {20, 26}}, {"cells.0.wmh.weight", {20, 20}}, {"cells.0.wx.weight", {80, 26}},
+      {"cells.0.wx.bias", {80}},        {"cells.0.wm.weight", {80, 20}},  {"head.weight", {2, 20}},
+      {"head.bias", {2}}};
+  CHECK(table_of(*m) == expected);
+  // The peer's count: T (F H + H H + F 4H + H 4H) + 2H.
+  CHECK(m->macs_per_window() == 9.0 * (26 * 20 + 400 + 26 * 80 + 20 * 80) + 40);
+}
+
+TEST_CASE("the mLSTM's gradients match central differences", "[models][mlstm]") {
+  check_model_gradients({{"type", "mlstm"}, {"features", 3}, {"steps", 4}, {"hidden", 4}, {"layers", 2}}, 5, 2.0);
+  check_model_gradients({{"type", "mlstm"}, {"features", 2}, {"steps", 1}, {"hidden", 3}, {"layers", 1}}, 6, 2.0);
+  check_batch_independence({{"type", "mlstm"}, {"features", 5}, {"steps", 6}, {"hidden", 7}, {"layers", 2}});
+}

@@ -106,3 +106,8 @@ TEST_CASE("the CNN matches its PyTorch twin", "[models][cnn][torch]") {
   check_against_torch<double>("cnn", 1e-10, 1e-12);
   check_against_torch<float>("cnn", 1e-4, 1e-6);
 }
+
+TEST_CASE("the mLSTM matches its PyTorch twin", "[models][mlstm][torch]") {
+  check_against_torch<double>("mlstm", 1e-10, 1e-12);
+  check_against_torch<float>("mlstm", 1e-4, 1e-6);
+}

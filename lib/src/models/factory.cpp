@@ -5,6 +5,7 @@
 #include "wavedir/models/cnn_model.hpp"
 #include "wavedir/models/lstm_model.hpp"
 #include "wavedir/models/mlp_model.hpp"
+#include "wavedir/models/mlstm_model.hpp"
 #include "wavedir/models/model.hpp"
 
 namespace wavedir::models {
@@ -20,7 +21,7 @@ bool model_available(const std::string& type) {
 }
 
 const std::vector<std::string>& available_model_types() {
-  static const std::vector<std::string> types = {"lstm", "mlp", "cnn"};
+  static const std::vector<std::string> types = {"lstm", "mlstm", "mlp", "cnn"};
   return types;
 }
 
@@ -76,6 +77,8 @@ std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t
   std::unique_ptr<Model<T>> model;
   if (type == "lstm")
     model = std::make_unique<LstmModel<T>>(features, steps, positive_int(config, "hidden", 20), positive_int(config, "layers", 1));
+  else if (type == "mlstm")
+    model = std::make_unique<MlstmModel<T>>(features, steps, positive_int(config, "hidden", 20), positive_int(config, "layers", 1));
   else if (type == "mlp")
     model = std::make_unique<MlpModel<T>>(features, steps, positive_int_list(config, "units", {64, 64}));
   else if (type == "cnn")

@@ -1,0 +1,138 @@
+#include "wavedir/models/mlstm_model.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/nn/linear.hpp"
+
+namespace wavedir::models {
+
+template <typename T>
+MlstmModel<T>::MlstmModel(Index features, Index steps, Index hidden, Index layers)
+    : Model<T>(features, steps), hidden_(hidden), layers_(layers) {
+  if (features < 1 || steps < 1 || hidden < 1 || layers < 1)
+    throw ConfigError("mlstm: features, steps, hidden and layers must all be at least 1");
+  const std::int64_t H = hidden;
+  for (Index l = 0; l < layers; ++l) {
+    const std::string k = "cells." + std::to_string(l) + ".";
+    this->add_parameter(k + "wmx.weight", {H, input(l)});
+    this->add_parameter(k + "wmh.weight", {H, H});
+    this->add_parameter(k + "wx.weight", {4 * H, input(l)});
+    this->add_parameter(k + "wx.bias", {4 * H});
+    this->add_parameter(k + "wm.weight", {4 * H, H});
+  }
+  this->add_parameter("head.weight", {2, H});
+  this->add_parameter("head.bias", {2});
+  this->allocate_parameters();
+  for (Index l = 0; l < layers; ++l) layer_offset_.push_back(this->parameter("cells." + std::to_string(l) + ".wmx.weight").offset);
+  head_offset_ = this->parameter("head.weight").offset;
+}
+
+template <typename T>
+nlohmann::json MlstmModel<T>::config() const {
+  return {{"type", "mlstm"}, {"features", this->features_}, {"steps", this->steps_}, {"hidden", hidden_}, {"layers", layers_}};
+}
+
+template <typename T>
+void MlstmModel<T>::reset_parameters(Rng& rng) {
+  // Each tensor is an nn.Linear: U(-1/sqrt(fan_in), 1/sqrt(fan_in)), in table order.
+  for (Index l = 0; l < layers_; ++l) {
+    T* w = this->params() + layer_offset_[std::size_t(l)];
+    const Index H = hidden_, In = input(l);
+    const double bi = 1.0 / std::sqrt(double(In)), bh = 1.0 / std::sqrt(double(H));
+    fill_uniform(w, H * In, bi, rng);                        // wmx
+    fill_uniform(w + H * In, H * H, bh, rng);                // wmh
+    fill_uniform(w + H * In + H * H, 4 * H * In + 4 * H, bi, rng);  // wx weight and bias
+    fill_uniform(w + H * In + H * H + 4 * H * (In + 1), 4 * H * H, bh, rng);  // wm
+  }
+  fill_uniform(this->params() + head_offset_, 2 * hidden_ + 2, 1.0 / std::sqrt(double(hidden_)), rng);
+}
+
+template <typename T>
+double MlstmModel<T>::macs_per_window() const {
+  double m = 0;
+  for (Index l = 0; l < layers_; ++l) m += nn::mlstm_macs_per_window(input(l), hidden_, this->steps_);
+  return m + 2.0 * double(hidden_);
+}
+
+template <typename T>
+nn::MlstmParams<T> MlstmModel<T>::layer_params(Index layer) const {
+  const T* w = this->params() + layer_offset_[std::size_t(layer)];
+  const Index H = hidden_, In = input(layer);
+  return {w, w + H * In, w + H * In + H * H, w + H * In + H * H + 4 * H * In, w + H * In + H * H + 4 * H * (In + 1)};
+}
+
+template <typename T>
+nn::MlstmGrads<T> MlstmModel<T>::layer_grads(Index layer) {
+  T* w = this->grads() + layer_offset_[std::size_t(layer)];
+  const Index H = hidden_, In = input(layer);
+  return {w, w + H * In, w + H * In + H * H, w + H * In + H * H + 4 * H * In, w + H * In + H * H + 4 * H * (In + 1)};
+}
+
+template <typename T>
+void MlstmModel<T>::reserve(Index batch) {
+  if (batch <= this->capacity_) return;
+  const Index H = hidden_, TB = this->steps_ * batch;
+  const nn::MlstmSizes z = nn::mlstm_sizes(layer_shape(0, batch));  // the input width does not matter
+  const Index per_layer = z.mx + z.mh + z.m + z.gates + z.h + z.c + z.tanh_c;
+  const Index total = this->features_ * TB + layers_ * per_layer + 2 * batch + z.dgates + z.dmx + z.dmh + z.dm + z.dh +
+                      z.dc + 2 * H * TB + H * batch;
+  arena_.assign(std::size_t(total), T(0));
+  T* p = arena_.data();
+  auto take = [&p](Index n) { T* q = p; p += n; return q; };
+  x_tm_ = take(this->features_ * TB);
+  cache_.resize(std::size_t(layers_));
+  for (auto& c : cache_) {
+    c.mx = take(z.mx);
+    c.mh = take(z.mh);
+    c.m = take(z.m);
+    c.gates = take(z.gates);
+    c.h = take(z.h);
+    c.c = take(z.c);
+    c.tanh_c = take(z.tanh_c);
+  }
+  out_ = take(2 * batch);
+  work_ = {take(z.dgates), take(z.dmx), take(z.dmh), take(z.dm), take(z.dh), take(z.dc)};
+  dseq_[0] = take(H * TB);
+  dseq_[1] = take(H * TB);
+  dlast_ = take(H * batch);
+  this->capacity_ = batch;
+}
+
+template <typename T>
+const T* MlstmModel<T>::forward(const T* x, Index batch) {
+  reserve(batch);
+  batch_ = batch;
+  const Index F = this->features_, Tn = this->steps_, H = hidden_;
+  for (Index b = 0; b < batch; ++b)
+    for (Index t = 0; t < Tn; ++t)
+      std::memcpy(x_tm_ + (t * batch + b) * F, x + (b * Tn + t) * F, sizeof(T) * std::size_t(F));
+  const T* in = x_tm_;
+  for (Index l = 0; l < layers_; ++l) {
+    nn::mlstm_forward(layer_shape(l, batch), in, layer_params(l), cache_[std::size_t(l)]);
+    in = cache_[std::size_t(l)].h + H * batch;
+  }
+  const T* w = this->params() + head_offset_;
+  nn::linear_forward(out_, cache_.back().h + Tn * H * batch, w, w + 2 * H, H, Index(2), batch);
+  return out_;
+}
+
+template <typename T>
+void MlstmModel<T>::backward(const T* dout) {
+  const Index B = batch_, Tn = this->steps_, H = hidden_;
+  const T* w = this->params() + head_offset_;
+  T* gw = this->grads() + head_offset_;
+  nn::linear_backward(dlast_, gw, gw + 2 * H, dout, cache_.back().h + Tn * H * B, w, H, Index(2), B);
+  for (Index l = layers_ - 1; l >= 0; --l) {
+    const T* in = l == 0 ? x_tm_ : cache_[std::size_t(l - 1)].h + H * B;
+    const bool top = l == layers_ - 1;
+    nn::mlstm_backward<T>(layer_shape(l, B), in, layer_params(l), cache_[std::size_t(l)], top ? nullptr : dseq_[(l + 1) % 2],
+                          top ? dlast_ : nullptr, l == 0 ? nullptr : dseq_[l % 2], layer_grads(l), work_);
+  }
+}
+
+template class MlstmModel<float>;
+template class MlstmModel<double>;
+
+}  // namespace wavedir::models
