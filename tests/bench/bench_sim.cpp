@@ -54,8 +54,8 @@ void BM_HullForcing400(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SeaScenario_1thread)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_SeaScenario_2threads)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_PoolScenario_1thread)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_SeaScenario_1thread)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SeaScenario_2threads)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_PoolScenario_1thread)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(BM_HullForcing400)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
