@@ -104,3 +104,21 @@ TEST_CASE("the factory names unknown and not yet available model types", "[model
   CHECK(ok->config()["layers"] == 1);
   CHECK(ok->macs_per_window() == 9.0 * 80 * 46 + 40);
 }
+
+TEST_CASE("the single-window path matches forward and follows parameter changes", "[models][lstm]") {
+  auto m = make_model<float>({{"type", "lstm"}, {"features", 4}, {"steps", 5}, {"hidden", 6}, {"layers", 3}}, 9);
+  Rng rng(10);
+  std::vector<float> x(5 * 4);
+  for (auto& v : x) v = float(rng.normal());
+  float fast[2];
+  m->forward_single(x.data(), fast);
+  const float* slow = m->forward(x.data(), 1);
+  CHECK(fast[0] == Approx(slow[0]).margin(1e-6));
+  CHECK(fast[1] == Approx(slow[1]).margin(1e-6));
+  // Writing through params() is seen by the next single-window call.
+  for (Index i = 0; i < m->num_params(); ++i) m->params()[i] *= 0.5f;
+  m->forward_single(x.data(), fast);
+  slow = m->forward(x.data(), 1);
+  CHECK(fast[0] == Approx(slow[0]).margin(1e-6));
+  CHECK(fast[1] == Approx(slow[1]).margin(1e-6));
+}

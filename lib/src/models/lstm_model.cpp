@@ -28,6 +28,18 @@ LstmModel<T>::LstmModel(Index features, Index steps, Index hidden, Index layers)
   for (Index l = 0; l < layers; ++l)
     layer_offset_.push_back(this->parameter("lstm.weight_ih_l" + std::to_string(l)).offset);
   head_offset_ = this->parameter("head.weight").offset;
+
+  Index total = 0;
+  for (Index l = 0; l < layers; ++l) {
+    single_offset_.push_back(total);
+    total += 4 * H * ((l == 0 ? features : hidden) + hidden + 1);
+  }
+  const Index work = 4 * H + H + 2 * H * steps;
+  single_.assign(std::size_t(total + work), T(0));
+  s_gates_ = single_.data() + total;
+  s_c_ = s_gates_ + 4 * H;
+  s_seq_[0] = s_c_ + H;
+  s_seq_[1] = s_seq_[0] + H * steps;
 }
 
 template <typename T>
@@ -118,7 +130,7 @@ const T* LstmModel<T>::forward(const T* x, Index batch) {
     input = c.h + H * batch;  // h_1..h_T feed the next layer
   }
   const T* h_last = cache_.back().h + Tn * H * batch;
-  const T* w = this->params() + head_offset_;
+  const T* w = static_cast<const Model<T>&>(*this).params() + head_offset_;  // const: no generation bump
   nn::linear_forward(out_, h_last, w, w + 2 * H, H, Index(2), batch);
   return out_;
 }
@@ -127,7 +139,7 @@ template <typename T>
 void LstmModel<T>::backward(const T* dout) {
   const Index B = batch_, Tn = this->steps_, H = hidden_;
   const T* h_last = cache_.back().h + Tn * H * B;
-  const T* w = this->params() + head_offset_;
+  const T* w = static_cast<const Model<T>&>(*this).params() + head_offset_;
   T* gw = this->grads() + head_offset_;
   nn::linear_backward(dlast_, gw, gw + 2 * H, dout, h_last, w, H, Index(2), B);
 
@@ -141,6 +153,53 @@ void LstmModel<T>::backward(const T* dout) {
     nn::lstm_backward<T>(layer_shape(l, B), input, layer_params(l), c, dy, dh_last, nullptr, dx, nullptr, nullptr,
                          layer_grads(l), work_);
   }
+}
+
+template <typename T>
+void LstmModel<T>::refresh_single() {
+  const Index H4 = 4 * hidden_;
+  for (Index l = 0; l < layers_; ++l) {
+    const Index in = l == 0 ? this->features_ : hidden_;
+    const nn::LstmParams<T> p = layer_params(l);
+    T* w = single_.data() + single_offset_[std::size_t(l)];
+    nn::MatMap<T>(w, H4, in) = nn::ConstWeightMap<T>(p.w_ih, H4, in);
+    nn::MatMap<T>(w + H4 * in, H4, hidden_) = nn::ConstWeightMap<T>(p.w_hh, H4, hidden_);
+    nn::VecMap<T>(w + H4 * (in + hidden_), H4) = nn::ConstVecMap<T>(p.b_ih, H4) + nn::ConstVecMap<T>(p.b_hh, H4);
+  }
+  single_generation_ = this->params_generation();
+}
+
+template <typename T>
+void LstmModel<T>::forward_single(const T* x, T* out) {
+  using Arr = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>>;
+  if (single_generation_ != this->params_generation()) refresh_single();
+  const Index H = hidden_, H4 = 4 * H, Tn = this->steps_;
+  const T* input = x;  // [In, T] column-major: a single window's row-major [T, F] as is
+  nn::VecMap<T> g(s_gates_, H4);
+  Arr gi(s_gates_, 2 * H), gg(s_gates_ + 2 * H, H), go(s_gates_ + 3 * H, H), gf(s_gates_ + H, H), c(s_c_, H);
+  const Arr ii(s_gates_, H);
+  for (Index l = 0; l < layers_; ++l) {
+    const Index in = l == 0 ? this->features_ : hidden_;
+    const T* w = single_.data() + single_offset_[std::size_t(l)];
+    const nn::ConstMatMap<T> Wih(w, H4, in), Whh(w + H4 * in, H4, H);
+    const nn::ConstVecMap<T> bias(w + H4 * (in + H), H4);
+    T* seq = s_seq_[l % 2];
+    c.setZero();
+    for (Index t = 0; t < Tn; ++t) {
+      g.noalias() = bias;
+      g.noalias() += Wih * nn::ConstVecMap<T>(input + t * in, in);
+      if (t > 0) g.noalias() += Whh * nn::ConstVecMap<T>(seq + (t - 1) * H, H);
+      gi = gi.logistic();  // i and f
+      gg = gg.tanh();
+      go = go.logistic();
+      c = gf * c + ii * gg;
+      Arr(seq + t * H, H) = go * c.tanh();
+    }
+    input = seq;
+  }
+  const T* h_last = s_seq_[(layers_ - 1) % 2] + (Tn - 1) * H;
+  const T* wh = static_cast<const Model<T>&>(*this).params() + head_offset_;
+  nn::linear_forward(out, h_last, wh, wh + 2 * H, H, Index(2), Index(1));
 }
 
 template class LstmModel<float>;

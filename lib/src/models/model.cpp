@@ -32,6 +32,13 @@ const ParamEntry& Model<T>::parameter(const std::string& name) const {
 }
 
 template <typename T>
+void Model<T>::forward_single(const T* x, T* out) {
+  const T* y = forward(x, 1);
+  out[0] = y[0];
+  out[1] = y[1];
+}
+
+template <typename T>
 void Model<T>::zero_grad() {
   std::fill(grads_.begin(), grads_.end(), T(0));
 }

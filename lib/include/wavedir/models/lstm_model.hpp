@@ -21,6 +21,9 @@ class LstmModel final : public Model<T> {
   void reserve(Index batch) override;
   const T* forward(const T* x, Index batch) override;
   void backward(const T* dout) override;
+  // Step by step with column-major copies of the weights: matrix-vector products over
+  // contiguous columns instead of PyTorch's row-major rows (several times faster at batch 1).
+  void forward_single(const T* x, T* out) override;
   double macs_per_window() const override;
 
   Index hidden() const { return hidden_; }
@@ -45,6 +48,14 @@ class LstmModel final : public Model<T> {
   nn::LstmBackwardWork<T> work_{};       // shared by the layers
   T* dseq_[2] = {nullptr, nullptr};      // [H, T*B] dL/dh of a layer's output sequence (ping-pong)
   T* dlast_ = nullptr;                   // [H, B] dL/dh_T from the head
+
+  // The single-window path: per layer W_ih, W_hh column-major and b_ih + b_hh, then gates [4H],
+  // cell [H] and two [H, T] sequences; sized at construction.
+  void refresh_single();
+  nn::AlignedVector<T> single_;
+  std::vector<Index> single_offset_;  // per layer: start of its W_ih copy in single_
+  T *s_gates_ = nullptr, *s_c_ = nullptr, *s_seq_[2] = {nullptr, nullptr};
+  std::uint64_t single_generation_ = ~std::uint64_t(0);
 };
 
 }  // namespace wavedir::models

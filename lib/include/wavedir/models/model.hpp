@@ -53,6 +53,11 @@ class Model {
   // dout [B, 2] = dL/doutput for the last forward(). Parameter gradients ACCUMULATE into grads().
   virtual void backward(const T* dout) = 0;
 
+  // One window [steps, features] -> out[2], the latency path of streaming prediction; it does
+  // not disturb the last forward()'s cache. The default is forward(x, 1); a model may keep a
+  // faster layout of its weights, refreshed when params_generation() has moved on.
+  virtual void forward_single(const T* x, T* out);
+
   Index features() const { return features_; }
   Index steps() const { return steps_; }
   // Forward multiply-adds per window (matmuls only), for GFLOP/s figures.
@@ -61,8 +66,15 @@ class Model {
   const std::vector<ParamEntry>& parameter_table() const { return table_; }
   const ParamEntry& parameter(const std::string& name) const;
   Index num_params() const { return Index(params_.size()); }
-  T* params() { return params_.data(); }
+  // Writers get at the parameters through the non-const accessor, which counts the accesses so
+  // that derived copies of the weights know when to refresh. (Keep no such pointer across a
+  // forward_single() call while writing through it.)
+  T* params() {
+    ++params_generation_;
+    return params_.data();
+  }
   const T* params() const { return params_.data(); }
+  std::uint64_t params_generation() const { return params_generation_; }
   T* grads() { return grads_.data(); }
   const T* grads() const { return grads_.data(); }
   void zero_grad();
@@ -79,6 +91,7 @@ class Model {
  private:
   std::vector<ParamEntry> table_;
   nn::AlignedVector<T> params_, grads_;
+  std::uint64_t params_generation_ = 0;
 };
 
 // The model types of the `train.model.type` choice and which of them are implemented.

@@ -10,11 +10,9 @@ namespace wavedir::train {
 // [N, 2] (cos, sin) row-major for every window of `set`, in batches of `batch` windows.
 std::vector<float> predict(models::Model<float>& model, const data::WindowSet& set, nn::Index batch = 256);
 
-// One window [steps, F] -> out[2]. Allocation-free once the model has capacity >= 1.
+// One window [steps, F] -> out[2] through the model's single-window fast path; allocation-free.
 inline void predict_one(models::Model<float>& model, const float* window, float* out) {
-  const float* y = model.forward(window, 1);
-  out[0] = y[0];
-  out[1] = y[1];
+  model.forward_single(window, out);
 }
 
 }  // namespace wavedir::train
