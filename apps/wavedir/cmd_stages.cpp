@@ -110,7 +110,10 @@ void add_window_command(CLI::App& app) {
     const auto config = resolve_config({&data::window_section()}, o->common);
     const auto win = data::window_config_from_json(config["window"]);
     const auto start = std::chrono::steady_clock::now();
-    const auto result = data::make_windows(o->inputs, win);
+    auto result = data::make_windows(o->inputs, win);
+    // The checkpoint carries the window config so that eval can window new logs the same way.
+    result.train.info["window_config"] = config["window"];
+    result.test.info["window_config"] = config["window"];
     OutputDir dir(o->out);
     io::Report report("window");
     report.set_config(config);

@@ -4,7 +4,10 @@
 
 namespace wavedir::app {
 
+void add_simulate_command(CLI::App& app);
 void add_clean_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 void add_segment_command(CLI::App& app);
 void add_window_command(CLI::App& app);
 void add_check_command(CLI::App& app);

@@ -27,12 +27,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   app.parse_complete_callback([&] { spdlog::set_level(spdlog::level::from_str(log_level)); });
 
-  app::add_unavailable_command(app, "simulate", "simulate labelled USV logs in waves");
+  app::add_simulate_command(app);
   app::add_clean_command(app);
   app::add_segment_command(app);
   app::add_window_command(app);
-  app::add_unavailable_command(app, "train", "train a model on window files");
-  app::add_unavailable_command(app, "eval", "evaluate a model on windows or logs");
+  app::add_train_command(app);
+  app::add_eval_command(app);
   app::add_unavailable_command(app, "sweep", "run a hyperparameter grid");
   app::add_unavailable_command(app, "compare", "train and compare every model on the same windows");
   app::add_unavailable_command(app, "spectral", "training-free cross-spectral estimate");

@@ -81,7 +81,7 @@ class Cleaner {
     verbatim_ = passthrough_.size() == in_cols_.size();
     for (const auto& name : clean_added_columns()) out_header_.push_back(name);
     writer_ = std::make_unique<io::CsvWriter>(output, out_header_);
-    // Ring rows: the input row, then its speed and flags.
+    // Ring rows: the input row, then its spike flag.
     width_ = in_cols_.size() + kExtra;
     ring_ = std::make_unique<RowRing>(width_);
     scratch_.resize(2 * static_cast<std::size_t>(config.spike_half_window) + 1);
@@ -107,7 +107,6 @@ class Cleaner {
       }
       last_accepted_t_ = t;
       row.resize(width_);
-      row[in_cols_.size() + kSpeed] = std::hypot(row[vn_col_], row[ve_col_]);
       row[in_cols_.size() + kSpike] = 0.0;
       // Unchanged values pass through verbatim when the source offers its text: no re-formatting.
       const std::string_view text = verbatim_ ? reader_.row_text() : std::string_view();
@@ -136,7 +135,7 @@ class Cleaner {
   }
 
  private:
-  enum { kSpeed = 0, kSpike = 1, kExtra = 2 };
+  enum { kSpike = 0, kExtra = 1 };
   struct Bound {
     int col;
     double lo, hi;
@@ -190,18 +189,21 @@ class Cleaner {
         }
       }
     }
-    // Centred moving average of the horizontal speed, maintained incrementally.
+    // Centred moving average of the horizontal velocity VECTOR, maintained incrementally: the
+    // orbital velocity of a drifting hull averages out of the vector, not out of its magnitude.
     const double half_w = 0.5 * config_.stationary_window_s;
-    const std::size_t speed = in_cols_.size() + kSpeed;
     while (avg_hi_ < ring_->end_seq() && time_of(avg_hi_) <= t + half_w) {
-      speed_sum_ += ring_->at(avg_hi_)[speed];
+      vn_sum_ += ring_->at(avg_hi_)[vn_col_];
+      ve_sum_ += ring_->at(avg_hi_)[ve_col_];
       ++avg_hi_;
     }
     while (avg_lo_ < seq && time_of(avg_lo_) < t - half_w) {
-      speed_sum_ -= ring_->at(avg_lo_)[speed];
+      vn_sum_ -= ring_->at(avg_lo_)[vn_col_];
+      ve_sum_ -= ring_->at(avg_lo_)[ve_col_];
       ++avg_lo_;
     }
-    const double mean_speed = speed_sum_ / static_cast<double>(avg_hi_ - avg_lo_);
+    const double in_window = static_cast<double>(avg_hi_ - avg_lo_);
+    const double mean_speed = std::hypot(vn_sum_ / in_window, ve_sum_ / in_window);
     const bool slow = mean_speed < config_.stationary_speed;
     const bool gap = seq > 0 && prev_judged_t_ > -std::numeric_limits<double>::infinity() && t - prev_judged_t_ > config_.gap_s;
     prev_judged_t_ = t;
@@ -286,7 +288,7 @@ class Cleaner {
   double last_accepted_t_ = -std::numeric_limits<double>::infinity();
   double prev_judged_t_ = -std::numeric_limits<double>::infinity();
   std::int64_t next_judge_ = 0, avg_lo_ = 0, avg_hi_ = 0;
-  double speed_sum_ = 0.0;
+  double vn_sum_ = 0.0, ve_sum_ = 0.0;
   std::int64_t run_start_ = -1;
   bool run_stationary_ = false;
   std::int64_t written_ = 0;

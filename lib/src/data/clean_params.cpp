@@ -57,7 +57,7 @@ const params::Section& clean_section() {
            "physical bounds {column: [min, max]}; rows outside are dropped (reason out_of_bounds). Entries given "
            "replace the defaults for those columns; null removes a bound",
            check_bounds},
-          {"spike.channels", Type::Json, Json{"accel_x", "accel_y", "accel_z", "gyro_x", "gyro_y", "gyro_z"}, {}, {},
+          {"spike.channels", Type::Json, Json{"accel_x", "accel_y", "accel_z", "gyro_x", "gyro_y", "gyro_z", "mag_x", "mag_y", "mag_z"}, {}, {},
            {}, "channels tested for isolated spikes", check_channels},
           {"spike.half_window", Type::Int, 5, 1.0, 200.0, {}, "rows on each side of the tested row in the median/MAD test", {}},
           {"spike.threshold", Type::Number, 8.0, 1.0, 1e6, {},
@@ -65,7 +65,7 @@ const params::Section& clean_section() {
           {"spike.min_scale", Type::Number, 1e-3, 0.0, {}, {},
            "floor of the robust scale in channel units, so a flat signal does not make noise a spike", {}},
           {"stationary.speed_mps", Type::Number, 0.2, 0.0, {}, {},
-           "horizontal speed (m/s, averaged over stationary.window_s) below which the vehicle counts as stationary", {}},
+           "speed (m/s) of the horizontal velocity averaged as a vector over stationary.window_s (the orbital motion cancels) below which the vehicle counts as stationary", {}},
           {"stationary.window_s", Type::Number, 3.0, 0.0, 600.0, {},
            "centred averaging window of the speed, s (orbital velocity makes the instantaneous speed oscillate)", {}},
           {"stationary.min_duration_s", Type::Number, 5.0, 0.0, {}, {},

@@ -339,9 +339,17 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
 
   WindowResult result;
   std::vector<double> mean, stddev;
-  feature_statistics(logs, windows, split.train, config.n, features.size(), mean, stddev);
+  if (!config.fixed_mean.empty()) {
+    if (config.fixed_mean.size() != features.size() || config.fixed_std.size() != features.size())
+      throw DataError("standardization statistics for " + std::to_string(config.fixed_mean.size()) + " features, the windows have " +
+                      std::to_string(features.size()));
+    mean = config.fixed_mean;
+    stddev = config.fixed_std;
+  } else {
+    feature_statistics(logs, windows, split.train, config.n, features.size(), mean, stddev);
+  }
   result.train = build_set(logs, windows, split.train, config.n, features, mean, stddev);
-  if (config.standardize == "per_split")
+  if (config.standardize == "per_split" && config.fixed_mean.empty())
     feature_statistics(logs, windows, split.test, config.n, features.size(), mean, stddev);
   result.test = build_set(logs, windows, split.test, config.n, features, mean, stddev);
 

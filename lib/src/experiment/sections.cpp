@@ -4,11 +4,13 @@
 #include "wavedir/data/segment.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/sim/sim_params.hpp"
+#include "wavedir/train/train_params.hpp"
 
 namespace wavedir::experiment {
 
 std::vector<const params::Section*> all_sections() {
-  return {&data::clean_section(), &data::segment_section(), &data::window_section(), &metrics::eval_section()};
+  return {&sim::simulate_section(), &data::clean_section(), &data::segment_section(), &data::window_section(), &train::train_section(), &metrics::eval_section()};
 }
 
 }  // namespace wavedir::experiment

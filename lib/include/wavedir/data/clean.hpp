@@ -21,7 +21,7 @@ struct CleanConfig {
   int spike_half_window = 5;                // rows on each side of the tested row
   double spike_threshold = 8.0;             // in robust standard deviations (1.4826 MAD)
   double spike_min_scale = 1e-3;            // floor of the robust scale (channel units)
-  double stationary_speed = 0.2;            // m/s, horizontal speed averaged over the window
+  double stationary_speed = 0.2;            // m/s, of the window-averaged horizontal velocity vector
   double stationary_window_s = 3.0;         // centred averaging window
   double stationary_min_duration_s = 5.0;   // a slow run shorter than this is kept
   double gap_s = 0.5;                       // a larger time step starts a new piece

@@ -24,6 +24,9 @@ struct WindowConfig {
   std::vector<int> test_trajectories;  // explicit held-out inputs for the trajectory split
   double rate_hz = 0.0;                // 0: the median time step of the inputs
   double gap_factor = 1.5;             // a step longer than gap_factor / rate_hz is a gap
+  // Set by eval on new logs (not a config parameter): standardize with a checkpoint's
+  // statistics instead of computing them.
+  std::vector<double> fixed_mean, fixed_std;
 };
 
 const params::Section& window_section();

@@ -1,0 +1,161 @@
+#include "wavedir/experiment/eval_run.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/data/clean.hpp"
+#include "wavedir/data/segment.hpp"
+#include "wavedir/data/window.hpp"
+#include "wavedir/io/csv.hpp"
+#include "wavedir/models/checkpoint.hpp"
+#include "wavedir/train/predict.hpp"
+
+namespace wavedir::experiment {
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json meta_json(const std::map<std::string, std::string>& meta, const std::string& key, const std::string& model) {
+  const auto it = meta.find(key);
+  if (it == meta.end()) throw DataError(model + ": checkpoint metadata '" + key + "' missing (not written by wavedir train?)");
+  try {
+    return nlohmann::json::parse(it->second);
+  } catch (const nlohmann::json::exception&) {
+    throw DataError(model + ": checkpoint metadata '" + key + "' is not valid JSON");
+  }
+}
+
+// A scratch folder for the intermediate clean/segment files, removed with its contents.
+struct ScratchDir {
+  fs::path path;
+  ScratchDir() {
+    std::string tmpl = (fs::temp_directory_path() / "wavedir-eval-XXXXXX").string();
+    if (mkdtemp(tmpl.data()) == nullptr) throw DataError("cannot create a temporary folder");
+    path = tmpl;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+nlohmann::json summary(const metrics::Evaluation& e) {
+  nlohmann::json j;
+  for (const char* k : {"angular_score_deg", "mape_pct", "mae_deg", "median_abs_err_deg"}) j[k] = e.metrics.value(k, nlohmann::json());
+  return j;
+}
+
+}  // namespace
+
+data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
+                                 const std::map<std::string, std::string>& meta, const std::optional<double>& reference_dir_deg) {
+  const std::string model = "checkpoint";
+  const auto clean_cfg = data::clean_config_from_json(params::with_defaults(data::clean_section(), meta_json(meta, "clean_config", model)));
+  const auto seg_cfg = data::segment_config_from_json(params::with_defaults(data::segment_section(), meta_json(meta, "segment_config", model)));
+  auto win_json = meta_json(meta, "window_config", model);
+  auto win = data::window_config_from_json(params::with_defaults(data::window_section(), win_json.is_object() ? win_json : nlohmann::json::object()));
+  win.n = std::stoi(meta.at("n"));
+  win.features = meta_json(meta, "feature_names", model);
+  const auto stats = meta_json(meta, "standardization", model);
+  if (stats.value("mode", "train") == "train") {
+    win.fixed_mean = stats.at("mean").get<std::vector<double>>();
+    win.fixed_std = stats.at("std").get<std::vector<double>>();
+  } else {
+    win.standardize = "per_split";
+  }
+  win.split_method = "random";
+  win.test_fraction = 0.0;
+  win.test_trajectories.clear();
+  win.rate_hz = 0.0;
+
+  ScratchDir scratch;
+  std::vector<std::string> segmented;
+  bool all_have_truth = true;
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    const std::string clean = (scratch.path / ("clean_" + std::to_string(k) + ".csv")).string();
+    const std::string seg = (scratch.path / ("seg_" + std::to_string(k) + ".csv")).string();
+    data::clean_log(logs[k], format_path, clean, clean_cfg);
+    data::segment_log(clean, "", seg, seg_cfg);
+    io::CsvReader header(seg);
+    all_have_truth = all_have_truth && header.column_index("wave_dir_deg") >= 0;
+    segmented.push_back(seg);
+  }
+  if (all_have_truth) {
+    win.wave_dir_deg = "column";
+  } else if (reference_dir_deg) {
+    win.wave_dir_deg = *reference_dir_deg;
+  } else {
+    throw ConfigError("the logs have no wave_dir_deg column: give the true direction with --reference-dir DEG");
+  }
+  auto result = data::make_windows(segmented, win);
+  const double rate = std::stod(meta.at("rate_hz"));
+  if (std::abs(result.train.rate_hz - rate) > 0.02 * rate)
+    throw DataError(logs[0] + ": the log's rate " + std::to_string(result.train.rate_hz) + " Hz differs from the model's " +
+                    std::to_string(rate) + " Hz; resample the log or train at its rate");
+  for (std::size_t k = 0; k < logs.size(); ++k) result.train.info["sources"][k]["path"] = logs[k];
+  return std::move(result.train);
+}
+
+EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
+                 const metrics::EvalConfig& config) {
+  auto ckpt = models::load_checkpoint(model_path);
+  const auto& meta = ckpt.metadata;
+  const auto features = meta_json(meta, "feature_names", model_path).get<std::vector<std::string>>();
+  EvalRun run;
+  data::WindowSet set;
+  const bool window_file = data.size() == 1 && fs::path(data[0]).extension() == ".safetensors";
+  if (window_file) {
+    set = data::load_windows(data[0]);
+    if (set.feature_names != features)
+      throw DataError(data[0] + ": the windows' features differ from the model's (" + nlohmann::json(features).dump() + ")");
+    if (set.n != std::stoi(meta.at("n")))
+      throw DataError(data[0] + ": windows of n = " + std::to_string(set.n) + ", the model was trained with n = " + meta.at("n"));
+    run.inputs.push_back({data[0], set.count});
+  } else {
+    set = windows_for_logs(data, format_path, meta, config.reference_dir_deg);
+    for (std::size_t k = 0; k < data.size(); ++k)
+      run.inputs.push_back({data[k], set.info["sources"][k]["rows"].get<std::int64_t>()});
+  }
+  if (set.count == 0) throw DataError(data[0] + ": no window to evaluate");
+  const auto pred = train::predict(*ckpt.model, set);
+  auto& s = run.samples;
+  for (std::int64_t i = 0; i < set.count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    s.cos_pred.push_back(pred[2 * k]);
+    s.sin_pred.push_back(pred[2 * k + 1]);
+    s.cos_true.push_back(set.y[2 * k]);
+    s.sin_true.push_back(set.y[2 * k + 1]);
+  }
+  s.yaw = set.yaw;
+  s.time = set.time;
+  s.transect = set.transect;
+  s.trajectory = set.trajectory;
+  run.evaluation = metrics::evaluate(s, config);
+
+  // Training-free rows: the training set's mean relative direction for every window, and the
+  // heading shortcut wrap(yaw - training mean wave direction), which in a fixed-direction pool
+  // needs nothing but the heading.
+  const double mean_rel = deg_to_rad(std::stod(meta.at("training_mean_rel_deg")));
+  const double mean_wave = deg_to_rad(std::stod(meta.at("training_mean_wave_dir_deg")));
+  metrics::EvalSamples constant = s, heading = s;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    constant.cos_pred[i] = std::cos(mean_rel);
+    constant.sin_pred[i] = std::sin(mean_rel);
+    const double rel = wrap_pi(s.yaw[i] - mean_wave);
+    heading.cos_pred[i] = std::cos(rel);
+    heading.sin_pred[i] = std::sin(rel);
+  }
+  run.results = {{"metrics", run.evaluation.metrics},
+                 {"baselines", {{"constant", summary(metrics::evaluate(constant, config))},
+                                {"heading_shortcut", summary(metrics::evaluate(heading, config))}}},
+                 {"windows", set.count},
+                 {"features", features},
+                 {"model", nlohmann::json::parse(meta.at("model"))}};
+  return run;
+}
+
+}  // namespace wavedir::experiment
