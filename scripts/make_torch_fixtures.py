@@ -13,7 +13,7 @@ import os
 
 import torch
 
-from torch_models import CNNModel, LSTMModel, MLPModel, MLSTMModel
+from torch_models import CNNModel, LSTMModel, MLPModel, MLSTMModel, TransformerModel
 
 F, H, L, B, T = 4, 3, 2, 3, 5
 ADAM_LR, ADAM_STEPS = 0.01, 5
@@ -113,6 +113,8 @@ def baselines():
     baseline_fixture("cnn", CNNModel(3, [4, 3], 3), cfg, 3, "CNN conv 4, conv 3 (k 3), mean pool, head")
     cfg = {"type": "mlstm", "features": 4, "steps": 5, "hidden": 3, "layers": 2}
     baseline_fixture("mlstm", MLSTMModel(4, 3, 2), cfg, 3, "2-layer mLSTM + Linear head")
+    cfg = {"type": "transformer", "features": 3, "steps": 4, "d_model": 4, "heads": 2, "ff": 5, "layers": 2}
+    baseline_fixture("transformer", TransformerModel(3, 4, 4, 2, 5, 2), cfg, 3, "2-layer Transformer encoder d 4, 2 heads, ff 5")
 
 
 if __name__ == "__main__":

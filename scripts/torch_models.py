@@ -105,12 +105,42 @@ class MLSTMModel(nn.Module):
         return self.head(x[:, -1])
 
 
+def sinusoidal_positions(steps, d):
+    """pe[t, 2i] = sin(t / 10000^(2i/d)), pe[t, 2i+1] = cos(t / 10000^(2i/d)) (wavedir's nn/attention)."""
+    pe = torch.zeros(steps, d, dtype=torch.float64)
+    t = torch.arange(steps, dtype=torch.float64)[:, None]
+    i = torch.arange(d)
+    freq = torch.pow(10000.0, -(2 * (i // 2)).double() / d)
+    pe[:, :] = torch.where(i % 2 == 0, torch.sin(t * freq), torch.cos(t * freq))
+    return pe
+
+
+class TransformerModel(nn.Module):
+    """wavedir's "transformer": Linear embedding + sinusoidal positions (not a parameter),
+    nn.TransformerEncoderLayer layers (ReLU, post-norm, dropout 0), mean over time, Linear head."""
+
+    def __init__(self, features, steps, d_model=32, heads=4, ff=64, layers=1):
+        super().__init__()
+        self.embed = nn.Linear(features, d_model)
+        layer = nn.TransformerEncoderLayer(d_model, heads, ff, dropout=0.0, batch_first=True)
+        self.enc = nn.TransformerEncoder(layer, layers, enable_nested_tensor=False)
+        self.head = nn.Linear(d_model, 2)
+        self.register_buffer("pe", sinusoidal_positions(steps, d_model), persistent=False)
+
+    def forward(self, x):
+        z = self.enc(self.embed(x) + self.pe.to(x.dtype))
+        return self.head(z.mean(1))
+
+
 def build_model(config):
     """The twin of a wavedir model config ({"type", "features", "steps", ...})."""
     if config["type"] == "lstm":
         return LSTMModel(config["features"], config.get("hidden", 20), config.get("layers", 1))
     if config["type"] == "mlstm":
         return MLSTMModel(config["features"], config.get("hidden", 20), config.get("layers", 1))
+    if config["type"] == "transformer":
+        return TransformerModel(config["features"], config["steps"], config.get("d_model", 32), config.get("heads", 4),
+                                config.get("ff", 64), config.get("layers", 1))
     if config["type"] == "mlp":
         return MLPModel(config["features"], config["steps"], config.get("units", (64, 64)))
     if config["type"] == "cnn":

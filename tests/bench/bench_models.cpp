@@ -43,6 +43,7 @@ void train_windows(benchmark::State& state, nlohmann::json model_json) {
 BENCHMARK_CAPTURE(train_windows, lstm_h20, nlohmann::json{{"type", "lstm"}, {"hidden", 20}, {"layers", 1}})->MinTime(2.0);
 BENCHMARK_CAPTURE(train_windows, mlstm_h20, nlohmann::json{{"type", "mlstm"}, {"hidden", 20}, {"layers", 1}})->MinTime(2.0);
 BENCHMARK_CAPTURE(train_windows, mlp, nlohmann::json{{"type", "mlp"}})->MinTime(2.0);
+BENCHMARK_CAPTURE(train_windows, transformer, nlohmann::json{{"type", "transformer"}})->MinTime(2.0);
 BENCHMARK_CAPTURE(train_windows, cnn, nlohmann::json{{"type", "cnn"}})->MinTime(2.0);
 
 BENCHMARK_MAIN();

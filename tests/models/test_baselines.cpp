@@ -114,3 +114,21 @@ TEST_CASE("the mLSTM's gradients match central differences", "[models][mlstm]") 
   check_model_gradients({{"type", "mlstm"}, {"features", 2}, {"steps", 1}, {"hidden", 3}, {"layers", 1}}, 6, 2.0);
   check_batch_independence({{"type", "mlstm"}, {"features", 5}, {"steps", 6}, {"hidden", 7}, {"layers", 2}});
 }
+
+TEST_CASE("the Transformer has nn.TransformerEncoderLayer's keys and the d 32, 4 heads, ff 64 default", "[models][transformer]") {
+  auto m = make_model<float>({{"type", "transformer"}, {"features", 26}, {"steps", 9}});
+  const auto t = table_of(*m);
+  REQUIRE(t.size() == 16);
+  CHECK(t[0] == std::make_pair(std::string("embed.weight"), std::vector<std::int64_t>{32, 26}));
+  CHECK(t[2] == std::make_pair(std::string("enc.layers.0.self_attn.in_proj_weight"), std::vector<std::int64_t>{96, 32}));
+  CHECK(t[6] == std::make_pair(std::string("enc.layers.0.linear1.weight"), std::vector<std::int64_t>{64, 32}));
+  CHECK(t[13] == std::make_pair(std::string("enc.layers.0.norm2.bias"), std::vector<std::int64_t>{32}));
+  CHECK(m->config()["heads"] == 4);
+  CHECK_THROWS_AS(make_model<float>({{"type", "transformer"}, {"features", 26}, {"steps", 9}, {"heads", 5}}), ConfigError);
+}
+
+TEST_CASE("the Transformer's gradients match central differences", "[models][transformer]") {
+  check_model_gradients({{"type", "transformer"}, {"features", 3}, {"steps", 4}, {"d_model", 4}, {"heads", 2}, {"ff", 5},
+                         {"layers", 2}}, 7, 1.5);
+  check_batch_independence({{"type", "transformer"}, {"features", 5}, {"steps", 6}, {"d_model", 8}, {"heads", 2}, {"ff", 6}});
+}

@@ -91,8 +91,16 @@ void check_against_torch(const std::string& name, double rel, double abs) {
   for (const auto& e : table) check_close(m->grads() + e.offset, fx.at("grads").at(e.name), rel, abs, name + " grad " + e.name);
 
   adam_steps(*m, x, y, B, fx.at("adam"));
-  for (const auto& e : table)
-    check_close(m->params() + e.offset, fx.at("adam").at("params").at(e.name), rel, abs, name + " after Adam " + e.name);
+  for (const auto& e : table) {
+    // A gradient that is zero in exact arithmetic (attention's key bias: softmax ignores a shift
+    // shared by a query's scores) is round-off, which Adam scales up to lr-sized steps: skip it.
+    nlohmann::json expected = fx.at("adam").at("params").at(e.name);
+    std::vector<T> got(m->params() + e.offset, m->params() + e.offset + e.size);
+    const std::vector<double> g0 = fx.at("grads").at(e.name);
+    for (std::size_t i = 0; i < g0.size(); ++i)
+      if (std::abs(g0[i]) < 1e-12) expected[i] = double(got[i]);
+    check_close(got.data(), expected, rel, abs, name + " after Adam " + e.name);
+  }
 }
 
 }  // namespace
@@ -110,4 +118,9 @@ TEST_CASE("the CNN matches its PyTorch twin", "[models][cnn][torch]") {
 TEST_CASE("the mLSTM matches its PyTorch twin", "[models][mlstm][torch]") {
   check_against_torch<double>("mlstm", 1e-10, 1e-12);
   check_against_torch<float>("mlstm", 1e-4, 1e-6);
+}
+
+TEST_CASE("the Transformer matches its PyTorch twin", "[models][transformer][torch]") {
+  check_against_torch<double>("transformer", 1e-10, 1e-12);
+  check_against_torch<float>("transformer", 1e-4, 1e-6);
 }

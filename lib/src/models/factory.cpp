@@ -6,6 +6,7 @@
 #include "wavedir/models/lstm_model.hpp"
 #include "wavedir/models/mlp_model.hpp"
 #include "wavedir/models/mlstm_model.hpp"
+#include "wavedir/models/transformer_model.hpp"
 #include "wavedir/models/model.hpp"
 
 namespace wavedir::models {
@@ -21,7 +22,7 @@ bool model_available(const std::string& type) {
 }
 
 const std::vector<std::string>& available_model_types() {
-  static const std::vector<std::string> types = {"lstm", "mlstm", "mlp", "cnn"};
+  static const std::vector<std::string> types = {"lstm", "mlstm", "mlp", "cnn", "transformer"};
   return types;
 }
 
@@ -79,6 +80,9 @@ std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t
     model = std::make_unique<LstmModel<T>>(features, steps, positive_int(config, "hidden", 20), positive_int(config, "layers", 1));
   else if (type == "mlstm")
     model = std::make_unique<MlstmModel<T>>(features, steps, positive_int(config, "hidden", 20), positive_int(config, "layers", 1));
+  else if (type == "transformer")
+    model = std::make_unique<TransformerModel<T>>(features, steps, positive_int(config, "d_model", 32), positive_int(config, "heads", 4),
+                                                  positive_int(config, "ff", 64), positive_int(config, "layers", 1));
   else if (type == "mlp")
     model = std::make_unique<MlpModel<T>>(features, steps, positive_int_list(config, "units", {64, 64}));
   else if (type == "cnn")

@@ -1,0 +1,53 @@
+#pragma once
+// "transformer": linear embedding (d_model 32) + sinusoidal positions, encoder layers as
+// PyTorch's nn.TransformerEncoderLayer (4 heads, feed-forward 64, ReLU, post-norm, dropout 0),
+// mean pooling over time, linear head -> (cos, sin). PyTorch twin: TransformerModel in
+// scripts/torch_models.py: embed.*, enc.layers.{k}.self_attn.{in_proj_weight, in_proj_bias,
+// out_proj.weight, out_proj.bias}, enc.layers.{k}.linear1.*, linear2.*, norm1.*, norm2.*, head.*.
+#include <vector>
+
+#include "wavedir/models/model.hpp"
+#include "wavedir/nn/attention.hpp"
+
+namespace wavedir::models {
+
+template <typename T>
+class TransformerModel final : public Model<T> {
+ public:
+  TransformerModel(Index features, Index steps, Index d_model, Index heads, Index ff, Index layers);
+
+  std::string type() const override { return "transformer"; }
+  nlohmann::json config() const override;
+  void reset_parameters(Rng& rng) override;
+  void reserve(Index batch) override;
+  const T* forward(const T* x, Index batch) override;
+  void backward(const T* dout) override;
+  double macs_per_window() const override;
+
+ private:
+  // Per layer: pointers into the flat parameter (or gradient) buffer, in table order.
+  struct LayerPtrs {
+    T *w_in, *b_in, *w_out, *b_out, *w1, *b1, *w2, *b2, *g1, *be1, *g2, *be2;
+  };
+  LayerPtrs layer_ptrs(T* base, Index layer) const;
+  struct LayerCache {
+    nn::AttentionCache<T> attn;
+    T *z1, *xhat1, *rstd1, *h, *z2, *xhat2, *rstd2;  // z1, z2 [d, T*B]; h [ff, T*B]; rstd [T*B]
+  };
+
+  Index d_, heads_, ff_, layers_;
+  Index batch_ = 0;
+  std::vector<Index> layer_offset_;
+  Index embed_offset_ = 0, head_offset_ = 0;
+
+  std::vector<T> arena_;
+  T* x_tm_ = nullptr;   // [F, T*B]
+  T* e_ = nullptr;      // [d, T*B] embedding + positions (layer 0's input)
+  std::vector<LayerCache> cache_;
+  T* pooled_ = nullptr;  // [d, B]
+  T* out_ = nullptr;     // [2, B]
+  nn::AttentionBackwardWork<T> work_{};
+  T *dpooled_ = nullptr, *dz_ = nullptr, *dr_ = nullptr, *dh_ = nullptr, *tmp_ = nullptr;  // [d|ff, T*B]
+};
+
+}  // namespace wavedir::models

@@ -1,0 +1,206 @@
+#include "wavedir/models/transformer_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/nn/activations.hpp"
+#include "wavedir/nn/layer_norm.hpp"
+#include "wavedir/nn/linear.hpp"
+#include "wavedir/nn/pooling.hpp"
+
+namespace wavedir::models {
+
+template <typename T>
+TransformerModel<T>::TransformerModel(Index features, Index steps, Index d_model, Index heads, Index ff, Index layers)
+    : Model<T>(features, steps), d_(d_model), heads_(heads), ff_(ff), layers_(layers) {
+  if (features < 1 || steps < 1 || d_model < 1 || heads < 1 || ff < 1 || layers < 1)
+    throw ConfigError("transformer: features, steps, d_model, heads, ff and layers must all be at least 1");
+  if (d_model % heads != 0) throw ConfigError("transformer: d_model must be a multiple of heads");
+  const std::int64_t d = d_model;
+  this->add_parameter("embed.weight", {d, features});
+  this->add_parameter("embed.bias", {d});
+  for (Index l = 0; l < layers; ++l) {
+    const std::string k = "enc.layers." + std::to_string(l) + ".";
+    this->add_parameter(k + "self_attn.in_proj_weight", {3 * d, d});
+    this->add_parameter(k + "self_attn.in_proj_bias", {3 * d});
+    this->add_parameter(k + "self_attn.out_proj.weight", {d, d});
+    this->add_parameter(k + "self_attn.out_proj.bias", {d});
+    this->add_parameter(k + "linear1.weight", {ff, d});
+    this->add_parameter(k + "linear1.bias", {ff});
+    this->add_parameter(k + "linear2.weight", {d, ff});
+    this->add_parameter(k + "linear2.bias", {d});
+    this->add_parameter(k + "norm1.weight", {d});
+    this->add_parameter(k + "norm1.bias", {d});
+    this->add_parameter(k + "norm2.weight", {d});
+    this->add_parameter(k + "norm2.bias", {d});
+  }
+  this->add_parameter("head.weight", {2, d});
+  this->add_parameter("head.bias", {2});
+  this->allocate_parameters();
+  embed_offset_ = this->parameter("embed.weight").offset;
+  for (Index l = 0; l < layers; ++l)
+    layer_offset_.push_back(this->parameter("enc.layers." + std::to_string(l) + ".self_attn.in_proj_weight").offset);
+  head_offset_ = this->parameter("head.weight").offset;
+}
+
+template <typename T>
+nlohmann::json TransformerModel<T>::config() const {
+  return {{"type", "transformer"}, {"features", this->features_}, {"steps", this->steps_}, {"d_model", d_},
+          {"heads", heads_}, {"ff", ff_}, {"layers", layers_}};
+}
+
+template <typename T>
+typename TransformerModel<T>::LayerPtrs TransformerModel<T>::layer_ptrs(T* base, Index layer) const {
+  T* p = base + layer_offset_[std::size_t(layer)];
+  const Index d = d_, f = ff_;
+  LayerPtrs r;
+  r.w_in = p; p += 3 * d * d;
+  r.b_in = p; p += 3 * d;
+  r.w_out = p; p += d * d;
+  r.b_out = p; p += d;
+  r.w1 = p; p += f * d;
+  r.b1 = p; p += f;
+  r.w2 = p; p += d * f;
+  r.b2 = p; p += d;
+  r.g1 = p; p += d;
+  r.be1 = p; p += d;
+  r.g2 = p; p += d;
+  r.be2 = p;
+  return r;
+}
+
+template <typename T>
+void TransformerModel<T>::reset_parameters(Rng& rng) {
+  // PyTorch's defaults: nn.Linear U(+-1/sqrt(fan_in)) for weight and bias; in_proj_weight
+  // xavier-uniform U(+-sqrt(6 / (d + 3d))) with zero in_proj_bias and out_proj.bias; LayerNorm 1, 0.
+  const double bd = 1.0 / std::sqrt(double(d_)), bf = 1.0 / std::sqrt(double(ff_));
+  fill_uniform(this->params() + embed_offset_, d_ * (this->features_ + 1), 1.0 / std::sqrt(double(this->features_)), rng);
+  for (Index l = 0; l < layers_; ++l) {
+    const LayerPtrs p = layer_ptrs(this->params(), l);
+    fill_uniform(p.w_in, 3 * d_ * d_, std::sqrt(6.0 / double(4 * d_)), rng);
+    std::fill(p.b_in, p.b_in + 3 * d_, T(0));
+    fill_uniform(p.w_out, d_ * d_, bd, rng);
+    std::fill(p.b_out, p.b_out + d_, T(0));
+    fill_uniform(p.w1, ff_ * d_ + ff_, bd, rng);
+    fill_uniform(p.w2, d_ * ff_ + d_, bf, rng);
+    std::fill(p.g1, p.g1 + d_, T(1));
+    std::fill(p.be1, p.be1 + d_, T(0));
+    std::fill(p.g2, p.g2 + d_, T(1));
+    std::fill(p.be2, p.be2 + d_, T(0));
+  }
+  fill_uniform(this->params() + head_offset_, 2 * d_ + 2, bd, rng);
+}
+
+template <typename T>
+double TransformerModel<T>::macs_per_window() const {
+  // The peer's count: embed, q/k/v, scores and attention x values, out projection, feed-forward.
+  const double Tn = double(this->steps_), d = double(d_), f = double(ff_);
+  const double layer = Tn * d * 3 * d + 2 * Tn * Tn * d + Tn * d * d + 2 * Tn * d * f;
+  return Tn * double(this->features_) * d + double(layers_) * layer + d * 2;
+}
+
+template <typename T>
+void TransformerModel<T>::reserve(Index batch) {
+  if (batch <= this->capacity_) return;
+  const Index TB = this->steps_ * batch, d = d_;
+  const nn::AttentionShape as{d_, heads_, this->steps_, batch};
+  const auto z = nn::attention_sizes(as);
+  const Index per_layer = z.qkv + z.attn + z.o + 4 * d * TB + 2 * TB + ff_ * TB;
+  const Index total = this->features_ * TB + d * TB + layers_ * per_layer + 2 * d * batch + 2 * batch + z.dqkv + z.do_ +
+                      z.ds + 3 * d * TB + ff_ * TB + d * TB;
+  arena_.assign(std::size_t(total), T(0));
+  T* p = arena_.data();
+  auto take = [&p](Index n) { T* q = p; p += n; return q; };
+  x_tm_ = take(this->features_ * TB);
+  e_ = take(d * TB);
+  cache_.resize(std::size_t(layers_));
+  for (auto& c : cache_) {
+    c.attn = {take(z.qkv), take(z.attn), take(z.o)};
+    c.z1 = take(d * TB);
+    c.xhat1 = take(d * TB);
+    c.rstd1 = take(TB);
+    c.h = take(ff_ * TB);
+    c.z2 = take(d * TB);
+    c.xhat2 = take(d * TB);
+    c.rstd2 = take(TB);
+  }
+  pooled_ = take(d * batch);
+  dpooled_ = take(d * batch);
+  out_ = take(2 * batch);
+  work_ = {take(z.dqkv), take(z.do_), take(z.ds)};
+  dz_ = take(d * TB);
+  dr_ = take(d * TB);
+  tmp_ = take(d * TB);
+  dh_ = take(ff_ * TB);
+  take(d * TB);
+  this->capacity_ = batch;
+}
+
+template <typename T>
+const T* TransformerModel<T>::forward(const T* x, Index batch) {
+  reserve(batch);
+  batch_ = batch;
+  const Index F = this->features_, Tn = this->steps_, d = d_, TB = Tn * batch;
+  for (Index b = 0; b < batch; ++b)
+    for (Index t = 0; t < Tn; ++t)
+      std::memcpy(x_tm_ + (t * batch + b) * F, x + (b * Tn + t) * F, sizeof(T) * std::size_t(F));
+  const T* we = this->params() + embed_offset_;
+  nn::linear_forward(e_, x_tm_, we, we + d * F, F, d, TB);
+  nn::add_positional_encoding(e_, d, Tn, batch);
+  const nn::AttentionShape as{d_, heads_, Tn, batch};
+  const T* in = e_;
+  for (Index l = 0; l < layers_; ++l) {
+    const LayerPtrs p = layer_ptrs(this->params(), l);
+    auto& c = cache_[std::size_t(l)];
+    // z1 = norm1(in + attention(in))
+    nn::attention_forward<T>(as, c.z1, in, {p.w_in, p.b_in, p.w_out, p.b_out}, c.attn);
+    nn::ArrMap<T>(c.z1, d * TB) += nn::ConstArrMap<T>(in, d * TB);
+    nn::layer_norm_forward(c.z1, c.z1, p.g1, p.be1, d, TB, c.xhat1, c.rstd1);
+    // z2 = norm2(z1 + linear2(relu(linear1(z1))))
+    nn::linear_forward(c.h, c.z1, p.w1, p.b1, d, ff_, TB);
+    nn::relu_forward(c.h, c.h, ff_ * TB);
+    nn::linear_forward(c.z2, c.h, p.w2, p.b2, ff_, d, TB);
+    nn::ArrMap<T>(c.z2, d * TB) += nn::ConstArrMap<T>(c.z1, d * TB);
+    nn::layer_norm_forward(c.z2, c.z2, p.g2, p.be2, d, TB, c.xhat2, c.rstd2);
+    in = c.z2;
+  }
+  nn::mean_pool_forward(pooled_, in, d, Tn, batch);
+  const T* w = this->params() + head_offset_;
+  nn::linear_forward(out_, pooled_, w, w + 2 * d, d, Index(2), batch);
+  return out_;
+}
+
+template <typename T>
+void TransformerModel<T>::backward(const T* dout) {
+  const Index B = batch_, Tn = this->steps_, d = d_, TB = Tn * B, F = this->features_;
+  const T* w = this->params() + head_offset_;
+  T* gw = this->grads() + head_offset_;
+  nn::linear_backward(dpooled_, gw, gw + 2 * d, dout, pooled_, w, d, Index(2), B);
+  nn::mean_pool_backward(dz_, dpooled_, d, Tn, B);  // dz_ = dL/d(top layer output)
+  const nn::AttentionShape as{d_, heads_, Tn, B};
+  for (Index l = layers_ - 1; l >= 0; --l) {
+    const LayerPtrs p = layer_ptrs(this->params(), l), g = layer_ptrs(this->grads(), l);
+    const auto& c = cache_[std::size_t(l)];
+    const T* in = l == 0 ? e_ : cache_[std::size_t(l - 1)].z2;
+    // norm2 -> dr (= d(z1 + ff)); the feed-forward branch adds into dz1.
+    nn::layer_norm_backward(dr_, g.g2, g.be2, dz_, p.g2, c.xhat2, c.rstd2, d, TB);
+    nn::linear_backward(dh_, g.w2, g.b2, dr_, c.h, p.w2, ff_, d, TB);
+    nn::relu_backward(dh_, dh_, c.h, ff_ * TB);
+    nn::linear_backward(tmp_, g.w1, g.b1, dh_, c.z1, p.w1, d, ff_, TB);
+    nn::ArrMap<T>(dr_, d * TB) += nn::ConstArrMap<T>(tmp_, d * TB);  // dr = dL/dz1
+    // norm1 -> dr (= d(in + attention)); the input gets both paths.
+    nn::layer_norm_backward(dr_, g.g1, g.be1, dr_, p.g1, c.xhat1, c.rstd1, d, TB);
+    nn::attention_backward<T>(as, dz_, dr_, in, {p.w_in, p.b_in, p.w_out, p.b_out}, c.attn,
+                              {g.w_in, g.b_in, g.w_out, g.b_out}, work_);
+    nn::ArrMap<T>(dz_, d * TB) += nn::ConstArrMap<T>(dr_, d * TB);
+  }
+  T* ge = this->grads() + embed_offset_;
+  nn::linear_backward<T>(nullptr, ge, ge + d * F, dz_, x_tm_, this->params() + embed_offset_, F, d, TB);
+}
+
+template class TransformerModel<float>;
+template class TransformerModel<double>;
+
+}  // namespace wavedir::models
