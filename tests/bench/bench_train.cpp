@@ -77,10 +77,14 @@ void BM_PredictOne(benchmark::State& state) {
 }  // namespace
 
 // The paper's LSTM first, then the corners of the grid (n 10 and 30, H 10, 20, 100, L 1 and 5).
-BENCHMARK(BM_TrainEpoch)->Args({10, 20, 1})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TrainEpoch)
-    ->ArgsProduct({{10, 30}, {10, 20, 100}, {1, 5}})
-    ->Unit(benchmark::kMillisecond);
+static void grid(benchmark::internal::Benchmark* b) {
+  b->Args({10, 20, 1});
+  for (int n : {10, 30})
+    for (int H : {10, 20, 100})
+      for (int L : {1, 5})
+        if (!(n == 10 && H == 20 && L == 1)) b->Args({n, H, L});
+}
+BENCHMARK(BM_TrainEpoch)->Apply(grid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PredictOne)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
