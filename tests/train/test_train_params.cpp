@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/models/model.hpp"
 #include "wavedir/train/train_params.hpp"
 
 using namespace wavedir;
@@ -38,8 +39,12 @@ TEST_CASE("train config values override the defaults", "[train][params]") {
 }
 
 TEST_CASE("train config errors name the key", "[train][params]") {
-  CHECK_THROWS_WITH(train_config_from_json({{"model", {{"type", "transformer"}}}}),
-                    Catch::Contains("/train/model/type") && Catch::Contains("not available yet"));
+  // A declared type without an implementation (the list shrinks as models land).
+  for (const auto& type : models::model_types())
+    if (!models::model_available(type)) {
+      CHECK_THROWS_WITH(train_config_from_json({{"model", {{"type", type}}}}),
+                        Catch::Contains("/train/model/type") && Catch::Contains("not available yet"));
+    }
   CHECK_THROWS_WITH(train_config_from_json({{"model", {{"type", "gru"}}}}), Catch::Contains("is not one of"));
   CHECK_THROWS_WITH(train_config_from_json({{"lr", 0}}), Catch::Contains("/train/lr"));
   CHECK_THROWS_WITH(train_config_from_json({{"batch_sise", 8}}), Catch::Contains("did you mean /train/batch_size"));
