@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The issue-4 learning table on the simulated pool: the paper's LSTM with the "paper" and "body"
+# feature sets under the random and trajectory splits, beside the constant predictor and the
+# heading shortcut. Prints a Markdown table; everything else goes to OUT (default out/pool_learning).
+#   bash scripts/pool_learning.sh [OUT]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-out/pool_learning}
+W=./build/apps/wavedir/wavedir
+rm -rf "$out" && mkdir -p "$out"
+$W simulate --config configs/sim/pool.json --out "$out/sim" >/dev/null
+inputs=()
+for log in "$out"/sim/traj_*.csv; do
+  name=$(basename "$log" .csv)
+  $W clean --config configs/clean/pool.json --input "$log" --out "$out/$name.clean.csv" >/dev/null
+  $W segment --config configs/segment/pool.json --input "$out/$name.clean.csv" --out "$out/$name.seg.csv" >/dev/null
+  inputs+=(--input "$out/$name.seg.csv")
+done
+echo "| features | split | LSTM angular score (deg) | LSTM MAPE (%) | constant (deg) | heading shortcut (deg) | train/test windows |"
+echo "|---|---|---|---|---|---|---|"
+for features in paper body; do
+  for split in random trajectory; do
+    tag="$features-$split"
+    $W window --config configs/window/paper-n10.json --set window.features=$features --set window.split.method=$split \
+      --set window.standardize=train "${inputs[@]}" --out "$out/$tag" >/dev/null
+    $W train --config configs/train/paper-lstm.json --data "$out/$tag" --out "$out/$tag.safetensors" >/dev/null
+    $W eval --model "$out/$tag.safetensors" --data "$out/$tag/test.safetensors" --out "$out/$tag.eval.json" >/dev/null
+    jq -r --arg f "$features" --arg s "$split" --slurpfile w "$out/$tag/report.json" \
+      '"| \($f) | \($s) | \(.metrics.angular_score_deg*100|round/100) | \(.metrics.mape_pct*100|round/100) | \(.results.baselines.constant.angular_score_deg*100|round/100) | \(.results.baselines.heading_shortcut.angular_score_deg*100|round/100) | \($w[0].metrics.windows.train)/\($w[0].metrics.windows.test) |"' \
+      "$out/$tag.eval.json"
+  done
+done
