@@ -121,7 +121,10 @@ void add_window_command(CLI::App& app) {
       report.add_input(o->inputs[k], result.report["sources"][k]["rows"].get<std::int64_t>());
     report.set_seed(win.seed);
     report.metrics() = result.report;
+    const auto write_start = std::chrono::steady_clock::now();
     data::write_window_outputs(result, o->out);
+    report.timings() = result.report["timings"];
+    report.timings()["write_s"] = seconds_since(write_start);
     report.timings()["total_s"] = seconds_since(start);
     report.write(o->out + "/report.json");
     dir.keep();

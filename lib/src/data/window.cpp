@@ -1,6 +1,7 @@
 #include "wavedir/data/window.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
@@ -320,6 +321,10 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
     throw ConfigError("/window/wave_dir_deg: " + std::to_string(config.wave_dir_deg.size()) + " directions for " +
                       std::to_string(inputs.size()) + " inputs");
   const auto features = resolve_features(config.features, "/window/features");
+  const auto t0 = std::chrono::steady_clock::now();
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   std::vector<LogColumns> logs;
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     throw_if_interrupted();
@@ -331,6 +336,8 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
     if (step <= 0.0) throw DataError(inputs[0] + ": cannot estimate the rate: fewer than two rows in a transect");
     rate = 1.0 / step;
   }
+  const double load_s = since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
   const auto windows = enumerate_windows(logs, config.n, config.stride, config.gap_factor / rate);
   if (windows.empty())
     throw DataError("no window of n = " + std::to_string(config.n) + " rows fits in any transect of the inputs");
@@ -379,7 +386,8 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
                    {"train_trajectories", std::vector<std::int32_t>(train_traj.begin(), train_traj.end())},
                    {"standardize", config.standardize},
                    {"statistics", {{"train", stats_json(result.train)}, {"test", stats_json(result.test)}}},
-                   {"sources", provenance}};
+                   {"sources", provenance},
+                   {"timings", {{"load_s", load_s}, {"build_s", since(t1)}}}};
   return result;
 }
 

@@ -10,22 +10,23 @@ constexpr const char* kVersion = "1";
 }  // namespace
 
 void save_windows(const WindowSet& set, const std::string& path) {
-  io::SafetensorsFile f;
   const std::int64_t N = set.count;
-  f.add_f32("X", {N, set.steps, set.features}, set.X.data());
-  f.add_f32("y", {N, 2}, set.y.data());
-  f.add_f64("time", {N}, set.time.data());
-  f.add_f64("yaw", {N}, set.yaw.data());
-  f.add_i32("transect", {N}, set.transect.data());
-  f.add_i32("trajectory", {N}, set.trajectory.data());
-  f.metadata["format"] = kFormat;
-  f.metadata["format_version"] = kVersion;
-  f.metadata["feature_names"] = nlohmann::json(set.feature_names).dump();
-  f.metadata["n"] = std::to_string(set.n);
-  f.metadata["rate_hz"] = nlohmann::json(set.rate_hz).dump();
-  f.metadata["standardization"] = nlohmann::json{{"mean", set.feature_mean}, {"std", set.feature_std}}.dump();
-  f.metadata["info"] = set.info.dump();
-  f.save(path);
+  std::map<std::string, std::string> meta;
+  meta["format"] = kFormat;
+  meta["format_version"] = kVersion;
+  meta["feature_names"] = nlohmann::json(set.feature_names).dump();
+  meta["n"] = std::to_string(set.n);
+  meta["rate_hz"] = nlohmann::json(set.rate_hz).dump();
+  meta["standardization"] = nlohmann::json{{"mean", set.feature_mean}, {"std", set.feature_std}}.dump();
+  meta["info"] = set.info.dump();
+  // Written straight from the set's buffers: X is by far the largest part of the pipeline's data.
+  io::save_safetensors(path, meta,
+                       {{"X", io::DType::F32, {N, set.steps, set.features}, set.X.data()},
+                        {"y", io::DType::F32, {N, 2}, set.y.data()},
+                        {"time", io::DType::F64, {N}, set.time.data()},
+                        {"yaw", io::DType::F64, {N}, set.yaw.data()},
+                        {"transect", io::DType::I32, {N}, set.transect.data()},
+                        {"trajectory", io::DType::I32, {N}, set.trajectory.data()}});
 }
 
 WindowSet load_windows(const std::string& path) {

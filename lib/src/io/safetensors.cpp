@@ -208,9 +208,16 @@ const std::string& SafetensorsFile::meta(const std::string& key) const {
 // tensors by name with data_offsets in that order, the header padded with spaces to a
 // multiple of 8 bytes so that the data starts aligned.
 namespace {
+
+std::int64_t numel_of(const std::vector<std::int64_t>& shape) {
+  std::int64_t n = 1;
+  for (auto d : shape) n *= d;
+  return n;
+}
+
 // The 8-byte length and the JSON header (padded with spaces to a multiple of 8), as the Python
-// library writes them; the tensors' bytes follow in name order.
-std::string header_block(const std::map<std::string, std::string>& metadata, const std::map<std::string, Tensor>& tensors) {
+// library writes them; the tensors' bytes follow in name order (`views` sorted by name).
+std::string header_block(const std::map<std::string, std::string>& metadata, const std::vector<TensorView>& views) {
   OrderedJson header = OrderedJson::object();
   if (!metadata.empty()) {
     OrderedJson meta = OrderedJson::object();
@@ -218,13 +225,14 @@ std::string header_block(const std::map<std::string, std::string>& metadata, con
     header[kMetadataKey] = std::move(meta);
   }
   std::uint64_t offset = 0;
-  for (const auto& [name, tensor] : tensors) {  // std::map: sorted by name
+  for (const auto& v : views) {
+    const std::uint64_t bytes = static_cast<std::uint64_t>(numel_of(v.shape)) * dtype_size(v.dtype);
     OrderedJson entry = OrderedJson::object();
-    entry["dtype"] = dtype_name(tensor.dtype);
-    entry["shape"] = tensor.shape;
-    entry["data_offsets"] = {offset, offset + tensor.bytes.size()};
-    offset += tensor.bytes.size();
-    header[name] = std::move(entry);
+    entry["dtype"] = dtype_name(v.dtype);
+    entry["shape"] = v.shape;
+    entry["data_offsets"] = {offset, offset + bytes};
+    offset += bytes;
+    header[v.name] = std::move(entry);
   }
   std::string header_text = header.dump();
   header_text.append((8 - header_text.size() % 8) % 8, ' ');
@@ -233,21 +241,34 @@ std::string header_block(const std::map<std::string, std::string>& metadata, con
   std::memcpy(block.data(), &length, 8);
   return block + header_text;
 }
+
+std::vector<TensorView> views_of(const std::map<std::string, Tensor>& tensors) {
+  std::vector<TensorView> views;
+  for (const auto& [name, t] : tensors) views.push_back({name, t.dtype, t.shape, t.bytes.data()});
+  return views;
+}
+
 }  // namespace
 
+void save_safetensors(const std::string& path, const std::map<std::string, std::string>& metadata,
+                      std::vector<TensorView> tensors) {
+  std::sort(tensors.begin(), tensors.end(), [](const TensorView& a, const TensorView& b) { return a.name < b.name; });
+  AtomicFile file(path);
+  file.write(header_block(metadata, tensors));
+  for (const auto& v : tensors) {
+    const auto bytes = static_cast<std::size_t>(numel_of(v.shape)) * dtype_size(v.dtype);
+    if (bytes > 0) file.write(v.data, bytes);
+  }
+  file.commit();
+}
+
 std::string SafetensorsFile::serialize() const {
-  std::string bytes = header_block(metadata, tensors);
+  std::string bytes = header_block(metadata, views_of(tensors));
   for (const auto& entry : tensors) bytes.append(reinterpret_cast<const char*>(entry.second.bytes.data()), entry.second.bytes.size());
   return bytes;
 }
 
-// Streams the tensors to the file instead of building the whole file in memory first.
-void SafetensorsFile::save(const std::string& path) const {
-  AtomicFile file(path);
-  file.write(header_block(metadata, tensors));
-  for (const auto& entry : tensors) file.write(entry.second.bytes.data(), entry.second.bytes.size());
-  file.commit();
-}
+void SafetensorsFile::save(const std::string& path) const { save_safetensors(path, metadata, views_of(tensors)); }
 
 SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::string& source) {
   HeaderParser parser(source);

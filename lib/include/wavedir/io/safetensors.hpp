@@ -20,6 +20,19 @@ struct Tensor {
   std::int64_t numel() const;
 };
 
+// A tensor to write without copying its data first (the caller keeps `data` alive).
+struct TensorView {
+  std::string name;
+  DType dtype = DType::F32;
+  std::vector<std::int64_t> shape;
+  const void* data = nullptr;
+};
+
+// Writes a safetensors file (atomically) straight from the callers' buffers, in the same layout
+// as SafetensorsFile::save: for large tensors such as a window file's X.
+void save_safetensors(const std::string& path, const std::map<std::string, std::string>& metadata,
+                      std::vector<TensorView> tensors);
+
 class SafetensorsFile {
  public:
   std::map<std::string, std::string> metadata;
