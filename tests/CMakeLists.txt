@@ -24,8 +24,18 @@ function(wavedir_test_area area link_target)
   target_link_libraries(test_${area} PRIVATE ${link_target} wavedir_test_support Catch2::Catch2 wavedir_warnings)
   catch_discover_tests(test_${area} TEST_SPEC "~[slow]" TEST_PREFIX "${area}: "
     PROPERTIES LABELS fast)
-  catch_discover_tests(test_${area} TEST_SPEC "[slow]" TEST_PREFIX "${area}: "
-    PROPERTIES LABELS slow)
+  # Only areas that have slow tests get the second discovery (an empty one warns at build time).
+  set(has_slow FALSE)
+  foreach(src ${sources})
+    file(STRINGS ${src} slow_lines REGEX "\\[slow\\]")
+    if(slow_lines)
+      set(has_slow TRUE)
+    endif()
+  endforeach()
+  if(has_slow)
+    catch_discover_tests(test_${area} TEST_SPEC "[slow]" TEST_PREFIX "${area}: "
+      PROPERTIES LABELS slow)
+  endif()
 endfunction()
 
 foreach(area core io metrics data sim nn models train spectral experiment)
