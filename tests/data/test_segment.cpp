@@ -73,3 +73,17 @@ TEST_CASE("manual transects win and are validated", "[segment]") {
   }
   CHECK_FALSE(test::file_exists(dir.file("seg2.csv")));
 }
+
+TEST_CASE("segment rejects a non-numeric cell in any column", "[segment]") {
+  test::TempDir dir;
+  const auto in = dir.write("clean.csv", "time,yaw,north_vel,east_vel,accel_x\n0,0,1,0,0.5\n0.125,0,1,0,oops\n");
+  for (const std::string& manual : {std::string(), dir.write("m.json", "[[0, 1]]")}) {
+    try {
+      segment_log(in, manual, dir.file("seg.csv"), SegmentConfig{});
+      FAIL("expected a DataError");
+    } catch (const DataError& e) {
+      CHECK_THAT(std::string(e.what()), Catch::Contains("clean.csv:3:5: non-numeric value 'oops' in column 'accel_x'"));
+    }
+    CHECK_FALSE(test::file_exists(dir.file("seg.csv")));
+  }
+}

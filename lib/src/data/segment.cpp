@@ -146,6 +146,12 @@ Columns find_columns(const io::CsvReader& r) {
   return c;
 }
 
+// Parses every cell of the current row, so that a non-numeric cell is an error (file, line,
+// column) even where the value is passed through verbatim.
+void check_all_numeric(const io::CsvReader& r) {
+  for (std::size_t i = 0; i < r.field_count(); ++i) r.number(static_cast<int>(i));
+}
+
 }  // namespace
 
 SegmentResult segment_log(const std::string& input, const std::string& manual_path, const std::string& output,
@@ -163,6 +169,7 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
     const Columns c = find_columns(pass1);
     TransectFinder finder(config);
     while (pass1.next()) {
+      check_all_numeric(pass1);
       finder.add(pass1.number(c.time), pass1.number(c.yaw), std::hypot(pass1.number(c.vn), pass1.number(c.ve)),
                  c.piece >= 0 ? pass1.number(c.piece) : 0.0);
     }
@@ -213,7 +220,9 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
     const double yaw = reader.number(c.yaw);
     headings[static_cast<std::size_t>(id)].add(yaw);
     if (c.transect < 0) {
-      // Every input field passes through verbatim: only the transect id is formatted.
+      // Every input field passes through verbatim: only the transect id is formatted. (The
+      // automatic mode's first pass has parsed every cell already.)
+      if (result.mode == "manual") check_all_numeric(reader);
       const double transect = id;
       writer.row_after_text(reader.line_text(), &transect, 1);
     } else {
