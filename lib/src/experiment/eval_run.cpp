@@ -51,6 +51,49 @@ nlohmann::json summary(const metrics::Evaluation& e) {
 
 }  // namespace
 
+metrics::EvalSamples window_samples(const data::WindowSet& set) {
+  metrics::EvalSamples s;
+  const auto n = static_cast<std::size_t>(set.count);
+  s.cos_pred.assign(n, 0.0);
+  s.sin_pred.assign(n, 0.0);
+  s.cos_true.resize(n);
+  s.sin_true.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    s.cos_true[k] = set.y[2 * k];
+    s.sin_true[k] = set.y[2 * k + 1];
+  }
+  s.yaw = set.yaw;
+  s.time = set.time;
+  s.transect = set.transect;
+  s.trajectory = set.trajectory;
+  return s;
+}
+
+metrics::EvalSamples predict_samples(models::Model<float>& model, const data::WindowSet& set) {
+  auto s = window_samples(set);
+  const auto pred = train::predict(model, set);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    s.cos_pred[k] = pred[2 * k];
+    s.sin_pred[k] = pred[2 * k + 1];
+  }
+  return s;
+}
+
+BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& s, const TrainingDirections& training,
+                                       const metrics::EvalConfig& config) {
+  // The training set's mean relative direction for every window, and the heading shortcut
+  // wrap(yaw - training mean wave direction).
+  metrics::EvalSamples constant = s, heading = s;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    constant.cos_pred[i] = std::cos(training.mean_rel);
+    constant.sin_pred[i] = std::sin(training.mean_rel);
+    const double rel = wrap_pi(s.yaw[i] - training.mean_wave_dir);
+    heading.cos_pred[i] = std::cos(rel);
+    heading.sin_pred[i] = std::sin(rel);
+  }
+  return {metrics::evaluate(constant, config), metrics::evaluate(heading, config)};
+}
+
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
                                  const std::map<std::string, std::string>& meta, const std::optional<double>& reference_dir_deg) {
   const std::string model = "checkpoint";
@@ -121,37 +164,17 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
       run.inputs.push_back({data[k], set.info["sources"][k]["rows"].get<std::int64_t>()});
   }
   if (set.count == 0) throw DataError(data[0] + ": no window to evaluate");
-  const auto pred = train::predict(*ckpt.model, set);
-  auto& s = run.samples;
-  for (std::int64_t i = 0; i < set.count; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    s.cos_pred.push_back(pred[2 * k]);
-    s.sin_pred.push_back(pred[2 * k + 1]);
-    s.cos_true.push_back(set.y[2 * k]);
-    s.sin_true.push_back(set.y[2 * k + 1]);
-  }
-  s.yaw = set.yaw;
-  s.time = set.time;
-  s.transect = set.transect;
-  s.trajectory = set.trajectory;
-  run.evaluation = metrics::evaluate(s, config);
+  run.samples = predict_samples(*ckpt.model, set);
+  run.evaluation = metrics::evaluate(run.samples, config);
 
-  // Training-free rows: the training set's mean relative direction for every window, and the
-  // heading shortcut wrap(yaw - training mean wave direction), which in a fixed-direction pool
-  // needs nothing but the heading.
-  const double mean_rel = deg_to_rad(std::stod(meta.at("training_mean_rel_deg")));
-  const double mean_wave = deg_to_rad(std::stod(meta.at("training_mean_wave_dir_deg")));
-  metrics::EvalSamples constant = s, heading = s;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    constant.cos_pred[i] = std::cos(mean_rel);
-    constant.sin_pred[i] = std::sin(mean_rel);
-    const double rel = wrap_pi(s.yaw[i] - mean_wave);
-    heading.cos_pred[i] = std::cos(rel);
-    heading.sin_pred[i] = std::sin(rel);
-  }
+  // Training-free rows, from the training directions the checkpoint recorded.
+  TrainingDirections training;
+  training.mean_rel = deg_to_rad(std::stod(meta.at("training_mean_rel_deg")));
+  training.mean_wave_dir = deg_to_rad(std::stod(meta.at("training_mean_wave_dir_deg")));
+  const auto baselines = evaluate_baselines(run.samples, training, config);
   run.results = {{"metrics", run.evaluation.metrics},
-                 {"baselines", {{"constant", summary(metrics::evaluate(constant, config))},
-                                {"heading_shortcut", summary(metrics::evaluate(heading, config))}}},
+                 {"baselines", {{"constant", summary(baselines.constant)},
+                                {"heading_shortcut", summary(baselines.heading_shortcut)}}},
                  {"windows", set.count},
                  {"features", features},
                  {"model", nlohmann::json::parse(meta.at("model"))}};

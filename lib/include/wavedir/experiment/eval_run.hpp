@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/data/window_set.hpp"
+#include "wavedir/experiment/train_run.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/metrics.hpp"
 #include "wavedir/metrics/samples.hpp"
@@ -26,6 +27,21 @@ struct EvalRun {
 // `format_path`). A log whose rate differs from the checkpoint's by more than 2 % is refused.
 EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
                  const metrics::EvalConfig& config);
+
+// The targets, yaw, time, transect and trajectory of every window of `set`, predictions zero.
+metrics::EvalSamples window_samples(const data::WindowSet& set);
+// window_samples() with the predictions of `model` (what run_eval scores).
+metrics::EvalSamples predict_samples(models::Model<float>& model, const data::WindowSet& set);
+
+// The training-free rows on the windows of `samples` (their predictions are ignored): the
+// constant predictor (the training mean relative direction for every window) and the heading
+// shortcut wrap(yaw - training mean wave direction), which in a fixed-direction pool needs
+// nothing but the heading.
+struct BaselineEvaluations {
+  metrics::Evaluation constant, heading_shortcut;
+};
+BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& samples, const TrainingDirections& training,
+                                       const metrics::EvalConfig& config);
 
 // The windows of new logs, prepared as the checkpoint's training windows were.
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
