@@ -1,0 +1,166 @@
+#include "wavedir/experiment/compare_params.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/models/model.hpp"
+
+namespace wavedir::experiment {
+
+namespace {
+
+using params::Json;
+using params::Param;
+using params::Type;
+
+bool safe_key(const std::string& k) {
+  if (k.empty() || k.size() > 64 || k[0] == '.' || k[0] == '-') return false;
+  return std::all_of(k.begin(), k.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+  });
+}
+
+// Structure only: the train section checks each model's hyperparameters when the trials are
+// planned, so a shipped config naming a model that lands later still validates.
+std::optional<std::string> check_models(const Json& v) {
+  if (!v.is_array() || v.empty()) return "must be a non-empty list of model objects ({\"type\": \"lstm\", \"hidden\": 20, ...})";
+  std::set<std::string> keys;
+  const auto& types = models::model_types();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto& m = v[i];
+    const std::string at = "model " + std::to_string(i) + ": ";
+    if (!m.is_object()) return at + "expected an object, got " + m.dump();
+    if (!m.contains("type") || !m["type"].is_string()) return at + "\"type\" (a string) is missing";
+    const std::string type = m["type"].get<std::string>();
+    if (std::find(types.begin(), types.end(), type) == types.end()) {
+      std::string msg = at + "unknown type \"" + type + "\"";
+      const auto near = params::did_you_mean(type, types);
+      if (!near.empty()) msg += " (did you mean \"" + near + "\"?)";
+      return msg;
+    }
+    if (m.contains("key") && !(m["key"].is_string() && safe_key(m["key"].get<std::string>())))
+      return at + "\"key\" must be a string of letters, digits, '_', '-' and '.' (it names the trial files)";
+    if (m.contains("label") && !m["label"].is_string()) return at + "\"label\" must be a string";
+    if (m.contains("lr") && !(m["lr"].is_number() && m["lr"].get<double>() > 0.0 && m["lr"].get<double>() <= 10.0))
+      return at + "\"lr\" must be a number in (0, 10]";
+    for (const char* k : {"epochs", "batch_size"})
+      if (m.contains(k) && !(m[k].is_number_integer() && m[k].get<long long>() >= 1))
+        return at + "\"" + k + "\" must be an integer >= 1";
+    const std::string key = m.value("key", type);
+    if (!keys.insert(key).second)
+      return at + "a second model with key \"" + key + "\": give each model of the same type its own \"key\"";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check_seeds(const Json& v) {
+  bool ok = v.is_array() && !v.empty();
+  std::set<long long> seen;
+  if (ok)
+    for (const auto& e : v) ok = ok && e.is_number_integer() && e.get<long long>() >= 0 && seen.insert(e.get<long long>()).second;
+  if (!ok) return "must be a non-empty list of distinct integers >= 0";
+  return std::nullopt;
+}
+
+Json paper_models() {
+  return Json::array({{{"type", "lstm"}, {"hidden", 20}, {"layers", 1}},
+                      {{"type", "mlstm"}},
+                      {{"type", "transformer"}},
+                      {{"type", "mlp"}},
+                      {{"type", "cnn"}},
+                      {{"type", "resnet18"}}});
+}
+
+params::Section make_section() {
+  params::Section s;
+  s.name = "compare";
+  s.help =
+      "Models trained and scored on the same windows over seeds (the paper's Table III); the train section's lr, epochs "
+      "and batch_size apply to every model unless a model object overrides them";
+  s.params.push_back({"models", Type::Json, paper_models(), {}, {}, {},
+                      "list of model objects: {\"type\": ..., hyperparameters as in train.model, optional \"key\" (trial file "
+                      "names; default the type), \"label\" (row name), \"lr\", \"epochs\", \"batch_size\"}; default the "
+                      "paper's six at DESIGN.md defaults",
+                      check_models});
+  s.params.push_back({"seeds", Type::Json, Json::array({0, 1, 2}), {}, {}, {},
+                      "training seeds: every model is trained once per seed; the table gives mean and sample std", check_seeds});
+  s.params.push_back({"share_lstm_hyperparameters", Type::Bool, true, {}, {}, {},
+                      "the paper's sharing: mlstm takes the LSTM's hidden and layers, transformer its layers, unless the "
+                      "model object gives them (the LSTM: the first lstm entry, else train.model)",
+                      {}});
+  s.params.push_back({"jobs", Type::Int, 1, 1.0, 256.0, {},
+                      "trials trained at once, each on one thread (--jobs); the results do not depend on it", {}});
+  return s;
+}
+
+}  // namespace
+
+const params::Section& compare_section() {
+  static const params::Section section = make_section();
+  return section;
+}
+
+const std::vector<std::string>& compare_model_reserved_keys() {
+  static const std::vector<std::string> keys = {"key", "label", "lr", "epochs", "batch_size"};
+  return keys;
+}
+
+std::string default_model_label(const std::string& type) {
+  if (type == "lstm") return "LSTM (proposed)";
+  if (type == "mlstm") return "mLSTM";
+  if (type == "transformer") return "Transformer";
+  if (type == "mlp") return "MLP";
+  if (type == "cnn") return "CNN";
+  if (type == "resnet18") return "ResNet-18";
+  return type;
+}
+
+CompareConfig compare_config_from_json(const nlohmann::json& given, const nlohmann::json& train_json) {
+  const auto& section = compare_section();
+  const auto problems = params::validate({&section}, nlohmann::json{{"compare", given}}, "compare config");
+  if (!problems.empty()) {
+    std::string msg;
+    for (const auto& p : problems) msg += (msg.empty() ? "" : "; ") + p.pointer + ": " + p.message;
+    throw ConfigError(msg);
+  }
+  const Json s = params::with_defaults(section, given);
+  CompareConfig c;
+  c.seeds = s.at("seeds").get<std::vector<std::uint64_t>>();
+  c.jobs = s.at("jobs").get<int>();
+  c.share_lstm_hyperparameters = s.at("share_lstm_hyperparameters").get<bool>();
+
+  // The LSTM's hidden and layers, for sharing.
+  Json lstm = Json::object();
+  for (const auto& m : s.at("models"))
+    if (m.at("type") == "lstm") {
+      lstm = m;
+      break;
+    }
+  if (lstm.empty() && train_json.is_object() && train_json.contains("model") && train_json["model"].is_object())
+    lstm = train_json["model"];
+  const Json lstm_hidden = lstm.value("hidden", Json(20));
+  const Json lstm_layers = lstm.value("layers", Json(1));
+
+  const auto& reserved = compare_model_reserved_keys();
+  for (const auto& m : s.at("models")) {
+    CompareModel cm;
+    const std::string type = m.at("type").get<std::string>();
+    cm.key = m.value("key", type);
+    cm.label = m.value("label", default_model_label(type));
+    cm.model = Json::object();
+    for (auto it = m.begin(); it != m.end(); ++it)
+      if (std::find(reserved.begin(), reserved.end(), it.key()) == reserved.end()) cm.model[it.key()] = it.value();
+    if (c.share_lstm_hyperparameters) {
+      if ((type == "mlstm" || type == "transformer") && !cm.model.contains("layers")) cm.model["layers"] = lstm_layers;
+      if (type == "mlstm" && !cm.model.contains("hidden")) cm.model["hidden"] = lstm_hidden;
+    }
+    if (m.contains("lr")) cm.lr = m["lr"].get<double>();
+    if (m.contains("epochs")) cm.epochs = m["epochs"].get<int>();
+    if (m.contains("batch_size")) cm.batch_size = m["batch_size"].get<int>();
+    c.models.push_back(std::move(cm));
+  }
+  return c;
+}
+
+}  // namespace wavedir::experiment
