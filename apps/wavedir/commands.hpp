@@ -11,5 +11,6 @@ void add_eval_command(CLI::App& app);
 void add_segment_command(CLI::App& app);
 void add_window_command(CLI::App& app);
 void add_check_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 
 }  // namespace wavedir::app

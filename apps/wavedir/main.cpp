@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app::add_train_command(app);
   app::add_eval_command(app);
   app::add_unavailable_command(app, "sweep", "run a hyperparameter grid");
-  app::add_unavailable_command(app, "compare", "train and compare every model on the same windows");
+  app::add_compare_command(app);
   app::add_unavailable_command(app, "spectral", "training-free cross-spectral estimate");
   app::add_unavailable_command(app, "predict", "streaming prediction on a log");
   app::add_check_command(app);

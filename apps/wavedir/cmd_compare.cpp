@@ -1,0 +1,47 @@
+// compare: every model of the `compare` section trained and scored on the same windows, over
+// seeds, beside the training-free rows (issue 5; the paper's Table III).
+#include <optional>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "progress.hpp"
+#include "wavedir/experiment/compare.hpp"
+#include "wavedir/experiment/compare_params.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/train/train_params.hpp"
+
+namespace wavedir::app {
+
+void add_compare_command(CLI::App& app) {
+  struct Options {
+    CommonOptions common;
+    std::string data, out;
+    std::optional<int> jobs;
+  };
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("compare", "train and compare every model on the same windows (the paper's Table III)");
+  add_config_options(cmd, o->common);
+  cmd->add_option("--data,-d", o->data, "folder written by `wavedir window` (train.safetensors, test.safetensors)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out,-o", o->out,
+                  "output folder: compare.json, compare.csv, compare.md and trials/ (a rerun reuses finished trials)")
+      ->required();
+  cmd->add_option("--jobs,-j", o->jobs, "trials trained at once, one thread each (compare.jobs)")->check(CLI::Range(1, 256));
+  cmd->callback([o] {
+    CommonOptions common = o->common;
+    if (o->jobs) common.sets.push_back("compare.jobs=" + std::to_string(*o->jobs));
+    const auto config =
+        resolve_config({&experiment::compare_section(), &train::train_section(), &metrics::eval_section()}, common);
+    ProgressBar bar("compare", "trials");
+    experiment::CompareCallbacks callbacks;
+    callbacks.on_trial = [&](std::size_t done, std::size_t total, const std::string&, bool) {
+      bar.update(static_cast<std::int64_t>(done), static_cast<std::int64_t>(total));
+    };
+    const auto run = experiment::run_compare(o->data, config, o->out, callbacks);
+    bar.finish();
+    print_result(run.report);
+  });
+}
+
+}  // namespace wavedir::app
