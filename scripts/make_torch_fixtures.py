@@ -5,7 +5,8 @@ parameters after 5 Adam steps on the same batch. tests/models/test_torch_fixture
 wavedir against it, so CI does not need torch.
 
     apt-get install -y python3-torch python3-numpy
-    /usr/bin/python3 scripts/make_torch_fixtures.py
+    /usr/bin/python3 scripts/make_torch_fixtures.py            # every fixture
+    /usr/bin/python3 scripts/make_torch_fixtures.py resnet18   # tests/fixtures/torch_resnet18.json only
 """
 import json
 import math
@@ -13,7 +14,7 @@ import os
 
 import torch
 
-from torch_models import CNNModel, LSTMModel, MLPModel, MLSTMModel, TransformerModel
+from torch_models import CNNModel, LSTMModel, MLPModel, MLSTMModel, ResNet18_1d, TransformerModel
 
 F, H, L, B, T = 4, 3, 2, 3, 5
 ADAM_LR, ADAM_STEPS = 0.01, 5
@@ -117,6 +118,97 @@ def baselines():
     baseline_fixture("transformer", TransformerModel(3, 4, 4, 2, 5, 2), cfg, 3, "2-layer Transformer encoder d 4, 2 heads, ff 5")
 
 
+def compact(v):
+    """A result at 13 significant digits: keeps tests/fixtures/torch_resnet18.json under 300 KB."""
+    return float(f"{v:.13g}")
+
+
+def resnet18_fixture():
+    """tests/fixtures/torch_resnet18.json: ResNet18_1d at width 1/32 (channels 2, 4, 8, 16, every
+    block kind: identity and projection shortcuts) on 9 steps, batch norm in BOTH modes:
+      train: output, loss, gradients and the buffers after that one training forward;
+      eval:  output, loss, gradients on the given (non-trivial) running statistics;
+      adam:  5 Adam steps in training mode from the given state -> parameters and buffers, then
+             the eval-mode output of the stepped model."""
+    torch.set_default_dtype(torch.float64)
+    # 9 steps (lengths 9, 5, 3, 2) and 8 windows keep the batch-norm variances away from 0: with
+    # fewer, PyTorch's own float32 run misses the float tolerance (1e-4 |b| + 1e-6) against float64;
+    # here it stays within 0.4 of it.
+    F, T, batch, width = 4, 9, 8, 0.03125
+    config = {"type": "resnet18", "features": F, "steps": T, "width": width}
+    model = ResNet18_1d(F, width).double()
+    with torch.no_grad():
+        for k, (_, p) in enumerate(model.named_parameters()):
+            idx = torch.arange(p.numel(), dtype=torch.float64)
+            p.copy_((0.45 * torch.sin(1.3 * idx + 0.7 * k + 0.2)).reshape(p.shape))
+        for k, (name, b) in enumerate(model.named_buffers()):
+            idx = torch.arange(b.numel(), dtype=torch.float64)
+            if name.endswith("running_mean"):
+                b.copy_(0.2 * torch.sin(0.9 * idx + 0.3 * k))
+            elif name.endswith("running_var"):
+                b.copy_(1.0 + 0.5 * torch.cos(1.1 * idx + 0.3 * k) ** 2)
+            else:
+                b.fill_(3)
+    idx = torch.arange(batch * T * F, dtype=torch.float64)
+    x = (torch.cos(0.37 * idx) + 0.1 * torch.sin(2.1 * idx)).reshape(batch, T, F)
+    ang = torch.linspace(-2.5, 2.9, batch)
+    y = torch.stack([ang.cos(), ang.sin()], 1)
+    state0 = {k: v.clone() for k, v in model.state_dict().items()}
+    pnames = [k for k, _ in model.named_parameters()]
+
+    def vals(t):
+        return [compact(v) for v in values(t)]
+
+    def buffers():
+        return {k: (int(v) if v.dtype == torch.int64 else vals(v)) for k, v in model.state_dict().items() if k not in pnames}
+
+    def run(training):
+        model.load_state_dict(state0)
+        model.train(training)
+        model.zero_grad()
+        out = model(x)
+        loss = torch.nn.functional.mse_loss(out, y)
+        loss.backward()
+        return {"output": vals(out), "loss": float(loss), "grads": {k: vals(p.grad) for k, p in model.named_parameters()},
+                "buffers": buffers()}
+
+    train, evaluation = run(True), run(False)
+    del evaluation["buffers"]  # unchanged in eval mode
+    model.load_state_dict(state0)
+    model.train()
+    opt = torch.optim.Adam(model.parameters(), lr=ADAM_LR)
+    for _ in range(ADAM_STEPS):
+        opt.zero_grad()
+        torch.nn.functional.mse_loss(model(x), y).backward()
+        opt.step()
+    adam = {"lr": ADAM_LR, "betas": [0.9, 0.999], "eps": 1e-8, "steps": ADAM_STEPS,
+            "params": {k: vals(p) for k, p in model.named_parameters()}, "buffers": buffers()}
+    model.eval()
+    with torch.no_grad():
+        adam["eval_output"] = vals(model(x))
+    fixture = {
+        "description": "ResNet18_1d width 1/32, batch norm in training and eval mode, in float64 (inputs exact, "
+                       "results rounded to 13 digits) "
+                       "(scripts/make_torch_fixtures.py, torch " + torch.__version__ + ")",
+        "config": config, "batch": batch,
+        "params": {k: {"shape": list(v.shape), "data": values(v)} for k, v in state0.items() if k in pnames},
+        "buffers": {k: {"shape": list(v.shape), "dtype": "I64" if v.dtype == torch.int64 else "F64",
+                        "data": [int(v)] if v.dtype == torch.int64 else values(v)}
+                    for k, v in state0.items() if k not in pnames},
+        "x": values(x), "y": values(y), "train": train, "eval": evaluation, "adam": adam,
+    }
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "fixtures", "torch_resnet18.json")
+    with open(path, "w") as f:
+        json.dump(fixture, f, separators=(",", ":"))
+        f.write("\n")
+    print(f"wrote {os.path.normpath(path)}: train loss {train['loss']:.17g}, eval loss {evaluation['loss']:.17g}")
+
+
 if __name__ == "__main__":
-    main()
-    baselines()
+    import sys
+    if sys.argv[1:] == ["resnet18"]:
+        resnet18_fixture()
+    else:
+        main()
+        baselines()
+        resnet18_fixture()

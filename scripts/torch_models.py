@@ -10,6 +10,7 @@ Needs Debian's python3-torch and python3-numpy (run with /usr/bin/python3).
 """
 import argparse
 import json
+import math
 import struct
 import sys
 
@@ -132,6 +133,54 @@ class TransformerModel(nn.Module):
         return self.head(z.mean(1))
 
 
+def scaled_channels(base, width):
+    """wavedir's width rounding: floor(base * width + 0.5), at least 1 (not Python's round-half-even)."""
+    return max(1, int(math.floor(base * width + 0.5)))
+
+
+class BasicBlock1d(nn.Module):
+    """He et al.'s basic block in 1-D (torchvision's names): conv3-BN-ReLU-conv3-BN + shortcut, ReLU;
+    the shortcut is a 1x1 conv of the block's stride + BN where the shape changes. Convs without bias."""
+
+    def __init__(self, cin, cout, stride):
+        super().__init__()
+        self.conv1 = nn.Conv1d(cin, cout, 3, stride, 1, bias=False)
+        self.bn1 = nn.BatchNorm1d(cout)
+        self.conv2 = nn.Conv1d(cout, cout, 3, 1, 1, bias=False)
+        self.bn2 = nn.BatchNorm1d(cout)
+        self.downsample = None
+        if stride != 1 or cin != cout:
+            self.downsample = nn.Sequential(nn.Conv1d(cin, cout, 1, stride, bias=False), nn.BatchNorm1d(cout))
+
+    def forward(self, x):
+        idt = x if self.downsample is None else self.downsample(x)
+        y = torch.relu(self.bn1(self.conv1(x)))
+        return torch.relu(self.bn2(self.conv2(y)) + idt)
+
+
+class ResNet18_1d(nn.Module):
+    """wavedir's "resnet18": stem Conv1d(k 3, stride 1, no bias) + BN + ReLU without max pool, four
+    stages of two BasicBlock1d (64/128/256/512 channels times `width`, strides 1/2/2/2), mean over
+    time, Linear head. Keys: conv1, bn1, layer{1..4}.{0,1}.*, head (PyTorch's default init)."""
+
+    def __init__(self, features, width=1.0):
+        super().__init__()
+        c0 = scaled_channels(64, width)
+        self.conv1 = nn.Conv1d(features, c0, 3, 1, 1, bias=False)
+        self.bn1 = nn.BatchNorm1d(c0)
+        cin = c0
+        for k, (base, stride) in enumerate(((64, 1), (128, 2), (256, 2), (512, 2))):
+            cout = scaled_channels(base, width)
+            setattr(self, f"layer{k + 1}", nn.Sequential(BasicBlock1d(cin, cout, stride), BasicBlock1d(cout, cout, 1)))
+            cin = cout
+        self.head = nn.Linear(cin, 2)
+
+    def forward(self, x):  # x: (B, T, F) -> (B, 2)
+        z = torch.relu(self.bn1(self.conv1(x.transpose(1, 2))))
+        z = self.layer4(self.layer3(self.layer2(self.layer1(z))))
+        return self.head(z.mean(-1))
+
+
 def build_model(config):
     """The twin of a wavedir model config ({"type", "features", "steps", ...})."""
     if config["type"] == "lstm":
@@ -145,6 +194,8 @@ def build_model(config):
         return MLPModel(config["features"], config["steps"], config.get("units", (64, 64)))
     if config["type"] == "cnn":
         return CNNModel(config["features"], config.get("channels", (32, 64)), config.get("kernel", 3))
+    if config["type"] == "resnet18":
+        return ResNet18_1d(config["features"], config.get("width", 1.0))
     raise SystemExit(f"model type {config['type']!r} has no PyTorch twin yet")
 
 
@@ -186,11 +237,15 @@ def main():
     args = ap.parse_args()
 
     model, config, meta = load_wavedir_checkpoint(args.checkpoint)
+    names = {k for k, _ in model.named_parameters()}
+    buffers = sum(v.numel() for k, v in model.state_dict().items() if k not in names)
     print(f"{args.checkpoint}: format_version {meta['format_version']}, model {json.dumps(config)}: "
-          f"load_state_dict(strict=True) OK ({sum(p.numel() for p in model.parameters())} parameters)")
+          f"load_state_dict(strict=True) OK ({sum(p.numel() for p in model.parameters())} parameters"
+          + (f", {buffers} buffer values" if buffers else "") + ")")
     if args.expect:
         with open(args.expect) as f:
             exp = json.load(f)
+        model.eval()  # batch norm on the checkpoint's running statistics, as wavedir predicts
         with torch.no_grad():
             out = model(torch.tensor(exp["x"], dtype=torch.float32)).numpy()
         err = float(np.max(np.abs(out - np.array(exp["output"]))))

@@ -95,8 +95,8 @@ TEST_CASE("a checkpoint reader rejects other formats, missing, misshapen and for
   }
   {
     auto f = checkpoint_file(*m);
-    f.metadata["model"] = R"({"type": "resnet18", "features": 6, "steps": 4})";
-    CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("not available yet"));
+    f.metadata["model"] = R"({"type": "gru", "features": 6, "steps": 4})";
+    CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("'gru' is unknown"));
   }
   CHECK_THROWS_AS(checkpoint_file(*m, {{"format", "x"}}), ConfigError);
 }

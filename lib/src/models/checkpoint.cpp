@@ -36,6 +36,11 @@ io::SafetensorsFile checkpoint_file(const Model<float>& model, const Metadata& e
   file.metadata["model_type"] = model.type();
   file.metadata["model"] = model.config().dump();
   for (const auto& e : model.parameter_table()) file.add_f32(e.name, e.shape, model.params() + e.offset);
+  // Buffers (batch norm's running statistics, F32, and num_batches_tracked, I64), as in PyTorch's state_dict.
+  for (const auto& e : model.buffer_table()) {
+    if (e.int64) file.add_i64(e.name, e.shape, model.counters() + e.offset);
+    else file.add_f32(e.name, e.shape, model.buffers() + e.offset);
+  }
   return file;
 }
 
@@ -69,11 +74,24 @@ Checkpoint checkpoint_from_file(const io::SafetensorsFile& file) {
     const std::vector<float> values = file.get_f32(e.name, e.shape);
     std::memcpy(ck.model->params() + e.offset, values.data(), sizeof(float) * values.size());
   }
+  for (const auto& e : ck.model->buffer_table()) {
+    if (e.int64) {
+      const std::vector<std::int64_t> values = file.get_i64(e.name, e.shape);
+      if (Index(values.size()) != e.size) throw DataError(src + ": tensor '" + e.name + "' has the wrong size");
+      std::memcpy(ck.model->counters() + e.offset, values.data(), sizeof(std::int64_t) * values.size());
+    } else {
+      const std::vector<float> values = file.get_f32(e.name, e.shape);
+      if (Index(values.size()) != e.size) throw DataError(src + ": tensor '" + e.name + "' has the wrong size");
+      std::memcpy(ck.model->buffers() + e.offset, values.data(), sizeof(float) * values.size());
+    }
+  }
   // A tensor the model does not know means the file is not what its metadata claims.
   for (const auto& [name, tensor] : file.tensors) {
     (void)tensor;
     const auto& t = ck.model->parameter_table();
-    if (std::none_of(t.begin(), t.end(), [&](const ParamEntry& e) { return e.name == name; }))
+    const auto& bt = ck.model->buffer_table();
+    if (std::none_of(t.begin(), t.end(), [&](const ParamEntry& e) { return e.name == name; }) &&
+        std::none_of(bt.begin(), bt.end(), [&](const BufferEntry& e) { return e.name == name; }))
       throw DataError(src + ": tensor '" + name + "' is not a parameter of model type '" + ck.model->type() + "'");
   }
   ck.metadata = file.metadata;

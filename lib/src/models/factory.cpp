@@ -6,6 +6,7 @@
 #include "wavedir/models/lstm_model.hpp"
 #include "wavedir/models/mlp_model.hpp"
 #include "wavedir/models/mlstm_model.hpp"
+#include "wavedir/models/resnet18_model.hpp"
 #include "wavedir/models/transformer_model.hpp"
 #include "wavedir/models/model.hpp"
 
@@ -22,7 +23,7 @@ bool model_available(const std::string& type) {
 }
 
 const std::vector<std::string>& available_model_types() {
-  static const std::vector<std::string> types = {"lstm", "mlstm", "mlp", "cnn", "transformer"};
+  static const std::vector<std::string> types = {"lstm", "mlstm", "mlp", "cnn", "resnet18", "transformer"};
   return types;
 }
 
@@ -43,6 +44,15 @@ Index positive_int(const nlohmann::json& config, const char* key, Index fallback
   if (!v.is_number_integer() || v.get<long long>() < 1)
     throw ConfigError(std::string("model config: '") + key + "' must be an integer >= 1, got " + v.dump());
   return Index(v.get<long long>());
+}
+
+// A number > 0 (e.g. "width": 0.25), or `fallback` when absent.
+double positive_number(const nlohmann::json& config, const char* key, double fallback) {
+  if (!config.contains(key)) return fallback;
+  const auto& v = config.at(key);
+  if (!v.is_number() || !(v.get<double>() > 0.0))
+    throw ConfigError(std::string("model config: '") + key + "' must be a number > 0, got " + v.dump());
+  return v.get<double>();
 }
 
 // A list of integers >= 1 (e.g. "units": [64, 64]), or `fallback` when absent.
@@ -88,6 +98,8 @@ std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t
   else if (type == "cnn")
     model = std::make_unique<CnnModel<T>>(features, steps, positive_int_list(config, "channels", {32, 64}),
                                           positive_int(config, "kernel", 3));
+  else if (type == "resnet18")
+    model = std::make_unique<Resnet18Model<T>>(features, steps, positive_number(config, "width", 1.0));
   Rng rng(seed);
   model->reset_parameters(rng);
   return model;

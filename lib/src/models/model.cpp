@@ -18,10 +18,24 @@ void Model<T>::add_parameter(const std::string& name, std::vector<std::int64_t> 
 }
 
 template <typename T>
+void Model<T>::add_buffer(const std::string& name, std::vector<std::int64_t> shape, bool int64) {
+  Index size = 1;
+  for (auto d : shape) size *= Index(d);
+  Index offset = 0;
+  for (const auto& e : buffer_table_)
+    if (e.int64 == int64) offset = e.offset + e.size;
+  buffer_table_.push_back(BufferEntry{name, std::move(shape), int64, offset, size});
+}
+
+template <typename T>
 void Model<T>::allocate_parameters() {
   const Index total = table_.empty() ? 0 : table_.back().offset + table_.back().size;
   params_.assign(std::size_t(total), T(0));
   grads_.assign(std::size_t(total), T(0));
+  Index floats = 0, ints = 0;
+  for (const auto& e : buffer_table_) (e.int64 ? ints : floats) += e.size;
+  buffers_.assign(std::size_t(floats), T(0));
+  counters_.assign(std::size_t(ints), 0);
 }
 
 template <typename T>

@@ -12,6 +12,7 @@ std::vector<float> predict(models::Model<float>& model, const data::WindowSet& s
     throw DataError("predict: the windows have " + std::to_string(set.steps) + " steps x " +
                     std::to_string(set.features) + " features, the model expects " + std::to_string(model.steps()) +
                     " x " + std::to_string(model.features()));
+  model.set_training(false);  // batch norm on its running statistics
   std::vector<float> out(std::size_t(set.count * 2));
   batch = std::max<nn::Index>(1, batch);
   for (nn::Index i = 0; i < set.count; i += batch) {

@@ -48,6 +48,13 @@ params::Section make_section() {
   s.params.push_back({"model.channels", Type::Json, {}, {}, {}, {}, "cnn: channels of the convolutions (default [32, 64])",
                       positive_int_list});
   s.params.push_back({"model.kernel", Type::Int, {}, 1.0, 63.0, {}, "cnn: odd kernel size of the convolutions (default 3)", {}});
+  s.params.push_back({"model.width", Type::Number, {}, 0.0, 16.0, {},
+                      "resnet18: width factor of the 64/128/256/512 channels, rounded half up (default 1.0; 0.25 for quick runs)",
+                      positive});
+  s.params.push_back({"model.d_model", Type::Int, {}, 1.0, 4096.0, {}, "transformer: embedding width (default 32)", {}});
+  s.params.push_back({"model.heads", Type::Int, {}, 1.0, 256.0, {},
+                      "transformer: attention heads, a divisor of model.d_model (default 4)", {}});
+  s.params.push_back({"model.ff", Type::Int, {}, 1.0, 65536.0, {}, "transformer: feed-forward width (default 64)", {}});
   s.params.push_back({"lr", Type::Number, 0.001, 0.0, 10.0, {}, "Adam learning rate (> 0)", positive});
   s.params.push_back({"epochs", Type::Int, 50, 1.0, 1e6, {}, "passes over the training windows", {}});
   s.params.push_back({"batch_size", Type::Int, 32, 1.0, 1e6, {}, "windows per optimizer step", {}});

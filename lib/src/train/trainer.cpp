@@ -44,12 +44,22 @@ Trainer::Trainer(models::Model<float>& model, const TrainConfig& config)
   y_.assign(std::size_t(B * 2), 0.0f);
   dout_.assign(std::size_t(B * 2), 0.0f);
   last_good_.assign(model.params(), model.params() + model.num_params());
+  buffers_before_.assign(model.buffers(), model.buffers() + model.num_buffers());
+  counters_before_.assign(model.counters(), model.counters() + model.num_counters());
 }
 
 double Trainer::step(const float* x, const float* y, Index batch) {
+  model_.set_training(true);
+  // A training forward updates the buffers (batch norm's running statistics): keep them to undo it.
+  std::copy(model_.buffers(), model_.buffers() + model_.num_buffers(), buffers_before_.begin());
+  std::copy(model_.counters(), model_.counters() + model_.num_counters(), counters_before_.begin());
   const float* out = model_.forward(x, batch);
   const double loss = nn::mse_forward(out, y, 2 * batch);
-  if (!std::isfinite(loss)) return loss;
+  if (!std::isfinite(loss)) {
+    std::copy(buffers_before_.begin(), buffers_before_.end(), model_.buffers());
+    std::copy(counters_before_.begin(), counters_before_.end(), model_.counters());
+    return loss;
+  }
   std::memcpy(last_good_.data(), model_.params(), sizeof(float) * last_good_.size());
   nn::mse_backward(dout_.data(), out, y, 2 * batch);
   model_.zero_grad();
@@ -70,6 +80,7 @@ void Trainer::gather(const data::WindowSet& set, const std::int64_t* idx, Index 
 
 double Trainer::evaluate(const data::WindowSet& set, const std::vector<std::int64_t>& indices) {
   check_fits(model_, set, "evaluation");
+  model_.set_training(false);  // batch norm on its running statistics
   std::vector<std::int64_t> all;
   if (indices.empty()) {
     all.resize(std::size_t(set.count));
@@ -116,7 +127,8 @@ TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet
   TrainResult result;
   result.train_windows = std::int64_t(train_idx.size());
   result.val_windows = std::int64_t(val_idx.size());
-  nn::AlignedVector<float> best;
+  nn::AlignedVector<float> best, best_buffers;
+  std::vector<std::int64_t> best_counters;
   int since_best = 0;
   Rng shuffle_rng = Rng::derived(config_.seed, kShuffleStream);
   const Index B = config_.batch_size, N = Index(train_idx.size());
@@ -155,15 +167,22 @@ TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet
         result.best_val_loss = st.val_loss;
         result.best_epoch = epoch;
         since_best = 0;
-        if (config_.patience > 0) best.assign(model_.params(), model_.params() + model_.num_params());
+        if (config_.patience > 0) {
+          best.assign(model_.params(), model_.params() + model_.num_params());
+          best_buffers.assign(model_.buffers(), model_.buffers() + model_.num_buffers());
+          best_counters.assign(model_.counters(), model_.counters() + model_.num_counters());
+        }
       } else if (config_.patience > 0 && ++since_best >= config_.patience) {
         result.stopped_early = epoch < config_.epochs;
         break;
       }
     }
   }
-  if (config_.patience > 0 && !best.empty())
+  if (config_.patience > 0 && !best.empty()) {
     std::memcpy(model_.params(), best.data(), sizeof(float) * best.size());
+    std::copy(best_buffers.begin(), best_buffers.end(), model_.buffers());
+    std::copy(best_counters.begin(), best_counters.end(), model_.counters());
+  }
   result.seconds = seconds_since(t_start);
   return result;
 }

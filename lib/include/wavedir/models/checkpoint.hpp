@@ -1,6 +1,7 @@
 #pragma once
 // Model checkpoints (DESIGN.md §4): safetensors with every parameter under its PyTorch
-// state_dict key and layout (F32), so the twin in scripts/torch_models.py accepts it with
+// state_dict key and layout (F32), and every buffer (batch norm's running_mean and running_var
+// F32, num_batches_tracked I64), so the twin in scripts/torch_models.py accepts it with
 // load_state_dict(strict=True). Metadata:
 //   format = "wavedir.model", format_version = "1",
 //   model_type = "lstm", model = config() as JSON ({"type", "features", "steps", "hidden", ...}),
@@ -26,8 +27,8 @@ struct Checkpoint {
   Metadata metadata;  // everything in __metadata__, the caller's keys included
 };
 
-// The file in memory. It holds the parameters only (an extra tensor would make PyTorch's
-// strict load fail). `extra` may not redefine the four reserved keys (ConfigError).
+// The file in memory. It holds the parameters and buffers only (an extra tensor would make
+// PyTorch's strict load fail). `extra` may not redefine the four reserved keys (ConfigError).
 io::SafetensorsFile checkpoint_file(const Model<float>& model, const Metadata& extra = {});
 // Rebuilds the model from the file: DataError (naming the file) for another format, a version
 // other than the supported ones (naming both), a missing or misshapen parameter, or a tensor

@@ -27,6 +27,17 @@ struct ParamEntry {
   Index size = 0;
 };
 
+// One tensor of non-trainable state (PyTorch's buffers: batch norm's running_mean, running_var,
+// num_batches_tracked), under its state_dict key. Float buffers live in buffers(), int64 ones
+// (I64 in a checkpoint) in counters(); the optimizer never sees either.
+struct BufferEntry {
+  std::string name;                 // "bn1.running_mean"
+  std::vector<std::int64_t> shape;  // [C], or [] for a scalar counter
+  bool int64 = false;               // true: in counters(), saved as I64
+  Index offset = 0;                 // into buffers() or counters()
+  Index size = 0;
+};
+
 template <typename T>
 class Model {
  public:
@@ -79,10 +90,27 @@ class Model {
   const T* grads() const { return grads_.data(); }
   void zero_grad();
 
+  // Non-trainable state (empty for models without batch norm); a checkpoint saves it.
+  const std::vector<BufferEntry>& buffer_table() const { return buffer_table_; }
+  Index num_buffers() const { return Index(buffers_.size()); }
+  Index num_counters() const { return Index(counters_.size()); }
+  T* buffers() { return buffers_.data(); }
+  const T* buffers() const { return buffers_.data(); }
+  std::int64_t* counters() { return counters_.data(); }
+  const std::int64_t* counters() const { return counters_.data(); }
+
+  // Training (the default, as PyTorch's) or eval mode: batch norm uses the batch's statistics
+  // and updates its running ones while training, and uses the running ones in eval. Models
+  // without such layers compute the same in both modes.
+  virtual void set_training(bool training) { training_ = training; }
+  bool training() const { return training_; }
+
  protected:
   Model(Index features, Index steps);
   // Appends a parameter to the table; call for every tensor, then allocate_parameters().
   void add_parameter(const std::string& name, std::vector<std::int64_t> shape);
+  // Appends a buffer (before allocate_parameters(), which allocates them too, zeroed).
+  void add_buffer(const std::string& name, std::vector<std::int64_t> shape, bool int64 = false);
   void allocate_parameters();
 
   Index features_, steps_;
@@ -92,6 +120,10 @@ class Model {
   std::vector<ParamEntry> table_;
   nn::AlignedVector<T> params_, grads_;
   std::uint64_t params_generation_ = 0;
+  std::vector<BufferEntry> buffer_table_;
+  nn::AlignedVector<T> buffers_;
+  std::vector<std::int64_t> counters_;
+  bool training_ = true;
 };
 
 // The model types of the `train.model.type` choice and which of them are implemented.

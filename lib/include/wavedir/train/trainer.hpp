@@ -50,11 +50,13 @@ class Trainer {
   TrainResult fit(const data::WindowSet& train_set, const data::WindowSet* val_set = nullptr,
                   const TrainCallbacks& callbacks = {});
 
-  // One optimizer step on a gathered batch: x [B, steps, F], y [B, 2]. Returns the loss; on a
-  // non-finite loss nothing is updated. B <= batch_size: no allocation.
+  // One optimizer step on a gathered batch: x [B, steps, F], y [B, 2], in training mode. Returns
+  // the loss; on a non-finite loss nothing is updated (the buffers neither). B <= batch_size: no
+  // allocation.
   double step(const float* x, const float* y, Index batch);
 
-  // Mean MSE of the model over the windows `indices` of `set` (all when empty).
+  // Mean MSE of the model over the windows `indices` of `set` (all when empty), in eval mode
+  // (the model stays in it until the next step()).
   double evaluate(const data::WindowSet& set, const std::vector<std::int64_t>& indices = {});
 
   Adam<float>& optimizer() { return adam_; }
@@ -67,6 +69,8 @@ class Trainer {
   Adam<float> adam_;
   nn::AlignedVector<float> x_, y_, dout_;
   nn::AlignedVector<float> last_good_;  // parameters that gave the last finite loss
+  nn::AlignedVector<float> buffers_before_;       // the model's buffers before the step's forward
+  std::vector<std::int64_t> counters_before_;
 };
 
 // Builds the model for `config` and the shapes of `set` (seeded with config.seed) and trains it.
