@@ -59,23 +59,24 @@ TEST_CASE("simulate pool-small then clean removes the injected faults", "[e2e][s
         faulty.insert(row);
       } else if (kind == "stationary") {
         const std::int64_t end = f["row_end"];
-        for (std::int64_t k = row; k <= end; ++k) faulty.insert(k);
-        // The rest before the mission is removed whole. (The end period includes the braking
-        // after the stop command, at speeds clean cannot tell from slow driving.)
-        if (row == 0) {
-          for (std::int64_t k = row; k <= end; ++k) CHECK(kept.count(raw[static_cast<std::size_t>(k)]) == 0);
+        for (std::int64_t k = row; k <= end; ++k) {
+          faulty.insert(k);
+          CHECK(kept.count(raw[static_cast<std::size_t>(k)]) == 0);
         }
       }
     }
+    // Fault-free rows outside the transitions (the first second after the motors start, the
+    // braking after the stop command: slow, so `clean` may rightly call them stationary).
+    const double start = traj["mission_start_s"], stop = traj["mission_end_s"], rest = traj["rest_start_s"];
     std::int64_t clean_rows = 0, clean_dropped = 0;
     for (std::size_t k = 0; k < raw.size(); ++k) {
-      if (faulty.count(static_cast<std::int64_t>(k))) continue;
+      const double t = raw[k];
+      if (faulty.count(static_cast<std::int64_t>(k)) || (t >= start && t < start + 1.0) || (t >= stop && t < rest)) continue;
       ++clean_rows;
-      clean_dropped += kept.count(raw[k]) == 0;
+      clean_dropped += kept.count(t) == 0;
     }
-    // The acceleration from rest right after the mission starts is slow but not a fault: it
-    // costs up to ~2 % of the fault-free rows here (the issue's target is 1 %).
-    CHECK(static_cast<double>(clean_dropped) <= 0.02 * static_cast<double>(clean_rows));
+    INFO(file << ": " << clean_dropped << " of " << clean_rows << " fault-free rows dropped");
+    CHECK(static_cast<double>(clean_dropped) <= 0.01 * static_cast<double>(clean_rows));
   }
 }
 

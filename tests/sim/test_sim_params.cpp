@@ -21,7 +21,9 @@ nlohmann::json load_section(const std::string& name) {
 double expected_rows(const SimConfig& c) {
   double rows = 0.0;
   for (const auto& t : c.trajectories)
-    rows += std::round((c.faults.stationary_start_s + t.duration_s + c.faults.stationary_end_s) * c.rate_hz);
+    rows += std::round((c.faults.stationary_start_s + t.duration_s +
+                        (c.faults.stationary_end_s > 0.0 ? c.faults.braking_s : 0.0) + c.faults.stationary_end_s) *
+                       c.rate_hz);
   return rows;
 }
 }  // namespace

@@ -81,8 +81,10 @@ TEST_CASE("simulate pool-small: canonical logs, truth.json names every fault", "
         CHECK(rows[row][0] - rows[row - 1][0] > 1.5 / c.rate_hz);
       } else if (f["kind"] == "stationary") {
         const std::size_t end = f["row_end"];
-        // Motors off or stopped: no thrust, speed along the heading settles to the drift.
-        CHECK(end >= row + static_cast<std::size_t>(4.0 * c.rate_hz));
+        // Motors off at the start, or at rest after the braking at the end: the whole period.
+        const double expected_s = row == 0 ? c.faults.stationary_start_s : c.faults.stationary_end_s;
+        CHECK(end + 2 >= row + static_cast<std::size_t>(expected_s * c.rate_hz));
+        if (row > 0) CHECK(f["time"].get<double>() == Approx(tj["rest_start_s"].get<double>()).margin(1.0 / c.rate_hz));
       }
     }
     CHECK(rows.size() + missing == tj["rows_before_faults"].get<std::size_t>());

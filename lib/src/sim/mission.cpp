@@ -29,12 +29,16 @@ MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, cons
   const double dt = 1.0 / cfg.rate_hz;
   const double t_on = cfg.faults.stationary_start_s;
   const double t_stop = t_on + spec.duration_s;
-  const double t_total = t_stop + cfg.faults.stationary_end_s;
+  // The stop command is followed by braking (the hull still moves: no fault), then the rest
+  // that clean must remove.
+  const double t_rest = t_stop + (cfg.faults.stationary_end_s > 0.0 ? cfg.faults.braking_s : 0.0);
+  const double t_total = t_rest + cfg.faults.stationary_end_s;
   const std::size_t rows = static_cast<std::size_t>(std::llround(t_total * cfg.rate_hz));
   out.mission_start_s = t_on;
   out.mission_end_s = t_stop;
+  out.rest_start_s = t_rest;
   if (cfg.faults.stationary_start_s > 0.0) out.stationary.push_back({0.0, t_on - 0.5 * dt});
-  if (cfg.faults.stationary_end_s > 0.0) out.stationary.push_back({t_stop, t_total});
+  if (cfg.faults.stationary_end_s > 0.0) out.stationary.push_back({t_rest, t_total});
 
   LosGuidance guidance(spec.kind == RouteKind::Transects ? transect_waypoints(spec.transects)
                                                          : flower_waypoints(spec.flower),

@@ -123,7 +123,8 @@ std::vector<Param> declare() {
   v.push_back(num("site.mag_strength", 1.0, 0.0, 1.0e6, "Field strength in magnetometer units (1: normalized; 47.5 for microtesla)."));
 
   v.push_back(num("faults.stationary_start_s", 5.0, 0.0, 3600.0, "Motors-off period at the start of each log, s."));
-  v.push_back(num("faults.stationary_end_s", 5.0, 0.0, 3600.0, "Stop period at the end of each log (from the stop command), s."));
+  v.push_back(num("faults.braking_s", 4.0, 0.0, 600.0, "Braking after the stop command before the hull is at rest, s (logged, not a fault)."));
+  v.push_back(num("faults.stationary_end_s", 5.0, 0.0, 3600.0, "Rest period at the end of each log, after the braking, s (a stationary fault)."));
   v.push_back(num("faults.dropouts_per_min", 0.5, 0.0, 60.0, "Dropouts (time gaps) per minute of log."));
   v.push_back(num("faults.dropout_min_s", 0.2, 0.0, 60.0, "Shortest dropout, s."));
   v.push_back(num("faults.dropout_max_s", 1.5, 0.0, 60.0, "Longest dropout, s."));
@@ -337,6 +338,7 @@ SimConfig sim_config_from_json(const Json& resolved) {
 
   FaultParams& f = c.faults;
   f.stationary_start_s = d("faults.stationary_start_s");
+  f.braking_s = d("faults.braking_s");
   f.stationary_end_s = d("faults.stationary_end_s");
   f.dropouts_per_min = d("faults.dropouts_per_min");
   f.dropout_min_s = d("faults.dropout_min_s");

@@ -58,7 +58,8 @@ SimResult simulate(const SimConfig& cfg, const ProgressCallback& progress) {
   std::vector<double> offsets(n, 0.0);
   std::size_t total_rows = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double total = cfg.faults.stationary_start_s + cfg.trajectories[i].duration_s + cfg.faults.stationary_end_s;
+    const double total = cfg.faults.stationary_start_s + cfg.trajectories[i].duration_s +
+                         (cfg.faults.stationary_end_s > 0.0 ? cfg.faults.braking_s : 0.0) + cfg.faults.stationary_end_s;
     if (i + 1 < n) offsets[i + 1] = offsets[i] + total;
     total_rows += static_cast<std::size_t>(std::llround(total * cfg.rate_hz));
   }
@@ -94,6 +95,7 @@ SimResult simulate(const SimConfig& cfg, const ProgressCallback& progress) {
     tr.duration_s = tr.rows_before_faults / cfg.rate_hz;
     tr.mission_start_s = m.mission_start_s;
     tr.mission_end_s = m.mission_end_s;
+    tr.rest_start_s = m.rest_start_s;
     tr.mean_speed_mps = m.mean_speed_mps;
     tr.legs = m.legs;
     Rng fault_rng = Rng::derived(cfg.seed, kFaultStream + i);

@@ -117,7 +117,7 @@ Json truth_json(const SimResult& res, const Json& resolved_config) {
                             {"mag_inclination_deg", rad_to_deg(c.mag.inclination_rad)},
                             {"mag_strength", c.mag.strength}}}};
   const FaultParams& f = c.faults;
-  t["fault_params"] = {{"stationary_start_s", f.stationary_start_s}, {"stationary_end_s", f.stationary_end_s},
+  t["fault_params"] = {{"stationary_start_s", f.stationary_start_s}, {"braking_s", f.braking_s}, {"stationary_end_s", f.stationary_end_s},
                        {"dropouts_per_min", f.dropouts_per_min},     {"dropout_min_s", f.dropout_min_s},
                        {"dropout_max_s", f.dropout_max_s},           {"spikes_per_min", f.spikes_per_min},
                        {"nan_cells_per_min", f.nan_cells_per_min},   {"spike_accel", f.spike_accel},
@@ -139,6 +139,7 @@ Json truth_json(const SimResult& res, const Json& resolved_config) {
                {"mission_duration_s", s.duration_s},
                {"mission_start_s", r.mission_start_s},
                {"mission_end_s", r.mission_end_s},
+               {"rest_start_s", r.rest_start_s},
                {"speed_mps", s.speed_mps},
                {"mean_speed_mps", r.mean_speed_mps},
                {"heading_pid", gains(s.heading_pid)},

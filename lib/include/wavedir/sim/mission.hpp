@@ -2,7 +2,8 @@
 // One trajectory flown from start to end: the vehicle ODE stepped at the log rate under the
 // autopilots, each sample turned into the INS's outputs. Phases: motors off for
 // faults.stationary_start_s, the mission (LOS guidance, heading and speed PIDs) for
-// duration_s, then a stop (speed set point 0, heading held) for faults.stationary_end_s.
+// duration_s, then a stop (speed set point 0, heading held): faults.braking_s of braking, then
+// faults.stationary_end_s at rest.
 #include <cstddef>
 #include <functional>
 #include <utility>
@@ -27,6 +28,7 @@ struct MissionOutput {
   std::vector<std::pair<double, double>> stationary;  // time ranges of the stationary periods
   std::vector<LegRecord> legs;  // in the order flown
   double mission_start_s = 0.0, mission_end_s = 0.0;
+  double rest_start_s = 0.0;  // end of the braking after the stop command
   double mean_speed_mps = 0.0;
 };
 

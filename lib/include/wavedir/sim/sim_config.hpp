@@ -32,7 +32,8 @@ struct TrajectorySpec {
 
 struct FaultParams {
   double stationary_start_s = 5.0;  // motors off at the start
-  double stationary_end_s = 5.0;    // stopped at the end (from the stop command on)
+  double braking_s = 4.0;           // after the stop command, before the hull is at rest (not a fault)
+  double stationary_end_s = 5.0;    // at rest at the end, after braking_s
   double dropouts_per_min = 0.5;
   double dropout_min_s = 0.2, dropout_max_s = 1.5;
   double spikes_per_min = 1.0;

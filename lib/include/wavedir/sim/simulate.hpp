@@ -32,6 +32,7 @@ struct TrajectoryResult {
   double wave_time_offset_s = 0.0;  // sea time at the log's t = 0 (irregular: runs follow each other)
   double duration_s = 0.0;          // total logged time, s
   double mission_start_s = 0.0, mission_end_s = 0.0;  // autopilot engaged / stop command
+  double rest_start_s = 0.0;  // braking over: the end stationary fault starts here
   double mean_speed_mps = 0.0;      // mean horizontal speed over ground during the mission
   std::size_t rows_before_faults = 0;
 };
