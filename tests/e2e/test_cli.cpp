@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/wait.h>
+
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -158,4 +160,17 @@ TEST_CASE("a failed window command leaves no output folder behind", "[e2e]") {
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("seg.csv:1: missing column 'accel_x'"));
   CHECK_FALSE(wavedir::test::file_exists(dir.file("win")));
+}
+
+TEST_CASE("Ctrl-C exits 130 and leaves no partial output", "[e2e]") {
+  TempDir dir;
+  // The sea scenario takes seconds; SIGINT after 0.5 s interrupts it mid-way.
+  const std::string cmd = "timeout --preserve-status -s INT 0.5 '" + std::string(WAVEDIR_BINARY) + "' simulate --config '" +
+                          wavedir::test::source_path("configs/sim/sea.json") + "' --out '" + dir.file("sea") +
+                          "' >/dev/null 2>'" + dir.file("err.txt") + "'";
+  const int status = std::system(cmd.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_THAT(wavedir::test::read_text(dir.file("err.txt")), Catch::Contains("interrupted"));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("sea")));
 }
