@@ -45,5 +45,7 @@ BENCHMARK_CAPTURE(train_windows, mlstm_h20, nlohmann::json{{"type", "mlstm"}, {"
 BENCHMARK_CAPTURE(train_windows, mlp, nlohmann::json{{"type", "mlp"}})->MinTime(2.0);
 BENCHMARK_CAPTURE(train_windows, transformer, nlohmann::json{{"type", "transformer"}})->MinTime(2.0);
 BENCHMARK_CAPTURE(train_windows, cnn, nlohmann::json{{"type", "cnn"}})->MinTime(2.0);
+BENCHMARK_CAPTURE(train_windows, resnet18, nlohmann::json{{"type", "resnet18"}})->MinTime(4.0);
+BENCHMARK_CAPTURE(train_windows, resnet18_w025, nlohmann::json{{"type", "resnet18"}, {"width", 0.25}})->MinTime(2.0);
 
 BENCHMARK_MAIN();

@@ -91,4 +91,16 @@ TEST_CASE("training steps and one-window predictions do not allocate", "[train][
   expect_no_allocation({{"type", "lstm"}, {"hidden", 20}, {"layers", 1}}, 9, 26);  // the paper's
   expect_no_allocation({{"type", "lstm"}, {"hidden", 10}, {"layers", 5}}, 29, 26);
   expect_no_allocation({{"type", "lstm"}, {"hidden", 100}, {"layers", 2}}, 29, 26);
+  // Every other model type at its defaults on the paper's windows, and larger shapes whose
+  // products exceed Eigen's stack panels.
+  expect_no_allocation({{"type", "mlstm"}, {"hidden", 20}, {"layers", 1}}, 9, 26);
+  expect_no_allocation({{"type", "mlstm"}, {"hidden", 100}, {"layers", 2}}, 29, 26);
+  expect_no_allocation({{"type", "mlp"}}, 9, 26);
+  expect_no_allocation({{"type", "mlp"}, {"units", {512, 256}}}, 29, 26);
+  expect_no_allocation({{"type", "cnn"}}, 9, 26);
+  expect_no_allocation({{"type", "cnn"}, {"channels", {128, 256}}, {"kernel", 5}}, 29, 26);
+  expect_no_allocation({{"type", "transformer"}}, 9, 26);
+  expect_no_allocation({{"type", "transformer"}, {"d_model", 128}, {"heads", 8}, {"ff", 512}, {"layers", 2}}, 29, 26);
+  expect_no_allocation({{"type", "resnet18"}, {"width", 0.25}}, 9, 26);
+  expect_no_allocation({{"type", "resnet18"}}, 9, 26);  // width 1.0: 512 x 1536 convolution products
 }

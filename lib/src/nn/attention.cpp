@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "wavedir/nn/gemm.hpp"
+
 namespace wavedir::nn {
 
 namespace {
@@ -20,7 +22,7 @@ template <typename T>
 void attention_forward(const AttentionShape& s, T* y, const T* z, const AttentionParams<T>& p, const AttentionCache<T>& c) {
   const Index d = s.dim, T_ = s.steps, B = s.batch, TB = T_ * B, dh = d / s.heads;
   MatMap<T> QKV(c.qkv, 3 * d, TB);
-  QKV.noalias() = ConstWeightMap<T>(p.w_in, 3 * d, d) * ConstMatMap<T>(z, d, TB);
+  gemm(QKV, ConstWeightMap<T>(p.w_in, 3 * d, d), ConstMatMap<T>(z, d, TB), false);
   QKV.colwise() += ConstVecMap<T>(p.b_in, 3 * d);
   const T scale = T(1) / std::sqrt(T(dh));
   const Eigen::OuterStride<> sq(3 * d * B), so(d * B);
@@ -38,7 +40,7 @@ void attention_forward(const AttentionShape& s, T* y, const T* z, const Attentio
       StridedMat<T>(c.o + b * d + h * dh, dh, T_, so).noalias() = V * A.transpose();
     }
   MatMap<T> Y(y, d, TB);
-  Y.noalias() = ConstWeightMap<T>(p.w_out, d, d) * ConstMatMap<T>(c.o, d, TB);
+  gemm(Y, ConstWeightMap<T>(p.w_out, d, d), ConstMatMap<T>(c.o, d, TB), false);
   Y.colwise() += ConstVecMap<T>(p.b_out, d);
 }
 
@@ -47,9 +49,9 @@ void attention_backward(const AttentionShape& s, T* dz, const T* dy, const T* z,
                         const AttentionCache<T>& c, const AttentionGrads<T>& g, const AttentionBackwardWork<T>& w) {
   const Index d = s.dim, T_ = s.steps, B = s.batch, TB = T_ * B, dh = d / s.heads;
   const ConstMatMap<T> dY(dy, d, TB);
-  WeightMap<T>(g.w_out, d, d).noalias() += dY * ConstMatMap<T>(c.o, d, TB).transpose();
+  gemm(WeightMap<T>(g.w_out, d, d), dY, ConstMatMap<T>(c.o, d, TB).transpose(), true);
   VecMap<T>(g.b_out, d).noalias() += dY.rowwise().sum();
-  MatMap<T>(w.do_, d, TB).noalias() = ConstWeightMap<T>(p.w_out, d, d).transpose() * dY;
+  gemm(MatMap<T>(w.do_, d, TB), ConstWeightMap<T>(p.w_out, d, d).transpose(), dY, false);
   const T scale = T(1) / std::sqrt(T(dh));
   const Eigen::OuterStride<> sq(3 * d * B), so(d * B);
   MatMap<T> dS(w.ds, T_, T_);
@@ -72,9 +74,9 @@ void attention_backward(const AttentionShape& s, T* dz, const T* dy, const T* z,
       dK.noalias() = Q * dS;
     }
   const ConstMatMap<T> dQKV(w.dqkv, 3 * d, TB);
-  WeightMap<T>(g.w_in, 3 * d, d).noalias() += dQKV * ConstMatMap<T>(z, d, TB).transpose();
+  gemm(WeightMap<T>(g.w_in, 3 * d, d), dQKV, ConstMatMap<T>(z, d, TB).transpose(), true);
   VecMap<T>(g.b_in, 3 * d).noalias() += dQKV.rowwise().sum();
-  if (dz) MatMap<T>(dz, d, TB).noalias() = ConstWeightMap<T>(p.w_in, 3 * d, d).transpose() * dQKV;
+  if (dz) gemm(MatMap<T>(dz, d, TB), ConstWeightMap<T>(p.w_in, 3 * d, d).transpose(), dQKV, false);
 }
 
 double positional_encoding(Index t, Index i, Index dim) {

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "wavedir/nn/gemm.hpp"
+
 namespace wavedir::nn {
 
 Conv1dSizes conv1d_sizes(const Conv1dShape& s) {
@@ -30,7 +32,7 @@ void conv1d_forward(const Conv1dShape& s, T* y, const T* x, const T* w, const T*
       }
     }
   MatMap<T> Y(y, Cout, Lo * B);
-  Y.noalias() = ConstWeightMap<T>(cache.wpack, Cout, rows) * ConstMatMap<T>(cache.cols, rows, Lo * B);
+  gemm(Y, ConstWeightMap<T>(cache.wpack, Cout, rows), ConstMatMap<T>(cache.cols, rows, Lo * B), false);
   if (b) Y.colwise() += ConstVecMap<T>(b, Cout);
 }
 
@@ -40,13 +42,13 @@ void conv1d_backward(const Conv1dShape& s, T* dx, T* dw, T* db, const T* dy, con
   const Index Cin = s.in_channels, Cout = s.out_channels, k = s.kernel, B = s.batch, Lo = s.out_length();
   const Index rows = k * Cin;
   const ConstMatMap<T> dY(dy, Cout, Lo * B);
-  WeightMap<T>(work.dwpack, Cout, rows).noalias() = dY * ConstMatMap<T>(cache.cols, rows, Lo * B).transpose();
+  gemm(WeightMap<T>(work.dwpack, Cout, rows), dY, ConstMatMap<T>(cache.cols, rows, Lo * B).transpose(), false);
   for (Index co = 0; co < Cout; ++co)
     for (Index ci = 0; ci < Cin; ++ci)
       for (Index j = 0; j < k; ++j) dw[(co * Cin + ci) * k + j] += work.dwpack[co * rows + j * Cin + ci];
   if (db) VecMap<T>(db, Cout).noalias() += dY.rowwise().sum();
   if (!dx) return;
-  MatMap<T>(work.dcols, rows, Lo * B).noalias() = ConstWeightMap<T>(cache.wpack, Cout, rows).transpose() * dY;
+  gemm(MatMap<T>(work.dcols, rows, Lo * B), ConstWeightMap<T>(cache.wpack, Cout, rows).transpose(), dY, false);
   // col2im: the transpose of the forward's copies.
   std::memset(dx, 0, sizeof(T) * std::size_t(Cin * s.length * B));
   for (Index to = 0; to < Lo; ++to)

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "wavedir/nn/gemm.hpp"
+
 namespace wavedir::nn {
 
 MlstmSizes mlstm_sizes(const MlstmShape& s) {
@@ -14,9 +16,9 @@ template <typename T>
 void mlstm_forward(const MlstmShape& s, const T* x, const MlstmParams<T>& p, const MlstmCache<T>& cache) {
   const Index In = s.input, H = s.hidden, B = s.batch, TB = s.steps * B;
   const ConstMatMap<T> X(x, In, TB);
-  MatMap<T>(cache.mx, H, TB).noalias() = ConstWeightMap<T>(p.w_mx, H, In) * X;
+  gemm(MatMap<T>(cache.mx, H, TB), ConstWeightMap<T>(p.w_mx, H, In), X, false);
   MatMap<T> G(cache.gates, 4 * H, TB);
-  G.noalias() = ConstWeightMap<T>(p.w_x, 4 * H, In) * X;
+  gemm(G, ConstWeightMap<T>(p.w_x, 4 * H, In), X, false);
   G.colwise() += ConstVecMap<T>(p.b_x, 4 * H);
   std::memset(cache.h, 0, sizeof(T) * std::size_t(H * B));
   std::memset(cache.c, 0, sizeof(T) * std::size_t(H * B));
@@ -28,9 +30,9 @@ void mlstm_forward(const MlstmShape& s, const T* x, const MlstmParams<T>& p, con
       MH.setZero();
       M.setZero();
     } else {
-      MH.noalias() = Wmh * ConstMatMap<T>(cache.h + H * o, H, B);
+      gemm(MH, Wmh, ConstMatMap<T>(cache.h + H * o, H, B), false);
       M.array() = ConstMatMap<T>(cache.mx + H * o, H, B).array() * MH.array();
-      MatMap<T>(cache.gates + 4 * H * o, 4 * H, B).noalias() += Wm * M;
+      gemm(MatMap<T>(cache.gates + 4 * H * o, 4 * H, B), Wm, M, true);
     }
     T* g = cache.gates + 4 * H * o;
     const Index ld = 4 * H;
@@ -76,26 +78,26 @@ void mlstm_backward(const MlstmShape& s, const T* x, const MlstmParams<T>& p, co
     dC.array() *= gf;
     MatMap<T> dMX(work.dmx + H * o, H, B), dMH(work.dmh + H * o, H, B);
     if (t == 0) {  // m_0 = 0 does not depend on anything trainable through h0 = 0
-      dM.noalias() = Wm.transpose() * ConstMatMap<T>(dg, 4 * H, B);
+      gemm(dM, Wm.transpose(), ConstMatMap<T>(dg, 4 * H, B), false);
       dMX.array() = dM.array() * ConstMatMap<T>(cache.mh + H * o, H, B).array();  // zero: mh_0 = 0
       dMH.setZero();
     } else {
-      dM.noalias() = Wm.transpose() * ConstMatMap<T>(dg, 4 * H, B);
+      gemm(dM, Wm.transpose(), ConstMatMap<T>(dg, 4 * H, B), false);
       dMX.array() = dM.array() * ConstMatMap<T>(cache.mh + H * o, H, B).array();
       dMH.array() = dM.array() * ConstMatMap<T>(cache.mx + H * o, H, B).array();
-      dH.noalias() = Wmh.transpose() * dMH;  // dL/dh_{t-1} through m_t
+      gemm(dH, Wmh.transpose(), dMH, false);  // dL/dh_{t-1} through m_t
     }
   }
   const ConstMatMap<T> X(x, In, TB), dG(work.dgates, 4 * H, TB), dMXa(work.dmx, H, TB), dMHa(work.dmh, H, TB);
-  WeightMap<T>(g.w_x, 4 * H, In).noalias() += dG * X.transpose();
+  gemm(WeightMap<T>(g.w_x, 4 * H, In), dG, X.transpose(), true);
   VecMap<T>(g.b_x, 4 * H).noalias() += dG.rowwise().sum();
-  WeightMap<T>(g.w_m, 4 * H, H).noalias() += dG * ConstMatMap<T>(cache.m, H, TB).transpose();
-  WeightMap<T>(g.w_mx, H, In).noalias() += dMXa * X.transpose();
-  WeightMap<T>(g.w_mh, H, H).noalias() += dMHa * ConstMatMap<T>(cache.h, H, TB).transpose();  // h_{t-1} blocks 0..T-1
+  gemm(WeightMap<T>(g.w_m, 4 * H, H), dG, ConstMatMap<T>(cache.m, H, TB).transpose(), true);
+  gemm(WeightMap<T>(g.w_mx, H, In), dMXa, X.transpose(), true);
+  gemm(WeightMap<T>(g.w_mh, H, H), dMHa, ConstMatMap<T>(cache.h, H, TB).transpose(), true);  // h_{t-1} blocks 0..T-1
   if (dx) {
     MatMap<T> dX(dx, In, TB);
-    dX.noalias() = ConstWeightMap<T>(p.w_x, 4 * H, In).transpose() * dG;
-    dX.noalias() += ConstWeightMap<T>(p.w_mx, H, In).transpose() * dMXa;
+    gemm(dX, ConstWeightMap<T>(p.w_x, 4 * H, In).transpose(), dG, false);
+    gemm(dX, ConstWeightMap<T>(p.w_mx, H, In).transpose(), dMXa, true);
   }
 }
 
