@@ -117,4 +117,21 @@ TEST_CASE("window, train and eval on simulated logs", "[e2e][learn]") {
                   dir.file("eval_raw.json"));
   REQUIRE(r.exit_code == 0);
   CHECK(read_json(dir.file("eval_raw.json"))["results"]["windows"].get<int>() > 100);
+
+  // The paper's sea evaluation: the mean absolute estimate against a reference direction.
+  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("win/test.safetensors") +
+                  " --reference-dir 290 --smooth 8 --out " + dir.file("eval_ref.json"));
+  REQUIRE(r.exit_code == 0);
+  const auto ref = read_json(dir.file("eval_ref.json"));
+  CHECK(ref["metrics"]["mean_dir_error_deg"].is_number());
+  CHECK(ref["config"]["eval"]["smooth_s"] == 8);
+
+  // A log at another rate than the model's is refused, naming both rates.
+  REQUIRE(run_wavedir("simulate --config " + source_path("configs/sim/pool-small.json") +
+                      " --set simulate.rate_hz=20 --out " + dir.file("sim20")).exit_code == 0);
+  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("sim20/traj_00.csv") + " --out " +
+                  dir.file("eval20.json"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("differs from the model's 40"));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("eval20.json")));
 }
