@@ -12,16 +12,14 @@ namespace {
 
 struct ConvBuffers {
   Conv1dShape s;
-  std::vector<double> cols, wpack, dcols, dwpack;
+  std::vector<double> cols, dcols;
   explicit ConvBuffers(const Conv1dShape& shape) : s(shape) {
     const auto z = conv1d_sizes(s);
     cols.resize(std::size_t(z.cols));
-    wpack.resize(std::size_t(z.wpack));
     dcols.resize(std::size_t(z.dcols));
-    dwpack.resize(std::size_t(z.dwpack));
   }
-  Conv1dCache<double> cache() { return {cols.data(), wpack.data()}; }
-  Conv1dBackwardWork<double> work() { return {dcols.data(), dwpack.data()}; }
+  Conv1dCache<double> cache() { return {cols.data()}; }
+  Conv1dBackwardWork<double> work() { return {dcols.data()}; }
 };
 
 void check_conv_gradients(const Conv1dShape& s, std::uint64_t seed) {
@@ -39,7 +37,7 @@ void check_conv_gradients(const Conv1dShape& s, std::uint64_t seed) {
   };
   std::vector<double> dx(x.size()), dw(w.size(), 0.0), db(b.size(), 0.0);
   loss();
-  conv1d_backward(s, dx.data(), dw.data(), db.data(), r.data(), buf.cache(), buf.work());
+  conv1d_backward(s, dx.data(), dw.data(), db.data(), r.data(), w.data(), buf.cache(), buf.work());
   gradcheck::check("x", x.data(), x.size(), dx, loss);
   gradcheck::check("weight", w.data(), w.size(), dw, loss);
   gradcheck::check("bias", b.data(), b.size(), db, loss);
@@ -94,10 +92,10 @@ TEST_CASE("conv1d backward accumulates parameter gradients and assigns the input
        dy = gradcheck::random_vector(std::size_t(3 * 4 * 2), rng);
   std::vector<double> y(dy.size()), dx(x.size(), 0.0), dw(w.size(), 0.0), db(3, 0.0);
   conv1d_forward<double>(s, y.data(), x.data(), w.data(), nullptr, buf.cache());
-  conv1d_backward(s, dx.data(), dw.data(), db.data(), dy.data(), buf.cache(), buf.work());
+  conv1d_backward(s, dx.data(), dw.data(), db.data(), dy.data(), w.data(), buf.cache(), buf.work());
   const auto dx1 = dx, dw1 = dw, db1 = db;
   std::fill(dx.begin(), dx.end(), 123.0);
-  conv1d_backward(s, dx.data(), dw.data(), db.data(), dy.data(), buf.cache(), buf.work());
+  conv1d_backward(s, dx.data(), dw.data(), db.data(), dy.data(), w.data(), buf.cache(), buf.work());
   for (std::size_t i = 0; i < dx.size(); ++i) CHECK(dx[i] == Approx(dx1[i]));
   for (std::size_t i = 0; i < dw.size(); ++i) CHECK(dw[i] == Approx(2 * dw1[i]));
   for (std::size_t i = 0; i < db.size(); ++i) CHECK(db[i] == Approx(2 * db1[i]));

@@ -65,15 +65,14 @@ template <typename T>
 void CnnModel<T>::reserve(Index batch) {
   if (batch <= this->capacity_) return;
   const Index TB = this->steps_ * batch, L = Index(channels_.size());
-  Index total = this->features_ * TB + 2 * channels_.back() * batch + 2 * batch, widest = 1, dcols = 0, dw = 0;
+  Index total = this->features_ * TB + 2 * channels_.back() * batch + 2 * batch, widest = 1, dcols = 0;
   for (Index l = 0; l < L; ++l) {
     const auto z = nn::conv1d_sizes(conv_shape(l, batch));
-    total += z.cols + z.wpack + channels_[std::size_t(l)] * TB;
+    total += z.cols + channels_[std::size_t(l)] * TB;
     dcols = std::max(dcols, z.dcols);
-    dw = std::max(dw, z.dwpack);
     widest = std::max(widest, channels_[std::size_t(l)]);
   }
-  total += dcols + dw + 2 * widest * TB;
+  total += dcols + 2 * widest * TB;
   arena_.assign(std::size_t(total), T(0));
   T* p = arena_.data();
   auto take = [&p](Index n) { T* q = p; p += n; return q; };
@@ -83,14 +82,12 @@ void CnnModel<T>::reserve(Index batch) {
   for (Index l = 0; l < L; ++l) {
     const auto z = nn::conv1d_sizes(conv_shape(l, batch));
     cache_[std::size_t(l)].cols = take(z.cols);
-    cache_[std::size_t(l)].wpack = take(z.wpack);
     act_[std::size_t(l)] = take(channels_[std::size_t(l)] * TB);
   }
   pooled_ = take(channels_.back() * batch);
   dpooled_ = take(channels_.back() * batch);
   out_ = take(2 * batch);
   work_.dcols = take(dcols);
-  work_.dwpack = take(dw);
   dact_[0] = take(widest * TB);
   dact_[1] = take(widest * TB);
   this->capacity_ = batch;
@@ -134,7 +131,8 @@ void CnnModel<T>::backward(const T* dout) {
     nn::relu_backward(dcur, dcur, act_[std::size_t(l)], s.out_channels * Tn * B);
     T* dnext = l == 0 ? nullptr : dact_[(L - l) % 2];  // the window's own gradient is not needed
     T* gl = this->grads() + offset_[std::size_t(l)];
-    nn::conv1d_backward(s, dnext, gl, gl + s.out_channels * s.in_channels * kernel_, dcur, cache_[std::size_t(l)], work_);
+    const T* wl = this->params() + offset_[std::size_t(l)];
+    nn::conv1d_backward(s, dnext, gl, gl + s.out_channels * s.in_channels * kernel_, dcur, wl, cache_[std::size_t(l)], work_);
     dcur = dnext;
   }
 }

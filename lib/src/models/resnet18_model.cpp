@@ -147,14 +147,13 @@ void Resnet18Model<T>::reserve(Index batch) {
   constexpr Index kAlign = Index(64 / sizeof(T));
   auto rounded = [](Index n) { return (n + kAlign - 1) / kAlign * kAlign; };
   const Index B = batch, Tn = this->steps_;
-  Index total = 0, widest = 1, max_clb = this->features_ * Tn * B, dcols = 0, dw = 0;
+  Index total = 0, widest = 1, max_clb = this->features_ * Tn * B, dcols = 0;
   auto conv_size = [&](const Conv& c) {
     nn::Conv1dShape s = c.shape;
     s.batch = B;
     const auto z = nn::conv1d_sizes(s);
     dcols = std::max(dcols, z.dcols);
-    dw = std::max(dw, z.dwpack);
-    return rounded(z.cols) + rounded(z.wpack);
+    return rounded(z.cols);
   };
   auto bn_size = [&](const Bn& b, Index length) {
     widest = std::max(widest, b.channels);
@@ -170,7 +169,7 @@ void Resnet18Model<T>::reserve(Index batch) {
     max_clb = std::max({max_clb, b.cout * b.lout * B, b.cin * b.lin * B});
   }
   const Index C4 = blocks_.back().cout;
-  total += 2 * rounded(C4 * B) + rounded(2 * B) + 4 * rounded(max_clb) + rounded(3 * widest) + rounded(dcols) + rounded(dw);
+  total += 2 * rounded(C4 * B) + rounded(2 * B) + 4 * rounded(max_clb) + rounded(3 * widest) + rounded(dcols);
   arena_.assign(std::size_t(total), T(0));
   T* p = arena_.data();
   auto take = [&](Index n) {
@@ -183,7 +182,6 @@ void Resnet18Model<T>::reserve(Index batch) {
     s.batch = B;
     const auto z = nn::conv1d_sizes(s);
     c.cache.cols = take(z.cols);
-    c.cache.wpack = take(z.wpack);
   };
   auto place_bn = [&](Bn& b, Index length) {
     b.cache.xhat = take(b.channels * length * B);
@@ -213,7 +211,6 @@ void Resnet18Model<T>::reserve(Index batch) {
   for (auto& g : grad_) g = take(max_clb);
   bn_work_ = take(3 * widest);
   conv_work_.dcols = take(dcols);
-  conv_work_.dwpack = take(dw);
   this->capacity_ = batch;
 }
 
@@ -228,7 +225,7 @@ template <typename T>
 void Resnet18Model<T>::conv_backward(Conv& c, T* dx, const T* dy, Index batch) {
   nn::Conv1dShape s = c.shape;
   s.batch = batch;
-  nn::conv1d_backward<T>(s, dx, this->grads() + c.weight, nullptr, dy, c.cache, conv_work_);
+  nn::conv1d_backward<T>(s, dx, this->grads() + c.weight, nullptr, dy, this->params() + c.weight, c.cache, conv_work_);
 }
 
 template <typename T>

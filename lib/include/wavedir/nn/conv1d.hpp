@@ -4,9 +4,11 @@
 //
 // Layout: a sequence is [C, L*B] with time steps as column blocks (tensor.hpp), so one time
 // step of all windows is a contiguous [C, B] block. The kernel is im2col + ONE GEMM: the
-// unfolded input has rows j*Cin + ci (tap j, channel ci), which makes each copy a contiguous
-// [Cin, B] block, and the weight is repacked into the same [Cout, k*Cin] order per call (it is
-// small against the GEMM). The backward is two GEMMs and a col2im scatter.
+// unfolded input has rows ci*k + j (channel ci, tap j), the order of PyTorch's [Cout, Cin, k]
+// weight, so the weight enters the GEMM as it is stored, [Cout, Cin*k] row-major, and its
+// gradient accumulates straight into the gradient buffer (no repacking of the weights, which
+// outweigh the unfolded input in wide layers such as ResNet-18's). The backward is two GEMMs and
+// a col2im scatter.
 #include "wavedir/nn/tensor.hpp"
 
 namespace wavedir::nn {
@@ -25,16 +27,14 @@ struct Conv1dShape {
 // What the forward keeps for the backward (sizes in values from conv1d_sizes()).
 template <typename T>
 struct Conv1dCache {
-  T* cols;   // [k*Cin, Lout*B] the unfolded input
-  T* wpack;  // [Cout, k*Cin] row-major, the weight in the unfolded order
+  T* cols;  // [Cin*k, Lout*B] the unfolded input, row ci*k + j
 };
 template <typename T>
 struct Conv1dBackwardWork {
-  T* dcols;   // [k*Cin, Lout*B]
-  T* dwpack;  // [Cout, k*Cin]
+  T* dcols;  // [Cin*k, Lout*B]
 };
 struct Conv1dSizes {
-  Index cols, wpack, dcols, dwpack;
+  Index cols, dcols;
 };
 Conv1dSizes conv1d_sizes(const Conv1dShape& s);
 
@@ -43,10 +43,10 @@ Conv1dSizes conv1d_sizes(const Conv1dShape& s);
 template <typename T>
 void conv1d_forward(const Conv1dShape& s, T* y, const T* x, const T* w, const T* b, const Conv1dCache<T>& cache);
 
-// dy [Cout, Lout*B]; cache from the forward
+// dy [Cout, Lout*B]; w the forward's weight; cache from the forward
 // dw [Cout, Cin, k] +=, db [Cout] += (null: skipped), dx [Cin, L*B] = (null: skipped)
 template <typename T>
-void conv1d_backward(const Conv1dShape& s, T* dx, T* dw, T* db, const T* dy, const Conv1dCache<T>& cache,
+void conv1d_backward(const Conv1dShape& s, T* dx, T* dw, T* db, const T* dy, const T* w, const Conv1dCache<T>& cache,
                      const Conv1dBackwardWork<T>& work);
 
 // Forward multiply-adds per window.
