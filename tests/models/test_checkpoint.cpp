@@ -102,24 +102,45 @@ TEST_CASE("a checkpoint reader rejects other formats, missing, misshapen and for
 }
 
 // With WAVEDIR_TORCH_CHECK_DIR set, leaves a checkpoint and the expected outputs there for
-//   /usr/bin/python3 scripts/torch_models.py check DIR/lstm.safetensors --expect DIR/lstm_expect.json
+// every model type, for
+//   /usr/bin/python3 scripts/torch_models.py check DIR/<type>.safetensors --expect DIR/<type>_expect.json
+// Before saving, a few training-mode forwards move the batch-norm running statistics, and the
+// expected outputs are eval mode's (as the check runs the twin).
 TEST_CASE("a checkpoint for the PyTorch twin check", "[models][checkpoint]") {
   test::TempDir tmp;
   const char* env = std::getenv("WAVEDIR_TORCH_CHECK_DIR");
   const std::string dir = env ? env : tmp.path();
-  auto m = make_model<float>({{"type", "lstm"}, {"features", 26}, {"steps", 9}, {"hidden", 20}, {"layers", 2}}, 5);
+  const std::vector<nlohmann::json> configs = {
+      {{"type", "lstm"}, {"hidden", 20}, {"layers", 2}},
+      {{"type", "mlstm"}, {"hidden", 20}, {"layers", 2}},
+      {{"type", "mlp"}},
+      {{"type", "cnn"}},
+      {{"type", "transformer"}, {"layers", 2}},
+      {{"type", "resnet18"}, {"width", 0.25}},
+  };
+  REQUIRE(configs.size() == available_model_types().size());
   const Index B = 4, W = 9 * 26;
   const auto x = some_windows(B, W);
-  const float* out = m->forward(x.data(), B);
-  nlohmann::json expect = {{"x", nlohmann::json::array()}, {"output", nlohmann::json::array()}};
-  for (Index b = 0; b < B; ++b) {
-    nlohmann::json window = nlohmann::json::array();
-    for (Index t = 0; t < 9; ++t)
-      window.push_back(std::vector<float>(x.begin() + b * W + t * 26, x.begin() + b * W + (t + 1) * 26));
-    expect["x"].push_back(window);
-    expect["output"].push_back({out[2 * b], out[2 * b + 1]});
+  for (auto config : configs) {
+    const std::string type = config.at("type");
+    INFO(type);
+    config["features"] = 26;
+    config["steps"] = 9;
+    auto m = make_model<float>(config, 5);
+    const auto train_x = some_windows(16, W);
+    for (int i = 0; i < 3; ++i) m->forward(train_x.data(), 16);
+    m->set_training(false);
+    const float* out = m->forward(x.data(), B);
+    nlohmann::json expect = {{"x", nlohmann::json::array()}, {"output", nlohmann::json::array()}};
+    for (Index b = 0; b < B; ++b) {
+      nlohmann::json window = nlohmann::json::array();
+      for (Index t = 0; t < 9; ++t)
+        window.push_back(std::vector<float>(x.begin() + b * W + t * 26, x.begin() + b * W + (t + 1) * 26));
+      expect["x"].push_back(window);
+      expect["output"].push_back({out[2 * b], out[2 * b + 1]});
+    }
+    save_checkpoint(*m, dir + "/" + type + ".safetensors");
+    std::ofstream(dir + "/" + type + "_expect.json") << expect.dump();
+    CHECK(load_checkpoint(dir + "/" + type + ".safetensors").model->config() == m->config());
   }
-  save_checkpoint(*m, dir + "/lstm.safetensors");
-  std::ofstream(dir + "/lstm_expect.json") << expect.dump();
-  CHECK(load_checkpoint(dir + "/lstm.safetensors").model->config() == m->config());
 }
