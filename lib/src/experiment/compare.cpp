@@ -1,5 +1,6 @@
 #include "wavedir/experiment/compare.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -237,6 +238,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
   // Plan every trial and check every model before any training.
   std::vector<Trial> trials;
   std::vector<std::int64_t> param_counts(cc.models.size(), 0);
+  std::vector<double> cost(cc.models.size(), 0.0);  // forward multiply-adds of a trial, for scheduling
   for (std::size_t m = 0; m < cc.models.size(); ++m) {
     const auto& model = cc.models[m];
     const std::string where = "/compare/models/" + std::to_string(m) + " (" + model.key + ")";
@@ -250,6 +252,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
       const auto tc = train::train_config_from_json(train);
       const auto probe = models::make_model<float>(train::model_config(tc, train_set.features, train_set.steps), 0);
       param_counts[m] = probe->num_params();
+      cost[m] = probe->macs_per_window() * double(tc.epochs) * double(train_set.count);
     } catch (const ConfigError& e) {
       throw ConfigError(where + ": " + e.what());
     }
@@ -287,6 +290,10 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
     }
     pending.push_back(i);
   }
+  // The costliest trials first, so that the last ones to finish are short (the results do not
+  // depend on the order: each trial is seeded on its own).
+  std::stable_sort(pending.begin(), pending.end(),
+                   [&](std::size_t a, std::size_t b) { return cost[trials[a].model] > cost[trials[b].model]; });
   std::error_code ec;
   fs::create_directories(fs::path(out_dir) / "trials", ec);
   if (ec) throw DataError(out_dir + ": cannot create the output folder (" + ec.message() + ")");
