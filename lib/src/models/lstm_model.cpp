@@ -118,10 +118,7 @@ const T* LstmModel<T>::forward(const T* x, Index batch) {
   reserve(batch);
   batch_ = batch;
   const Index F = this->features_, Tn = this->steps_, H = hidden_;
-  // [B, T, F] row-major -> [F, T*B] with time steps as column blocks.
-  for (Index b = 0; b < batch; ++b)
-    for (Index t = 0; t < Tn; ++t)
-      std::memcpy(x_tm_ + (t * batch + b) * F, x + (b * Tn + t) * F, sizeof(T) * std::size_t(F));
+  nn::to_time_major(x_tm_, x, batch, Tn, F);
 
   const T* input = x_tm_;
   for (Index l = 0; l < layers_; ++l) {

@@ -248,10 +248,7 @@ const T* Resnet18Model<T>::forward(const T* x, Index batch) {
   reserve(batch);
   batch_ = batch;
   const Index F = this->features_, Tn = this->steps_, B = batch;
-  // [B, T, F] row-major -> [F, T*B] with time steps as column blocks.
-  for (Index b = 0; b < B; ++b)
-    for (Index t = 0; t < Tn; ++t)
-      std::memcpy(x_tm_ + (t * B + b) * F, x + (b * Tn + t) * F, sizeof(T) * std::size_t(F));
+  nn::to_time_major(x_tm_, x, B, Tn, F);
   // Stem: conv -> BN -> ReLU, in place after the conv.
   conv_forward(stem_conv_, stem_out_, x_tm_, B);
   bn_forward(stem_bn_, stem_out_, Tn, B);

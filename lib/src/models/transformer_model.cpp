@@ -143,9 +143,7 @@ const T* TransformerModel<T>::forward(const T* x, Index batch) {
   reserve(batch);
   batch_ = batch;
   const Index F = this->features_, Tn = this->steps_, d = d_, TB = Tn * batch;
-  for (Index b = 0; b < batch; ++b)
-    for (Index t = 0; t < Tn; ++t)
-      std::memcpy(x_tm_ + (t * batch + b) * F, x + (b * Tn + t) * F, sizeof(T) * std::size_t(F));
+  nn::to_time_major(x_tm_, x, batch, Tn, F);
   const T* we = this->params() + embed_offset_;
   nn::linear_forward(e_, x_tm_, we, we + d * F, F, d, TB);
   nn::add_positional_encoding(e_, d, Tn, batch);

@@ -7,6 +7,7 @@
 //     window b is column t * batch + b, so one step is a contiguous [features, batch] block;
 //   * weights keep PyTorch's row-major [out, in] layout, so a checkpoint is a plain copy.
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 // GCC 12 reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics (_mm512_undefined_*,
@@ -62,5 +63,14 @@ template <typename T>
 using StridedArr = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>, 0, Eigen::OuterStride<>>;
 template <typename T>
 using ConstStridedArr = Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic>, 0, Eigen::OuterStride<>>;
+
+// A window batch x [B, T, F] row-major (the window file's layout) -> out [F, T*B] column-major,
+// time steps as column blocks (column t*B + b): the layout every sequence kernel reads.
+template <typename T>
+inline void to_time_major(T* out, const T* x, Index batch, Index steps, Index features) {
+  for (Index b = 0; b < batch; ++b)
+    for (Index t = 0; t < steps; ++t)
+      std::memcpy(out + (t * batch + b) * features, x + (b * steps + t) * features, sizeof(T) * std::size_t(features));
+}
 
 }  // namespace wavedir::nn
