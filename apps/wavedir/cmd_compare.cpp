@@ -33,11 +33,11 @@ void add_compare_command(CLI::App& app) {
     if (o->jobs) common.sets.push_back("compare.jobs=" + std::to_string(*o->jobs));
     const auto config =
         resolve_config({&experiment::compare_section(), &train::train_section(), &metrics::eval_section()}, common);
-    ProgressBar bar("compare", "trials");
+    // Over the epochs of all trials, so that a long trial moves the bar too; the log says when
+    // each trial ends.
+    ProgressBar bar("compare", "epochs");
     experiment::CompareCallbacks callbacks;
-    callbacks.on_trial = [&](std::size_t done, std::size_t total, const std::string&, bool) {
-      bar.update(static_cast<std::int64_t>(done), static_cast<std::int64_t>(total));
-    };
+    callbacks.on_epoch = [&](std::int64_t done, std::int64_t total) { bar.update(done, total); };
     const auto run = experiment::run_compare(o->data, config, o->out, callbacks);
     bar.finish();
     print_result(run.report);

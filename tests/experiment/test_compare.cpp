@@ -164,8 +164,16 @@ TEST_CASE("compare trains every model for every seed and adds the training-free 
     CHECK(total == 4);
     CHECK_FALSE(reused);
   };
+  std::int64_t last_epoch = -1, epoch_total = 0;
+  callbacks.on_epoch = [&](std::int64_t done, std::int64_t total) {
+    CHECK(done > last_epoch);
+    last_epoch = done;
+    epoch_total = total;
+  };
   const auto run = wavedir::experiment::run_compare(data, tiny_config(), out, callbacks);
   CHECK(calls == 4);
+  CHECK(epoch_total == 4 * 2);  // 2 models x 2 seeds x 2 epochs
+  CHECK(last_epoch == epoch_total);
   CHECK(run.trained == 4);
   CHECK(run.reused == 0);
   REQUIRE(run.table.size() == 4);
@@ -243,7 +251,11 @@ TEST_CASE("a rerun of compare reuses the finished trials", "[compare]") {
   for (const auto& e : fs::directory_iterator(out + "/trials")) mtimes[e.path().string()] = fs::last_write_time(e.path());
   REQUIRE(mtimes.size() == 4);
 
-  const auto second = wavedir::experiment::run_compare(data, config, out);
+  wavedir::experiment::CompareCallbacks callbacks;
+  std::vector<std::int64_t> progress;
+  callbacks.on_epoch = [&](std::int64_t done, std::int64_t) { progress.push_back(done); };
+  const auto second = wavedir::experiment::run_compare(data, config, out, callbacks);
+  CHECK(progress == std::vector<std::int64_t>{8});  // every epoch counted as done at once
   CHECK(second.trained == 0);
   CHECK(second.reused == 4);
   CHECK(second.table == first.table);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -48,6 +49,7 @@ struct Trial {
   std::string hash;
   Json record;            // the trial file's content once finished
   bool reused = false;
+  int epochs = 0;         // the trial's train.epochs, for progress
 };
 
 std::string feature_set_name(const std::vector<std::string>& names) {
@@ -78,7 +80,8 @@ std::optional<Json> read_trial(const std::string& path) {
 
 // Trains and scores one trial; the record for its file.
 Json run_trial(const Trial& trial, const CompareModel& model, const Json& config, const data::WindowSet& train_set,
-               const data::WindowSet& test_set, const metrics::EvalConfig& eval_config) {
+               const data::WindowSet& test_set, const metrics::EvalConfig& eval_config,
+               const std::function<void()>& epoch_done) {
   Json trial_config = {{"train", trial.train}};
   for (const char* s : {"clean", "segment"})
     if (config.contains(s)) trial_config[s] = config[s];
@@ -92,7 +95,9 @@ Json run_trial(const Trial& trial, const CompareModel& model, const Json& config
                  {"train", trial.train},
                  {"test_windows", test_set.count}};
   try {
-    auto run = run_train(trial_config, train_set);
+    train::TrainCallbacks train_callbacks;
+    train_callbacks.on_epoch = [&](const train::EpochStats&) { epoch_done(); };
+    auto run = run_train(trial_config, train_set, train_callbacks);
     const auto samples = predict_samples(*run.model, test_set);
     const auto evaluation = metrics::evaluate(samples, eval_config);
     record["status"] = "ok";
@@ -238,7 +243,8 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
   // Plan every trial and check every model before any training.
   std::vector<Trial> trials;
   std::vector<std::int64_t> param_counts(cc.models.size(), 0);
-  std::vector<double> cost(cc.models.size(), 0.0);  // forward multiply-adds of a trial, for scheduling
+  std::vector<double> cost(cc.models.size(), 0.0);
+  std::vector<int> epochs(cc.models.size(), 0);  // forward multiply-adds of a trial, for scheduling
   for (std::size_t m = 0; m < cc.models.size(); ++m) {
     const auto& model = cc.models[m];
     const std::string where = "/compare/models/" + std::to_string(m) + " (" + model.key + ")";
@@ -252,6 +258,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
       const auto tc = train::train_config_from_json(train);
       const auto probe = models::make_model<float>(train::model_config(tc, train_set.features, train_set.steps), 0);
       param_counts[m] = probe->num_params();
+      epochs[m] = tc.epochs;
       cost[m] = probe->macs_per_window() * double(tc.epochs) * double(train_set.count);
     } catch (const ConfigError& e) {
       throw ConfigError(where + ": " + e.what());
@@ -264,6 +271,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
       t.path = (fs::path(out_dir) / "trials" / trial_file_name(model.key, seed)).string();
       t.train = train;
       t.train["seed"] = seed;
+      t.epochs = epochs[m];
       t.hash = sha256_hex(io::canonical_dump(Json{{"format", kTrialFormat},
                                                   {"format_version", kTrialFormatVersion},
                                                   {"train", t.train},
@@ -301,6 +309,12 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
                cc.models.size(), cc.seeds.size(), train_set.count, test_set.count, features, pending.size(), out.reused,
                cc.jobs);
   std::mutex mu;
+  std::int64_t epochs_done = 0, epochs_total = 0;
+  for (const auto& t : trials) {
+    epochs_total += t.epochs;
+    if (t.reused) epochs_done += t.epochs;
+  }
+  if (callbacks.on_epoch) callbacks.on_epoch(epochs_done, epochs_total);
   if (callbacks.on_trial)
     for (const auto& t : trials)
       if (t.reused) callbacks.on_trial(++done, trials.size(), t.name, true);
@@ -316,9 +330,18 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
       auto& t = trials[pending[k]];
       try {
         throw_if_interrupted();
-        Json record = run_trial(t, cc.models[t.model], config, train_set, test_set, eval_config);
+        int reported = 0;  // epochs of this trial counted so far
+        const auto epoch_done = [&] {
+          std::lock_guard<std::mutex> lock(mu);
+          ++reported;
+          ++epochs_done;
+          if (callbacks.on_epoch) callbacks.on_epoch(epochs_done, epochs_total);
+        };
+        Json record = run_trial(t, cc.models[t.model], config, train_set, test_set, eval_config, epoch_done);
         io::write_file_atomic(t.path, record.dump(2) + "\n");
         std::lock_guard<std::mutex> lock(mu);
+        epochs_done += t.epochs - reported;  // stopped early or failed: the rest of its epochs
+        if (callbacks.on_epoch && t.epochs != reported) callbacks.on_epoch(epochs_done, epochs_total);
         t.record = std::move(record);
         ++out.trained;
         if (t.record["status"] == "ok") {

@@ -25,6 +25,9 @@ struct CompareCallbacks {
   // After each trial (trained or reused): trials done so far, total, "<key>-seed<k>", reused.
   // Called under a lock, from the worker threads.
   std::function<void(std::size_t done, std::size_t total, const std::string& trial, bool reused)> on_trial;
+  // After every training epoch of any trial, for progress bars: epochs done and the total over
+  // all trials (a reused trial counts all its epochs). Called under the same lock.
+  std::function<void(std::int64_t done, std::int64_t total)> on_epoch;
 };
 
 struct CompareRun {
