@@ -53,7 +53,7 @@ void add_train_command(CLI::App& app) {
                          .dump() +
                      "\n";
     };
-    auto run = experiment::run_train(config, set, callbacks);
+    auto run = experiment::run_train(config, set, callbacks, o->out);
     bar.finish();
     experiment::save_train_run(run, o->out);
     if (!o->epochs_log.empty()) io::write_file_atomic(o->epochs_log, epoch_lines);

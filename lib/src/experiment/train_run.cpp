@@ -2,7 +2,10 @@
 
 #include <cmath>
 
+#include <spdlog/spdlog.h>
+
 #include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
 #include "wavedir/models/checkpoint.hpp"
 #include "wavedir/train/train_params.hpp"
 
@@ -18,12 +21,20 @@ TrainingDirections training_directions(const data::WindowSet& s) {
   return {rel.mean(), wave.mean()};
 }
 
-TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set, const train::TrainCallbacks& callbacks) {
+namespace {
+
+models::Metadata as_metadata(const nlohmann::json& meta) {
+  models::Metadata out;
+  for (auto it = meta.begin(); it != meta.end(); ++it) out[it.key()] = it.value().get<std::string>();
+  return out;
+}
+
+}  // namespace
+
+TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set, const train::TrainCallbacks& callbacks,
+                   const std::string& save_on_stop) {
   const auto train_config = train::train_config_from_json(config.at("train"));
-  auto trained = train::train_model(train_set, train_config, nullptr, callbacks);
   TrainRun run;
-  run.model = std::move(trained.model);
-  run.result = trained.result;
   const auto dirs = training_directions(train_set);
   nlohmann::json window_config = train_set.info.contains("window_config") ? train_set.info["window_config"] : nlohmann::json();
   run.checkpoint_meta = {
@@ -42,6 +53,22 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
       {"training_mean_wave_dir_deg", nlohmann::json(wrap360(rad_to_deg(dirs.mean_wave_dir))).dump()},
       {"windows_info", train_set.info.dump()},
   };
+  run.model = models::make_model<float>(train::model_config(train_config, train_set.features, train_set.steps),
+                                        train_config.seed);
+  train::Trainer trainer(*run.model, train_config);
+  try {
+    run.result = trainer.fit(train_set, nullptr, callbacks);
+  } catch (const Error& e) {
+    // A non-finite loss or Ctrl-C: the model holds the last parameters that gave a finite loss.
+    // Keep them, marked incomplete, so hours of training are not lost; then fail as usual.
+    if (!save_on_stop.empty()) {
+      auto meta = as_metadata(run.checkpoint_meta);
+      meta["incomplete"] = e.what();
+      models::save_checkpoint(*run.model, save_on_stop, meta);
+      spdlog::warn("training stopped ({}); the last good parameters are saved in {}", e.what(), save_on_stop);
+    }
+    throw;
+  }
   nlohmann::json history = nlohmann::json::array();
   double wps = 0.0;
   for (const auto& e : run.result.history) {
@@ -64,9 +91,7 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
 }
 
 void save_train_run(const TrainRun& run, const std::string& path) {
-  models::Metadata meta;
-  for (auto it = run.checkpoint_meta.begin(); it != run.checkpoint_meta.end(); ++it) meta[it.key()] = it.value().get<std::string>();
-  models::save_checkpoint(*run.model, path, meta);
+  models::save_checkpoint(*run.model, path, as_metadata(run.checkpoint_meta));
 }
 
 }  // namespace wavedir::experiment

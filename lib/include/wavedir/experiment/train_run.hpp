@@ -28,9 +28,11 @@ struct TrainingDirections {
 TrainingDirections training_directions(const data::WindowSet& train_set);
 
 // `config` holds the resolved train section and the clean/segment sections that a raw log
-// must go through before the model sees it.
+// must go through before the model sees it. When training stops on a non-finite loss or Ctrl-C
+// and `save_on_stop` is not empty, the last good parameters are saved there (metadata
+// "incomplete" = the reason) before the error propagates.
 TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set,
-                   const train::TrainCallbacks& callbacks = {});
+                   const train::TrainCallbacks& callbacks = {}, const std::string& save_on_stop = "");
 
 void save_train_run(const TrainRun& run, const std::string& path);
 

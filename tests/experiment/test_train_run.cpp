@@ -1,0 +1,54 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "temp_dir.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/experiment/train_run.hpp"
+#include "wavedir/models/checkpoint.hpp"
+
+using namespace wavedir;
+
+namespace {
+// 64 windows of 3 steps x 2 features; window 40 holds a NaN, so some batch gives a NaN loss.
+data::WindowSet poisoned_set() {
+  data::WindowSet s;
+  s.count = 64;
+  s.steps = 3;
+  s.features = 2;
+  s.n = 4;
+  s.rate_hz = 10.0;
+  s.feature_names = {"accel_x", "gyro_x"};
+  s.feature_mean = {0.0, 0.0};
+  s.feature_std = {1.0, 1.0};
+  for (int i = 0; i < 64; ++i) {
+    for (int k = 0; k < 6; ++k) s.X.push_back(static_cast<float>(std::sin(0.3 * i + k)));
+    s.y.push_back(static_cast<float>(std::cos(0.1 * i)));
+    s.y.push_back(static_cast<float>(std::sin(0.1 * i)));
+    s.time.push_back(i * 0.1);
+    s.yaw.push_back(0.0);
+    s.transect.push_back(0);
+    s.trajectory.push_back(0);
+  }
+  s.X[40 * 6 + 1] = std::numeric_limits<float>::quiet_NaN();
+  return s;
+}
+}  // namespace
+
+TEST_CASE("a non-finite loss keeps the last good parameters in an incomplete checkpoint", "[train_run]") {
+  test::TempDir dir;
+  const nlohmann::json config = {{"train", {{"model", {{"type", "lstm"}, {"hidden", 4}, {"layers", 1}}}, {"epochs", 3}}}};
+  const auto path = dir.file("m.safetensors");
+  try {
+    experiment::run_train(config, poisoned_set(), {}, path);
+    FAIL("expected a DataError");
+  } catch (const DataError& e) {
+    const auto ckpt = models::load_checkpoint(path);
+    REQUIRE(ckpt.metadata.count("incomplete") == 1);
+    CHECK(ckpt.metadata.at("incomplete") == e.what());
+    // The saved parameters are finite: the NaN step was not applied.
+    const auto* p = ckpt.model->params();
+    for (nn::Index i = 0; i < ckpt.model->num_params(); ++i) REQUIRE(std::isfinite(p[i]));
+  }
+}
