@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job on a small embedded default: install, build, simulate the pool-small scenario,
+# The main job on a small embedded default: install, build, simulate the pool scenario
+# (configs/sim/pool.json: ten two-minute trajectories, seconds to simulate),
 # clean and segment every trajectory, window them (heading-free "body" features, whole
 # trajectories held out), train the paper's LSTM, evaluate it and print the report.
 #   bash scripts/quickstart.sh [OUT_DIR]      (default: out/quickstart)
@@ -7,11 +8,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/quickstart}
 bash scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$(nproc)" --target wavedir
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
+cmake --build build -j"$(nproc)" --target wavedir >&2
 W=./build/apps/wavedir/wavedir
 rm -rf "$out" && mkdir -p "$out"
-$W simulate --config configs/sim/pool-small.json --out "$out/sim" >/dev/null
+$W simulate --config configs/sim/pool.json --out "$out/sim" >/dev/null
 segmented=()
 for log in "$out"/sim/traj_*.csv; do
   name=$(basename "$log" .csv)
