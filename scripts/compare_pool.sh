@@ -19,20 +19,8 @@ JOBS=${JOBS:-2}
 TABLES=${TABLES:-"paper:random paper:trajectory body:random body:trajectory"}
 read -r -a set_args <<< "${SET:-}"
 start=$(date +%s)
-mkdir -p "$out"
-if [ ! -f "$out/sim/truth.json" ]; then
-  rm -rf "$out/sim"
-  $W simulate --config configs/sim/pool.json --out "$out/sim" >/dev/null
-fi
-inputs=()
-for log in "$out"/sim/traj_*.csv; do
-  name=$(basename "$log" .csv)
-  if [ ! -f "$out/$name.seg.csv" ]; then
-    $W clean --config configs/clean/pool.json --input "$log" --out "$out/$name.clean.csv" >/dev/null
-    $W segment --config configs/segment/pool.json --input "$out/$name.clean.csv" --out "$out/$name.seg.csv" >/dev/null
-  fi
-  inputs+=(--input "$out/$name.seg.csv")
-done
+source scripts/pool_segments.sh
+pool_segments "$out"
 for table in $TABLES; do
   features=${table%%:*}
   split=${table##*:}

@@ -7,15 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/pool_learning}
 W=./build/apps/wavedir/wavedir
-rm -rf "$out" && mkdir -p "$out"
-$W simulate --config configs/sim/pool.json --out "$out/sim" >/dev/null
-inputs=()
-for log in "$out"/sim/traj_*.csv; do
-  name=$(basename "$log" .csv)
-  $W clean --config configs/clean/pool.json --input "$log" --out "$out/$name.clean.csv" >/dev/null
-  $W segment --config configs/segment/pool.json --input "$out/$name.clean.csv" --out "$out/$name.seg.csv" >/dev/null
-  inputs+=(--input "$out/$name.seg.csv")
-done
+rm -rf "$out"
+source scripts/pool_segments.sh
+pool_segments "$out"
 echo "| features | split | LSTM angular score (deg) | LSTM MAPE (%) | constant (deg) | heading shortcut (deg) | train/test windows |"
 echo "|---|---|---|---|---|---|---|"
 for features in paper body; do
