@@ -237,3 +237,53 @@ TEST_CASE("features_carry_heading: yaw, its sin/cos, quaternion, magnetometer, n
     CHECK(features_carry_heading({"accel_x", f}));
   CHECK_FALSE(features_carry_heading({"accel_x", "roll_sine", "down_vel", "alt", "speed", "heave_motion"}));
 }
+
+TEST_CASE("window files carry the target row's position: lat/lon from a fix, else north/east metres", "[window]") {
+  test::TempDir dir;
+  // No fix: dead reckoning from north_vel 3 and east_vel 4 m/s at 8 Hz. The target of window 0
+  // (n = 5) is row 4, t = 0.5 s: north 1.5 m, east 2 m; window 3's target row 7: 2.625, 3.5.
+  const auto no_fix = write_segmented(dir, "a.csv", 0.0);
+  WindowConfig c;
+  c.n = 5;
+  c.features = nlohmann::json::array({"accel_x"});
+  c.wave_dir_deg = 0.0;
+  c.test_fraction = 0.0;
+  auto r = make_windows({no_fix}, c);
+  REQUIRE(r.train.count == 16);
+  CHECK(r.train.lat.empty());
+  REQUIRE(r.train.north_m.size() == 16);
+  CHECK(r.train.north_m[0] == Approx(1.5));
+  CHECK(r.train.east_m[0] == Approx(2.0));
+  CHECK(r.train.north_m[3] == Approx(2.625));
+  CHECK(r.train.east_m[3] == Approx(3.5));
+
+  // A fix: lat 59 + 0.0001 i, lon 10 + 0.0002 i. Kept as degrees; the north/east metres behind
+  // a mixed set are R dlat and R cos(lat0) dlon with R = 6371008.8 m: row 4 gives
+  // 6371008.8 * 0.0004 * pi / 180 = 44.47803 m north, 6371008.8 * cos(59 deg) * 0.0008 * pi / 180
+  // = 45.81576 m east.
+  const std::string fix = dir.file("fix.csv");
+  {
+    io::CsvWriter w(fix, {"time", "yaw", "accel_x", "lat", "lon", "transect"});
+    for (int i = 0; i < 20; ++i) w.row({i / 8.0, 0.0, static_cast<double>(i), 59.0 + 1e-4 * i, 10.0 + 2e-4 * i, 0.0});
+    w.commit();
+  }
+  r = make_windows({fix}, c);
+  REQUIRE(r.train.lat.size() == 16);
+  CHECK(r.train.north_m.empty());
+  CHECK(r.train.lat[0] == Approx(59.0004));
+  CHECK(r.train.lon[0] == Approx(10.0008));
+  write_window_outputs(r, dir.path());
+  const auto back = load_windows(dir.file("train.safetensors"));
+  CHECK(back.lat == r.train.lat);
+  CHECK(back.lon == r.train.lon);
+  CHECK(back.north_m.empty());
+
+  // One log with a fix and one without: north/east metres for both.
+  r = make_windows({fix, no_fix}, c);
+  REQUIRE(r.train.count == 32);
+  CHECK(r.train.lat.empty());
+  REQUIRE(r.train.north_m.size() == 32);
+  CHECK(r.train.north_m[0] == Approx(44.47803).epsilon(1e-6));
+  CHECK(r.train.east_m[0] == Approx(45.81576).epsilon(1e-6));
+  CHECK(r.train.north_m[16] == Approx(1.5));
+}

@@ -20,6 +20,42 @@ std::int64_t windows_in_run(std::int64_t rows, int n, int stride) {
   return (rows - n) / stride + 1;
 }
 
+namespace {
+
+constexpr double kEarthRadiusM = 6371008.8;  // mean radius; positions only draw the track
+
+// north_m, east_m of every row relative to the log's first fix (a local flat earth: metres of
+// error over a few kilometres, which a track figure cannot show).
+void positions_from_fix(LogColumns& log) {
+  const std::size_t rows = log.lat.size();
+  log.north_m.assign(rows, std::nan(""));
+  log.east_m.assign(rows, std::nan(""));
+  std::size_t first = 0;
+  while (first < rows && !(std::isfinite(log.lat[first]) && std::isfinite(log.lon[first]))) ++first;
+  if (first == rows) return;
+  const double lat0 = log.lat[first], lon0 = log.lon[first], cos_lat0 = std::cos(deg_to_rad(lat0));
+  for (std::size_t i = 0; i < rows; ++i) {
+    log.north_m[i] = kEarthRadiusM * deg_to_rad(log.lat[i] - lat0);
+    log.east_m[i] = kEarthRadiusM * cos_lat0 * deg_to_rad(wrap180(log.lon[i] - lon0));
+  }
+}
+
+// Without a fix: the trapezoid integral of north_vel and east_vel from the first row. Across
+// rows that segment removed (turns) it assumes a straight line, so the track is approximate.
+void positions_from_velocity(LogColumns& log, const std::vector<double>& vn, const std::vector<double>& ve) {
+  const std::size_t rows = vn.size();
+  log.north_m.assign(rows, 0.0);
+  log.east_m.assign(rows, 0.0);
+  for (std::size_t i = 1; i < rows; ++i) {
+    const double dt = log.time[i] - log.time[i - 1];
+    const double dn = 0.5 * (vn[i] + vn[i - 1]) * dt, de = 0.5 * (ve[i] + ve[i - 1]) * dt;
+    log.north_m[i] = log.north_m[i - 1] + (std::isfinite(dn) ? dn : 0.0);
+    log.east_m[i] = log.east_m[i - 1] + (std::isfinite(de) ? de : 0.0);
+  }
+}
+
+}  // namespace
+
 LogColumns load_segmented_log(const std::string& path, const std::vector<std::string>& features,
                               const nlohmann::json& wave_dir_deg, std::size_t input_index) {
   io::CsvReader reader(path);
@@ -51,8 +87,20 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
       source[f] = reader.require_column(features[f]);
     }
   }
+  const int c_lat = reader.column_index("lat"), c_lon = reader.column_index("lon");
+  const bool has_fix = c_lat >= 0 && c_lon >= 0;
+  const int c_north_vel = reader.column_index("north_vel"), c_east_vel = reader.column_index("east_vel");
+  const bool has_velocity = c_north_vel >= 0 && c_east_vel >= 0;
+  std::vector<double> north_vel, east_vel;
   log.features.assign(features.size(), {});
   while (reader.next()) {
+    if (has_fix) {
+      log.lat.push_back(reader.number(c_lat));
+      log.lon.push_back(reader.number(c_lon));
+    } else if (has_velocity) {
+      north_vel.push_back(reader.number(c_north_vel));
+      east_vel.push_back(reader.number(c_east_vel));
+    }
     log.time.push_back(reader.number(c_time));
     log.yaw.push_back(reader.number(c_yaw));
     log.transect.push_back(reader.number(c_transect));
@@ -66,6 +114,11 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
   for (std::size_t i = 0; i < log.time.size(); ++i) {
     if (!std::isfinite(log.time[i]) || !std::isfinite(log.yaw[i]) || !std::isfinite(log.wave_dir_rad[i]))
       throw DataError(path + ": data row " + std::to_string(i + 1) + ": non-finite time, yaw or wave direction (run clean first)");
+  }
+  if (has_fix) {
+    positions_from_fix(log);
+  } else if (has_velocity) {
+    positions_from_velocity(log, north_vel, east_vel);
   }
   return log;
 }
@@ -284,6 +337,10 @@ WindowSet build_set(const std::vector<LogColumns>& logs, const std::vector<Windo
   set.X.resize(static_cast<std::size_t>(set.count) * block);
   set.y.resize(static_cast<std::size_t>(set.count * 2));
   std::vector<std::vector<float>> rows(logs.size());
+  // Positions as lat/lon when every log has a fix, else as north/east metres when every log has them.
+  const bool all_fix = std::all_of(logs.begin(), logs.end(), [](const LogColumns& l) { return !l.lat.empty(); });
+  const bool all_north_east =
+      std::all_of(logs.begin(), logs.end(), [](const LogColumns& l) { return !l.north_m.empty(); });
   for (std::size_t i = 0; i < chosen.size(); ++i) {
     const auto& w = windows[chosen[i]];
     const auto k = static_cast<std::size_t>(w.trajectory);
@@ -306,6 +363,13 @@ WindowSet build_set(const std::vector<LogColumns>& logs, const std::vector<Windo
     set.yaw.push_back(log.yaw[target]);
     set.transect.push_back(w.transect);
     set.trajectory.push_back(w.trajectory);
+    if (all_fix) {
+      set.lat.push_back(log.lat[target]);
+      set.lon.push_back(log.lon[target]);
+    } else if (all_north_east) {
+      set.north_m.push_back(log.north_m[target]);
+      set.east_m.push_back(log.east_m[target]);
+    }
   }
   return set;
 }

@@ -7,6 +7,14 @@ namespace wavedir::data {
 namespace {
 constexpr const char* kFormat = "wavedir.windows";
 constexpr const char* kVersion = "1";
+
+// The optional position tensors (added within format_version 1: older files simply lack them).
+struct PositionTensor {
+  const char* name;
+  std::vector<double> WindowSet::*member;
+};
+const PositionTensor kLat{"lat", &WindowSet::lat}, kLon{"lon", &WindowSet::lon},
+    kNorth{"north_m", &WindowSet::north_m}, kEast{"east_m", &WindowSet::east_m};
 }  // namespace
 
 void save_windows(const WindowSet& set, const std::string& path) {
@@ -20,13 +28,21 @@ void save_windows(const WindowSet& set, const std::string& path) {
   meta["standardization"] = nlohmann::json{{"mean", set.feature_mean}, {"std", set.feature_std}}.dump();
   meta["info"] = set.info.dump();
   // Written straight from the set's buffers: X is by far the largest part of the pipeline's data.
-  io::save_safetensors(path, meta,
-                       {{"X", io::DType::F32, {N, set.steps, set.features}, set.X.data()},
-                        {"y", io::DType::F32, {N, 2}, set.y.data()},
-                        {"time", io::DType::F64, {N}, set.time.data()},
-                        {"yaw", io::DType::F64, {N}, set.yaw.data()},
-                        {"transect", io::DType::I32, {N}, set.transect.data()},
-                        {"trajectory", io::DType::I32, {N}, set.trajectory.data()}});
+  std::vector<io::TensorView> tensors = {{"X", io::DType::F32, {N, set.steps, set.features}, set.X.data()},
+                                         {"y", io::DType::F32, {N, 2}, set.y.data()},
+                                         {"time", io::DType::F64, {N}, set.time.data()},
+                                         {"yaw", io::DType::F64, {N}, set.yaw.data()},
+                                         {"transect", io::DType::I32, {N}, set.transect.data()},
+                                         {"trajectory", io::DType::I32, {N}, set.trajectory.data()}};
+  for (const auto* position : {&kLat, &kLon, &kNorth, &kEast}) {
+    const auto& values = set.*(position->member);
+    if (values.empty()) continue;
+    if (static_cast<std::int64_t>(values.size()) != N)
+      throw DataError(path + ": position '" + position->name + "' has " + std::to_string(values.size()) +
+                      " values for " + std::to_string(N) + " windows");
+    tensors.push_back({position->name, io::DType::F64, {N}, values.data()});
+  }
+  io::save_safetensors(path, meta, tensors);
 }
 
 WindowSet load_windows(const std::string& path) {
@@ -62,6 +78,8 @@ WindowSet load_windows(const std::string& path) {
   s.yaw = f.get_f64("yaw", {s.count});
   s.transect = f.get_i32("transect", {s.count});
   s.trajectory = f.get_i32("trajectory", {s.count});
+  for (const auto* position : {&kLat, &kLon, &kNorth, &kEast})
+    if (f.has(position->name)) s.*(position->member) = f.get_f64(position->name, {s.count});
   if (!s.feature_mean.empty() && (static_cast<std::int64_t>(s.feature_mean.size()) != F ||
                                   static_cast<std::int64_t>(s.feature_std.size()) != F))
     throw DataError(path + ": standardization statistics do not match the " + std::to_string(F) + " features");

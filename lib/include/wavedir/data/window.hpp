@@ -46,12 +46,16 @@ std::int64_t windows_in_run(std::int64_t rows, int n, int stride);
 struct LogColumns {
   std::string path;
   std::vector<double> time, yaw, transect, piece, wave_dir_rad;
+  // Position of each row, for figures only (never a feature unless listed as one): lat, lon
+  // (deg) when the log has both columns; north_m, east_m from the log's first fix (local flat
+  // earth) or, without a fix, dead-reckoned from north_vel and east_vel. Empty when unknown.
+  std::vector<double> lat, lon, north_m, east_m;
   std::vector<std::vector<double>> features;  // [F][rows] as logged (`alt` absolute: each window takes its own mean out)
   std::int64_t rows() const { return static_cast<std::int64_t>(time.size()); }
 };
 
 // Reads a segmented CSV: the feature columns (computing `speed`),
-// time, yaw, transect, piece and the wave direction of each row.
+// time, yaw, transect, piece, the wave direction and the position of each row.
 LogColumns load_segmented_log(const std::string& path, const std::vector<std::string>& features,
                               const nlohmann::json& wave_dir_deg, std::size_t input_index);
 

@@ -20,6 +20,9 @@ struct WindowSet {
   std::vector<double> yaw;    // [N] yaw of the target row, rad
   std::vector<std::int32_t> transect;    // [N] transect id of the window
   std::vector<std::int32_t> trajectory;  // [N] index of the source log (input file)
+  // Position of the target row, for figures: lat, lon (deg) or, when a log has no fix,
+  // north_m, east_m (m); at most one pair is filled ([N]), neither in files that lack them.
+  std::vector<double> lat, lon, north_m, east_m;
   std::vector<std::string> feature_names;  // [F]
   int n = 0;                  // window length (steps + 1)
   double rate_hz = 0.0;
@@ -32,7 +35,8 @@ struct WindowSet {
 };
 
 // safetensors round trip. Metadata keys: "format" = "wavedir.windows", "format_version" = "1",
-// "feature_names", "n", "rate_hz", "standardization" (JSON), "info" (JSON).
+// "feature_names", "n", "rate_hz", "standardization" (JSON), "info" (JSON). The position
+// tensors are optional: a file without them reads with them empty.
 void save_windows(const WindowSet& set, const std::string& path);
 // DataError naming the file for a wrong format, an unsupported format_version (naming the
 // version found and the ones supported), or inconsistent shapes.
