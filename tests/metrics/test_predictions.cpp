@@ -53,3 +53,37 @@ TEST_CASE("prediction rows follow the predictions columns of docs/design.md §5"
   CHECK(prediction_row(s, ev, 0)[8] == Approx(300.0));
   CHECK_THROWS(prediction_row(s, ev, 2));
 }
+
+TEST_CASE("prediction rows end with the position columns the samples carry", "[metrics][predictions]") {
+  EvalSamples s;
+  s.cos_pred = {1.0};
+  s.sin_pred = {0.0};
+  s.cos_true = {1.0};
+  s.sin_true = {0.0};
+  s.yaw = {0.0};
+  s.time = {1.0};
+  EvalConfig c;
+  c.smooth_s = 0.0;
+  const auto ev = evaluate(s, c);
+  CHECK(prediction_columns(s) == prediction_columns());  // no position: nine columns
+  CHECK(prediction_row(s, ev, 0).size() == 9);
+
+  s.north_m = {12.0};
+  s.east_m = {-3.5};
+  CHECK(prediction_position_columns(s) == std::vector<std::string>{"north_m", "east_m"});
+  auto row = prediction_row(s, ev, 0);
+  REQUIRE(row.size() == 11);
+  CHECK(row[9] == 12.0);
+  CHECK(row[10] == -3.5);
+
+  // A fix wins over the local position.
+  s.lat = {59.5};
+  s.lon = {10.25};
+  CHECK(prediction_columns(s).back() == "lon");
+  row = prediction_row(s, ev, 0);
+  CHECK(row[9] == 59.5);
+  CHECK(row[10] == 10.25);
+
+  s.lon.clear();
+  CHECK_THROWS_WITH(s.check(), Catch::Contains("pairs"));
+}

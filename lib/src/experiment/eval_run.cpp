@@ -93,6 +93,10 @@ metrics::EvalSamples window_samples(const data::WindowSet& set) {
   s.time = set.time;
   s.transect = set.transect;
   s.trajectory = set.trajectory;
+  s.lat = set.lat;
+  s.lon = set.lon;
+  s.north_m = set.north_m;
+  s.east_m = set.east_m;
   return s;
 }
 

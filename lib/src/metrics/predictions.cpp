@@ -15,6 +15,18 @@ const std::vector<std::string>& prediction_columns() {
   return columns;
 }
 
+std::vector<std::string> prediction_position_columns(const EvalSamples& s) {
+  if (!s.lat.empty()) return {"lat", "lon"};
+  if (!s.north_m.empty()) return {"north_m", "east_m"};
+  return {};
+}
+
+std::vector<std::string> prediction_columns(const EvalSamples& samples) {
+  auto columns = prediction_columns();
+  for (auto& c : prediction_position_columns(samples)) columns.push_back(std::move(c));
+  return columns;
+}
+
 std::vector<double> prediction_row(const EvalSamples& s, const Evaluation& ev, std::size_t i) {
   if (i >= s.size() || ev.wave_dir_pred_deg.size() != s.size()) {
     throw DataError("predictions: sample " + std::to_string(i) + " is not part of this evaluation");
@@ -22,7 +34,7 @@ std::vector<double> prediction_row(const EvalSamples& s, const Evaluation& ev, s
   const double smooth =
       ev.wave_dir_smooth_deg.empty() ? std::numeric_limits<double>::quiet_NaN() : ev.wave_dir_smooth_deg.at(i);
   // wrap_pi after atan2 so that an angle of -180 (sin = -0.0) is written as +180.
-  return {s.time[i],
+  std::vector<double> row = {s.time[i],
           wrap360(rad_to_deg(s.yaw[i])),
           rad_to_deg(wrap_pi(std::atan2(s.sin_true[i], s.cos_true[i]))),
           rad_to_deg(wrap_pi(std::atan2(s.sin_pred[i], s.cos_pred[i]))),
@@ -31,6 +43,14 @@ std::vector<double> prediction_row(const EvalSamples& s, const Evaluation& ev, s
           std::hypot(s.cos_pred[i], s.sin_pred[i]),
           ev.wave_dir_pred_deg[i],
           smooth};
+  if (!s.lat.empty()) {
+    row.push_back(s.lat.at(i));
+    row.push_back(s.lon.at(i));
+  } else if (!s.north_m.empty()) {
+    row.push_back(s.north_m.at(i));
+    row.push_back(s.east_m.at(i));
+  }
+  return row;
 }
 
 }  // namespace wavedir::metrics

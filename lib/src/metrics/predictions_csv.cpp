@@ -5,7 +5,7 @@
 namespace wavedir::metrics {
 
 void write_predictions_csv(const std::string& path, const EvalSamples& samples, const Evaluation& evaluation) {
-  io::CsvWriter writer(path, prediction_columns());
+  io::CsvWriter writer(path, prediction_columns(samples));
   for (std::size_t i = 0; i < samples.size(); ++i) writer.row(prediction_row(samples, evaluation, i));
   writer.commit();
 }

@@ -31,6 +31,17 @@ void EvalSamples::check() const {
     throw DataError("evaluation samples: trajectory has " + std::to_string(trajectory.size()) + " values, expected " +
                     std::to_string(n));
   }
+  // Positions may hold NaN (rows without a fix); only their lengths must agree.
+  const std::pair<const char*, const std::vector<double>*> positions[] = {
+      {"lat", &lat}, {"lon", &lon}, {"north_m", &north_m}, {"east_m", &east_m}};
+  for (const auto& [name, values] : positions) {
+    if (!values->empty() && values->size() != n) {
+      throw DataError(std::string("evaluation samples: ") + name + " has " + std::to_string(values->size()) +
+                      " values, expected " + std::to_string(n));
+    }
+  }
+  if (lat.size() != lon.size() || north_m.size() != east_m.size())
+    throw DataError("evaluation samples: positions come in pairs (lat with lon, north_m with east_m)");
 }
 
 }  // namespace wavedir::metrics

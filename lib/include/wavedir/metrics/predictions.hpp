@@ -9,11 +9,19 @@
 namespace wavedir::metrics {
 
 // time, yaw_deg, rel_true_deg, rel_pred_deg, cos_pred, sin_pred, confidence,
-// wave_dir_pred_deg, wave_dir_smooth_deg.
+// wave_dir_pred_deg, wave_dir_smooth_deg: the columns every predictions CSV has.
 const std::vector<std::string>& prediction_columns();
 
-// Row i: yaw_deg in [0, 360); rel_*_deg in (-180, 180]; confidence = |(cos_pred, sin_pred)|;
-// wave_dir_smooth_deg is NaN (written "nan") when the evaluation ran without smoothing.
+// The position columns that follow them: lat, lon when the samples carry a fix, else north_m,
+// east_m when they carry a local position, else none.
+std::vector<std::string> prediction_position_columns(const EvalSamples& samples);
+
+// prediction_columns() followed by prediction_position_columns(samples).
+std::vector<std::string> prediction_columns(const EvalSamples& samples);
+
+// Row i, in the order of prediction_columns(samples): yaw_deg in [0, 360); rel_*_deg in
+// (-180, 180]; confidence = |(cos_pred, sin_pred)|; wave_dir_smooth_deg is NaN (written "nan")
+// when the evaluation ran without smoothing.
 std::vector<double> prediction_row(const EvalSamples& samples, const Evaluation& evaluation, std::size_t i);
 
 // Writes every row atomically through io::CsvWriter (nothing is left behind on failure).

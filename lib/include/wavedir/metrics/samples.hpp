@@ -14,6 +14,9 @@ struct EvalSamples {
   std::vector<double> time;                // s, of the target row
   std::vector<std::int32_t> transect;      // empty: all samples in one transect
   std::vector<std::int32_t> trajectory;    // empty: all samples from one log
+  // Position of the target row, for the track figure: lat, lon (deg) or north_m, east_m (m),
+  // at most one pair filled; both empty when the data has no position.
+  std::vector<double> lat, lon, north_m, east_m;
 
   std::size_t size() const { return cos_pred.size(); }
   // Throws DataError when the arrays differ in length or a value is NaN or infinite
