@@ -1,18 +1,357 @@
 #!/usr/bin/python3
-"""Figures of wavedir's studies (Debian python3, python3-matplotlib and numpy only).
+"""Figures from wavedir's reports (Debian python3, python3-matplotlib and numpy only).
 
-  plot.py noise STUDY.json --out DIR [--svg]
-      Angular score against the sensor noise scale (mean +- std over seeds) for each setting of
-      scripts/noise_study.sh, the constant predictor as a line; DIR/noise.png (or .svg). Prints
-      the Markdown table of the same numbers.
+Reads what wavedir wrote and never re-runs anything. Every subcommand writes PNG files (SVG with
+--svg) to --out DIR and prints each path on stderr. Directions are where the waves come FROM,
+clockwise from north, in degrees (docs/design.md §1).
+
+  plot.py train REPORT.json --out DIR
+      train_loss.png: training and validation loss per epoch.
+  plot.py eval PREDICTIONS.csv [--report EVAL.json] --out DIR
+      eval_direction.png: estimated absolute direction over time, its trailing circular moving
+        average, and the truth (from the log) or the reference direction (from the report);
+      eval_scatter.png: predicted against true relative direction, -180 to 180;
+      eval_sectors.png: angular score by relative-direction sector, a polar plot (needs --report);
+      eval_track.png: the vehicle's track coloured by the estimated direction (needs the lat/lon
+        or north_m/east_m columns eval writes when the data has a position).
+  plot.py compare COMPARE.json --out DIR
+      compare.png: the Table III metrics per model (mean over seeds, the seeds as dots, +- one
+        standard deviation), the training-free rows as lines.
+  plot.py noise STUDY.json --out DIR
+      noise.png: angular score against the sensor noise scale (scripts/noise_study.sh); prints
+        the Markdown table of the same numbers.
 """
 import argparse
+import csv
 import json
+import math
 import os
 import sys
 
 import numpy as np
 
+CONVENTION = "from, clockwise from north"
+EARTH_RADIUS_M = 6371008.8
+
+
+def pyplot():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def save(fig, out_dir, name, svg):
+    os.makedirs(out_dir, exist_ok=True)
+    path = os.path.join(out_dir, name + (".svg" if svg else ".png"))
+    fig.savefig(path)
+    pyplot().close(fig)
+    print(f"plot.py: wrote {path}", file=sys.stderr)
+    return path
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+# ---- angles -----------------------------------------------------------------------------------
+
+def wrap360(deg):
+    return np.mod(deg, 360.0)
+
+
+def wrap180(deg):
+    """(-180, 180]."""
+    w = np.mod(np.asarray(deg, dtype=float) + 180.0, 360.0) - 180.0
+    return np.where(w == -180.0, 180.0, w)
+
+
+def circular_mean_deg(deg):
+    deg = np.asarray(deg, dtype=float)
+    deg = deg[np.isfinite(deg)]
+    if deg.size == 0:
+        return float("nan")
+    r = np.radians(deg)
+    return float(wrap360(np.degrees(math.atan2(np.sin(r).mean(), np.cos(r).mean()))))
+
+
+def around(deg, center):
+    """Angles mapped into (center - 180, center + 180], so that a series near center never wraps."""
+    return center + wrap180(np.asarray(deg, dtype=float) - center)
+
+
+def break_jumps(x, y, breaks=None, limit=180.0):
+    """Copies of x and y with NaN inserted where y jumps by more than `limit` degrees, x goes
+    back, or `breaks` is set: a line drawn through them has no vertical stroke across the 0/360
+    seam and none between logs."""
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if x.size < 2:
+        return x, y
+    cut_at = (np.abs(np.diff(y)) > limit) | (np.diff(x) < 0)
+    if breaks is not None:
+        cut_at |= np.asarray(breaks[1:], dtype=bool)
+    cut = np.where(cut_at)[0] + 1
+    return np.insert(x, cut, np.nan), np.insert(y, cut, np.nan)
+
+
+def degree_ticks(ax, center, axis="y"):
+    """Ticks every 45 degrees over center +- 180, labelled in [0, 360)."""
+    lo = math.ceil((center - 180.0) / 45.0) * 45.0
+    ticks = np.arange(lo, center + 180.0 + 1e-9, 45.0)
+    labels = [f"{wrap360(t):g}" for t in ticks]
+    if axis == "y":
+        ax.set_ylim(center - 180.0, center + 180.0)
+        ax.set_yticks(ticks)
+        ax.set_yticklabels(labels)
+    else:
+        ax.set_xlim(center - 180.0, center + 180.0)
+        ax.set_xticks(ticks)
+        ax.set_xticklabels(labels)
+
+
+# ---- train ------------------------------------------------------------------------------------
+
+def plot_train(args):
+    plt = pyplot()
+    report = load_json(args.report)
+    history = report["results"]["history"]
+    if not history:
+        sys.exit(f"plot.py: {args.report}: results.history is empty (no epoch finished)")
+    epochs = [h["epoch"] for h in history]
+    train = [h["train_loss"] if h["train_loss"] is not None else np.nan for h in history]
+    val = [h.get("val_loss") if h.get("val_loss") is not None else np.nan for h in history]
+    fig, ax = plt.subplots(figsize=(6.0, 3.6), dpi=100)
+    ax.plot(epochs, train, marker=".", label="training loss")
+    if np.isfinite(val).any():
+        ax.plot(epochs, val, marker=".", label="validation loss")
+    model = report["config"].get("train", {}).get("model", {})
+    ax.set_title(f"training of {model.get('type', 'the model')}", fontsize=10)
+    ax.set_xlabel("epoch")
+    ax.set_ylabel("loss (MSE on cos, sin)")
+    ax.set_yscale("log")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return [save(fig, args.out, "train_loss", args.svg)]
+
+
+# ---- eval -------------------------------------------------------------------------------------
+
+def read_predictions(path):
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader, None)
+        if header is None:
+            sys.exit(f"plot.py: {path}: empty file")
+        rows = [r for r in reader if r]
+    required = ["time", "yaw_deg", "rel_true_deg", "rel_pred_deg", "wave_dir_pred_deg", "wave_dir_smooth_deg"]
+    missing = [c for c in required if c not in header]
+    if missing:
+        sys.exit(f"plot.py: {path}: not a predictions CSV (missing column {', '.join(missing)})")
+    if not rows:
+        sys.exit(f"plot.py: {path}: no prediction rows")
+
+    def number(cell):
+        try:
+            return float(cell)
+        except ValueError:
+            return float("nan")
+
+    data = np.array([[number(c) for c in r] for r in rows], dtype=float)
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def elapsed_time(t):
+    """The samples' time laid end to end: where time goes back (the next log), it continues after
+    the previous log's last sample with a one-step gap. Returns (time, breaks): breaks marks the
+    samples that start a new log or follow a gap of more than ten steps (a line is not drawn
+    across them)."""
+    t = np.asarray(t, dtype=float)
+    out = t.copy()
+    breaks = np.zeros(t.size, dtype=bool)
+    offset = 0.0
+    dt = np.diff(t)
+    step = float(np.median(dt[dt > 0])) if (dt > 0).any() else 1.0
+    for i in range(1, t.size):
+        if t[i] < t[i - 1]:
+            offset = out[i - 1] + step - t[i]
+            breaks[i] = True
+        elif t[i] - t[i - 1] > 10 * step:
+            breaks[i] = True
+        out[i] = t[i] + offset
+    return out - (out[0] if out.size else 0.0), breaks
+
+
+def eval_reference(report):
+    if report is None:
+        return None
+    return report.get("config", {}).get("eval", {}).get("reference_dir_deg")
+
+
+def plot_eval_direction(p, report, args):
+    plt = pyplot()
+    t, breaks = elapsed_time(p["time"])
+    pred = p["wave_dir_pred_deg"]
+    smooth = p["wave_dir_smooth_deg"]
+    true_dir = wrap360(p["yaw_deg"] - p["rel_true_deg"])
+    reference = eval_reference(report)
+    has_truth = np.isfinite(true_dir).any()
+    center = reference if reference is not None else circular_mean_deg(true_dir if has_truth else pred)
+    fig, ax = plt.subplots(figsize=(8.0, 3.8), dpi=100)
+    ax.plot(*break_jumps(t, around(pred, center), breaks), lw=0.5, alpha=0.5, color="tab:blue", label="estimate")
+    if np.isfinite(smooth).any():
+        window = report.get("config", {}).get("eval", {}).get("smooth_s") if report else None
+        label = f"trailing circular mean ({window:g} s)" if window else "trailing circular mean"
+        ax.plot(*break_jumps(t, around(smooth, center), breaks), lw=1.5, color="tab:orange", label=label)
+    if has_truth:
+        ax.plot(*break_jumps(t, around(true_dir, center), breaks), lw=1.0, color="black", ls="--", label="truth")
+    if reference is not None:
+        ax.axhline(around(reference, center), color="tab:red", lw=1.0, ls=":", label=f"reference {reference:g}")
+    degree_ticks(ax, center)
+    ax.set_xlabel("time (s; test logs laid end to end)")
+    ax.set_ylabel(f"wave direction (deg, {CONVENTION})")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return save(fig, args.out, "eval_direction", args.svg)
+
+
+def plot_eval_scatter(p, args):
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(4.6, 4.4), dpi=100)
+    true_rel, pred_rel = p["rel_true_deg"], p["rel_pred_deg"]
+    ax.scatter(true_rel, pred_rel, s=2, alpha=0.3, lw=0)
+    ax.plot([-180, 180], [-180, 180], color="black", lw=0.8, ls="--", label="perfect")
+    ax.set_xlim(-180, 180)
+    ax.set_ylim(-180, 180)
+    ticks = np.arange(-180, 181, 90)
+    ax.set_xticks(ticks)
+    ax.set_yticks(ticks)
+    ax.set_aspect("equal")
+    ax.set_xlabel("true relative direction (deg)")
+    ax.set_ylabel("predicted relative direction (deg)")
+    ax.set_title("rel = wrap(yaw - wave direction); the corners wrap", fontsize=9)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return save(fig, args.out, "eval_scatter", args.svg)
+
+
+def plot_eval_sectors(report, args):
+    plt = pyplot()
+    sectors = report.get("metrics", {}).get("by_sector") or report.get("results", {}).get("by_sector")
+    if not sectors:
+        return None
+    fig = plt.figure(figsize=(4.8, 4.6), dpi=100)
+    ax = fig.add_subplot(projection="polar")
+    ax.set_theta_zero_location("N")
+    ax.set_theta_direction(-1)  # clockwise, as a compass
+    # rel = wrap(yaw - wave_dir): the waves come from -rel clockwise from the bow, so a sector is
+    # drawn at -rel (bow up, starboard right) and the picture is the one seen from above.
+    centers = np.radians([-s["sector_deg"] for s in sectors])
+    widths = np.radians([np.mod(s["to_deg"] - s["from_deg"], 360.0) for s in sectors])
+    score = np.array([s["angular_score_deg"] if s["angular_score_deg"] is not None else np.nan for s in sectors])
+    ax.bar(centers, np.nan_to_num(score), width=widths * 0.95, alpha=0.7, edgecolor="black", lw=0.5)
+    top = np.nanmax(score) if np.isfinite(score).any() else 1.0
+    for c, v in zip(centers, score):
+        if np.isfinite(v):
+            ax.annotate(f"{v:.1f}", (c, v + 0.04 * top), fontsize=7, ha="center")
+    ax.set_xticks(np.radians([0, 90, 180, 270]))
+    ax.set_xticklabels(["bow\n(rel 0)", "starboard\n(rel -90)", "stern\n(rel 180)", "port\n(rel 90)"], fontsize=8)
+    ax.set_title("angular score (deg) by the side the waves come from\n(empty sectors had no samples)", fontsize=9)
+    fig.tight_layout()
+    return save(fig, args.out, "eval_sectors", args.svg)
+
+
+def plot_eval_track(p, args):
+    plt = pyplot()
+    if "lat" in p and "lon" in p:
+        # Metres from the first fix (a local flat earth), readable where degrees would need offsets.
+        ok = np.isfinite(p["lat"]) & np.isfinite(p["lon"])
+        if not ok.any():
+            return None
+        lat0, lon0 = p["lat"][ok][0], p["lon"][ok][0]
+        x = EARTH_RADIUS_M * math.cos(math.radians(lat0)) * np.radians(wrap180(p["lon"] - lon0))
+        y = EARTH_RADIUS_M * np.radians(p["lat"] - lat0)
+        xlabel = f"east of {lat0:.5f} N, {lon0:.5f} E (m)"
+        ylabel = "north (m)"
+    elif "north_m" in p and "east_m" in p:
+        x, y, xlabel, ylabel = p["east_m"], p["north_m"], "east (m)", "north (m)"
+    else:
+        return None
+    fig, ax = plt.subplots(figsize=(5.6, 4.6), dpi=100)
+    # Direction is circular: a cyclic colour map, so 359 and 1 look alike.
+    sc = ax.scatter(x, y, c=wrap360(p["wave_dir_pred_deg"]), cmap="twilight", vmin=0, vmax=360, s=3, lw=0)
+    cb = fig.colorbar(sc, ax=ax, ticks=np.arange(0, 361, 90))
+    cb.set_label(f"estimated wave direction (deg, {CONVENTION})", fontsize=8)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return save(fig, args.out, "eval_track", args.svg)
+
+
+def plot_eval(args):
+    p = read_predictions(args.predictions)
+    report = load_json(args.report) if args.report else None
+    paths = [plot_eval_direction(p, report, args), plot_eval_scatter(p, args)]
+    if report is not None:
+        paths.append(plot_eval_sectors(report, args))
+    paths.append(plot_eval_track(p, args))
+    return [x for x in paths if x]
+
+
+# ---- compare ----------------------------------------------------------------------------------
+
+COMPARE_METRICS = [("angular_score_deg", "angular score (deg)"), ("mape_pct", "MAPE (%)")]
+
+
+def plot_compare(args):
+    plt = pyplot()
+    report = load_json(args.report)
+    table = report["results"]["table"]
+    trained = [r for r in table if not r.get("training_free")]
+    free = [r for r in table if r.get("training_free")]
+    res = report["results"]
+    fig, axes = plt.subplots(1, len(COMPARE_METRICS), figsize=(10.0, 4.2), dpi=100)
+    for ax, (key, label) in zip(axes, COMPARE_METRICS):
+        means = np.array([r["metrics"][key]["mean"] if r["metrics"][key]["mean"] is not None else np.nan for r in trained])
+        stds = np.array([r["metrics"][key]["std"] or 0.0 for r in trained])
+        xs = np.arange(len(trained))
+        ax.bar(xs, means, yerr=stds, capsize=3, alpha=0.75, color="tab:blue", label="mean +- std over seeds")
+        for x, r in zip(xs, trained):
+            values = [v for v in r["metrics"][key]["values"] if v is not None]
+            ax.plot([x] * len(values), values, "k.", ms=3)
+        ax.set_yscale("log")
+        finite = means[np.isfinite(means) & (means > 0)]
+        low = finite.min() / 3 if finite.size else 1e-3
+        ax.set_ylim(bottom=low)
+        below = []
+        for r, style in zip(free, ["--", ":", "-.", "-"]):
+            v = r["metrics"][key]["mean"]
+            if v is None:
+                continue
+            if v >= low:
+                ax.axhline(v, color="grey", ls=style, label=f"{r['label']} ({v:.3g})")
+            else:
+                below.append(f"{r['label']}: {v:.2g}")
+        if below:
+            ax.text(0.02, 0.02, "below the axis: " + "; ".join(below), transform=ax.transAxes, fontsize=7)
+        ax.set_xticks(xs)
+        ax.set_xticklabels([r["label"] for r in trained], rotation=30, ha="right", fontsize=8)
+        ax.set_ylabel(label + ", log scale")
+        ax.grid(alpha=0.3, axis="y", which="both")
+        ax.legend(fontsize=7, loc="upper left")
+    split = res.get("split", {}).get("method", "?")
+    fig.suptitle(f"features \"{res.get('features', '?')}\", {split} split, {len(res.get('seeds', []))} seeds, "
+                 f"{res.get('windows', {}).get('test', '?')} test windows", fontsize=10)
+    fig.tight_layout()
+    return [save(fig, args.out, "compare", args.svg)]
+
+
+# ---- noise ------------------------------------------------------------------------------------
 
 def noise_table(study):
     """Rows (setting, scale, mean, std, constant mean, shortcut mean, n) from the study's runs."""
@@ -40,11 +379,9 @@ def print_noise_table(rows):
               f"{r['shortcut']:.2f} | {useful} | {r['n']} |")
 
 
-def plot_noise(study, out_dir, svg):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+def plot_noise(args):
+    plt = pyplot()
+    study = load_json(args.study)
     rows = noise_table(study)
     fig, ax = plt.subplots(figsize=(6.0, 3.8), dpi=100)
     for setting in sorted({r["setting"] for r in rows}):
@@ -64,26 +401,34 @@ def plot_noise(study, out_dir, svg):
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    os.makedirs(out_dir, exist_ok=True)
-    path = os.path.join(out_dir, "noise." + ("svg" if svg else "png"))
-    fig.savefig(path)
-    print(f"plot.py: wrote {path}", file=sys.stderr)
-    return rows
+    path = save(fig, args.out, "noise", args.svg)
+    print_noise_table(rows)
+    return [path]
 
+
+# ---- command line -----------------------------------------------------------------------------
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("noise", help="angular score against the noise scale")
-    p.add_argument("study")
-    p.add_argument("--out", required=True)
-    p.add_argument("--svg", action="store_true")
+
+    def command(name, help_text, func, *positional):
+        p = sub.add_parser(name, help=help_text)
+        for arg in positional:
+            p.add_argument(arg)
+        p.add_argument("--out", required=True, help="folder for the figures (created)")
+        p.add_argument("--svg", action="store_true", help="write SVG instead of PNG")
+        p.set_defaults(func=func)
+        return p
+
+    command("train", "loss per epoch from a train report", plot_train, "report")
+    p = command("eval", "direction over time, scatter, sectors and track from eval's predictions", plot_eval,
+                "predictions")
+    p.add_argument("--report", help="the eval report (reference direction, smoothing, sectors)")
+    command("compare", "Table III as bars from a compare report", plot_compare, "report")
+    command("noise", "angular score against the noise scale", plot_noise, "study")
     args = parser.parse_args(argv)
-    with open(args.study) as f:
-        study = json.load(f)
-    if args.command == "noise":
-        rows = plot_noise(study, args.out, args.svg)
-        print_noise_table(rows)
+    args.func(args)
     return 0
 
 

@@ -54,6 +54,12 @@ add_test(NAME architecture.layering
           -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering.cmake)
 set_tests_properties(architecture.layering PROPERTIES LABELS fast)
 
+# Every figure of scripts/plot.py drawn from reports the real CLI writes, each PNG decoded.
+add_test(NAME figures.every_subcommand
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_figures.sh $<TARGET_FILE:wavedir> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/figures_work)
+set_tests_properties(figures.every_subcommand PROPERTIES LABELS figures)
+
 if(WAVEDIR_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
