@@ -19,3 +19,8 @@ $W train --config configs/train/paper-lstm.json --data "$out/windows" --out "$ou
   --report "$out/train.json" >/dev/null
 $W eval --model "$out/lstm.safetensors" --data "$out/windows/test.safetensors" --out "$out/eval.json" \
   --predictions "$out/predictions.csv"
+# The figures of the run (scripts/plot.py, Debian's matplotlib): loss per epoch, direction over
+# time, predicted against true, error by sector, the track coloured by the estimate.
+/usr/bin/python3 scripts/plot.py train "$out/train.json" --out "$out/figures" 2>/dev/null
+/usr/bin/python3 scripts/plot.py eval "$out/predictions.csv" --report "$out/eval.json" --out "$out/figures" 2>/dev/null
+echo "quickstart: figures in $out/figures/ ($(cd "$out/figures" && ls *.png | tr '\n' ' '))" >&2
