@@ -327,7 +327,9 @@ def plot_compare(args):
         ax.set_yscale("log")
         finite = means[np.isfinite(means) & (means > 0)]
         low = finite.min() / 3 if finite.size else 1e-3
-        ax.set_ylim(bottom=low)
+        shown = [v for v in list(means + stds) + [r["metrics"][key]["mean"] for r in free]
+                 if v is not None and np.isfinite(v) and v >= low]
+        ax.set_ylim(low, max(shown) * 1.6 if shown else None)
         below = []
         for r, style in zip(free, ["--", ":", "-.", "-"]):
             v = r["metrics"][key]["mean"]
