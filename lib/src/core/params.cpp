@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/core/suggest.hpp"
 
 namespace wavedir::params {
@@ -236,25 +237,8 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
   std::vector<Problem> problems;
   Json file_config = Json::object();
   if (!config_path.empty()) {
-    std::ifstream in(config_path);
-    if (!in) throw ConfigError(config_path + ": cannot open the config file");
-    try {
-      file_config = Json::parse(in);
-    } catch (const Json::parse_error& e) {
-      // nlohmann reports the byte offset; turn it into line:column for the user.
-      std::ifstream again(config_path);
-      std::string text((std::istreambuf_iterator<char>(again)), std::istreambuf_iterator<char>());
-      long long line = 1, column = 1;
-      for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-          ++line;
-          column = 1;
-        } else {
-          ++column;
-        }
-      }
-      throw ConfigError(located(config_path, line, column, "invalid JSON"));
-    }
+    // Duplicate keys, numbers beyond a double and syntax errors name the file and the place.
+    file_config = parse_json_file(config_path);
     auto found = validate(sections, file_config, config_path);
     problems.insert(problems.end(), found.begin(), found.end());
   }
@@ -269,8 +253,9 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
     const std::string& text = o.text;
     Json value;
     try {
-      value = Json::parse(text);
-    } catch (const Json::parse_error&) {
+      value = parse_json_text(text, o.source);
+    } catch (const JsonTextError& e) {
+      if (e.kind() != JsonTextError::Kind::Syntax) throw;
       value = text;  // bare words are strings: --set window.features=body
     }
     const auto path = split_dots(key);

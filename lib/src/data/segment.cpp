@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
@@ -57,14 +58,8 @@ nlohmann::json SegmentResult::to_json() const {
 }
 
 std::vector<std::pair<double, double>> load_manual_transects(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the transects file");
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    throw ConfigError(path + ": invalid JSON (" + std::string(e.what()) + ")");
-  }
+  if (!std::ifstream(path)) throw ConfigError(path + ": cannot open the transects file");
+  Json j = parse_json_file(path);
   std::string base;
   if (j.is_object()) {
     if (!j.contains("transects")) throw ConfigError(path + ": /transects: missing (expected [[start, end], ...])");

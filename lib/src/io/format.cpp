@@ -6,6 +6,7 @@
 
 #include "wavedir/core/suggest.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 namespace wavedir::io {
@@ -230,13 +231,7 @@ LogFormat load_format(const std::string& path) {
   } catch (const DataError& error) {
     throw ConfigError(error.what());  // a missing format file is a usage error (exit 2)
   }
-  Json json;
-  try {
-    json = Json::parse(text);
-  } catch (const Json::parse_error& error) {
-    throw ConfigError(located(path, 0, 0, std::string("not valid JSON: ") + error.what()));
-  }
-  return parse_format(json, path);
+  return parse_format(parse_json_text(text, path), path);
 }
 
 }  // namespace wavedir::io
