@@ -1,6 +1,9 @@
 // wavedir: the command-line front end. Parses arguments, maps errors to exit codes
 // (0 ok, 1 bad data / runtime, 2 usage or config, 130 interrupted) and prints; nothing else.
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -8,6 +11,7 @@
 #include "commands.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
+#include "wavedir/core/suggest.hpp"
 #include "wavedir/core/version.hpp"
 
 int main(int argc, char** argv) {
@@ -39,6 +43,18 @@ int main(int argc, char** argv) {
   app::add_check_command(app);
 
   std::string command = argc > 1 ? argv[1] : "";
+  // A word where the command belongs that names none: say so (CLI11 would only say that a
+  // subcommand is required).
+  if (!command.empty() && command.front() != '-') {
+    std::vector<std::string> names;
+    const CLI::App& all = app;
+    for (const auto* sub : all.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (std::find(names.begin(), names.end(), command) == names.end()) {
+      std::cerr << "wavedir: error: unknown command '" << command << "'" << did_you_mean_suffix(command, names)
+                << "; the commands are listed by wavedir --help\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -73,6 +73,10 @@ TEST_CASE("unknown flags and commands are fatal usage errors", "[e2e]") {
   r = run_wavedir("cleen");
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Contains("unknown command 'cleen' (did you mean 'clean'?)"));
+  r = run_wavedir("frobnicate --input x");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("unknown command 'frobnicate'"));
 }
 
 TEST_CASE("config errors name the file and key, all at once, before any work", "[e2e]") {
@@ -86,6 +90,34 @@ TEST_CASE("config errors name the file and key, all at once, before any work", "
   CHECK_THAT(r.err, Catch::Contains("/clean/spike/threshold: value -3 is below the minimum 1"));
   CHECK_THAT(r.err, Catch::Contains("--set clean.stationary.speed_mps: /clean/stationary/speed_mps: expected a number"));
   CHECK_FALSE(wavedir::test::file_exists(dir.file("c.csv")));
+}
+
+TEST_CASE("a duplicate key or a number beyond a double in a config, --set or transects file is exit 2 naming it",
+          "[e2e][json]") {
+  TempDir dir;
+  const auto raw = write_raw_log(dir, "raw.csv");
+  const std::string out = dir.file("c.csv");
+  const auto dup = dir.write("dup.json", R"({"clean": {"gap_s": 1, "gap_s": 2}})");
+  auto r = run_wavedir("clean --input " + raw + " --out " + out + " --config " + dup);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("dup.json: /clean/gap_s: duplicate key 'gap_s'"));
+  const auto huge = dir.write("huge.json", R"({"clean": {"gap_s": 1e400}})");
+  r = run_wavedir("clean --input " + raw + " --out " + out + " --config " + huge);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("huge.json: /clean/gap_s: number 1e400 is out of range"));
+  r = run_wavedir("clean --input " + raw + " --out " + out + " --set clean.gap_s=1e400");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--set clean.gap_s: /: number 1e400 is out of range"));
+  CHECK_THAT(r.err, !Catch::Contains("internal error"));
+  CHECK_FALSE(wavedir::test::file_exists(out));
+  // segment's manual transects file.
+  r = run_wavedir("clean --input " + raw + " --out " + out);
+  REQUIRE(r.exit_code == 0);
+  const auto transects = dir.write("t.json", "[[0, 1e400]]");
+  r = run_wavedir("segment --input " + out + " --transects " + transects + " --out " + dir.file("s.csv"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("t.json: /0/1: number 1e400 is out of range"));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("s.csv")));
 }
 
 TEST_CASE("bad data: one clear error with file, line and column, exit 1, no output", "[e2e]") {
