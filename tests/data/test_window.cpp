@@ -9,6 +9,7 @@
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/io/csv.hpp"
+#include "wavedir/io/safetensors.hpp"
 
 using namespace wavedir;
 using namespace wavedir::data;
@@ -286,4 +287,46 @@ TEST_CASE("window files carry the target row's position: lat/lon from a fix, els
   CHECK(r.train.north_m[0] == Approx(44.47803).epsilon(1e-6));
   CHECK(r.train.east_m[0] == Approx(45.81576).epsilon(1e-6));
   CHECK(r.train.north_m[16] == Approx(1.5));
+}
+
+TEST_CASE("a window file whose 'n' is not a plain integer is refused, naming the file", "[window][bad-input]") {
+  test::TempDir dir;
+  const float X[3] = {0, 0, 0};
+  const float y[2] = {1, 0};
+  const double t[1] = {0}, yaw[1] = {0};
+  const std::int32_t g[1] = {0};
+  for (const std::string n : {"10abc", "ten", "", "1"}) {
+    const std::string path = dir.file("w.safetensors");
+    io::save_safetensors(path,
+                         {{"format", "wavedir.windows"}, {"format_version", "1"}, {"feature_names", R"(["a"])"},
+                          {"n", n}, {"rate_hz", "8"}, {"standardization", R"({"mean": [], "std": []})"},
+                          {"info", "{}"}},
+                         {{"X", io::DType::F32, {1, 3, 1}, X},
+                          {"y", io::DType::F32, {1, 2}, y},
+                          {"time", io::DType::F64, {1}, t},
+                          {"yaw", io::DType::F64, {1}, yaw},
+                          {"transect", io::DType::I32, {1}, g},
+                          {"trajectory", io::DType::I32, {1}, g}});
+    CHECK_THROWS_WITH(load_windows(path), Catch::Contains("w.safetensors: window metadata 'n' must be an integer >= 2, got \"" + n + "\""));
+  }
+}
+
+TEST_CASE("window refuses a non-finite feature cell, naming file, line and column", "[window][bad-input]") {
+  test::TempDir dir;
+  const std::string path = dir.file("a.csv");
+  {
+    io::CsvWriter w(path, {"time", "yaw", "accel_x", "north_vel", "east_vel", "transect"});
+    for (int i = 0; i < 20; ++i) w.row({i / 8.0, 0.0, i == 5 ? std::nan("") : 1.0, i == 9 ? INFINITY : 1.0, 0.0, 0.0});
+    w.commit();
+  }
+  WindowConfig c;
+  c.n = 5;
+  c.wave_dir_deg = 0.0;
+  c.test_fraction = 0.0;
+  // Data row 5 is line 7 (the header is line 1); accel_x is the third column.
+  c.features = nlohmann::json::array({"accel_x"});
+  CHECK_THROWS_WITH(make_windows({path}, c), Catch::StartsWith(path + ":7:3: feature 'accel_x' is not a finite number"));
+  // A derived feature names the column it came from: north_vel (column 4) on data row 9, line 11.
+  c.features = nlohmann::json::array({"speed"});
+  CHECK_THROWS_WITH(make_windows({path}, c), Catch::StartsWith(path + ":11:4: feature 'speed' is not a finite number"));
 }

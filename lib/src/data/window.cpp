@@ -107,8 +107,16 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
     log.piece.push_back(c_piece >= 0 ? reader.number(c_piece) : 0.0);
     log.wave_dir_rad.push_back(deg_to_rad(c_wave >= 0 ? reader.number(c_wave) : fixed_wave));
     for (std::size_t f = 0; f < features.size(); ++f) {
-      log.features[f].push_back(source[f] >= 0 ? reader.number(source[f])
-                                               : std::hypot(reader.number(c_vn), reader.number(c_ve)));
+      const double value = source[f] >= 0 ? reader.number(source[f]) : std::hypot(reader.number(c_vn), reader.number(c_ve));
+      // A NaN would spread through every statistic and window it touches: refuse it here.
+      if (!std::isfinite(value)) {
+        const int column = source[f] >= 0 ? source[f] : (std::isfinite(reader.number(c_vn)) ? c_ve : c_vn);
+        throw DataError(located(path, reader.line(), column + 1,
+                                "feature '" + features[f] + "' is not a finite number (" +
+                                    (source[f] >= 0 ? "column '" + features[f] + "'" : std::string("from north_vel, east_vel")) +
+                                    "; run clean first, which drops such rows)"));
+      }
+      log.features[f].push_back(value);
     }
   }
   for (std::size_t i = 0; i < log.time.size(); ++i) {

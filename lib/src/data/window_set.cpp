@@ -1,5 +1,7 @@
 #include "wavedir/data/window_set.hpp"
 
+#include <charconv>
+
 #include "wavedir/core/error.hpp"
 #include "wavedir/io/safetensors.hpp"
 
@@ -56,7 +58,11 @@ WindowSet load_windows(const std::string& path) {
   WindowSet s;
   try {
     s.feature_names = nlohmann::json::parse(f.meta("feature_names")).get<std::vector<std::string>>();
-    s.n = std::stoi(f.meta("n"));
+    const std::string& n_text = f.meta("n");
+    const auto [end, ec] = std::from_chars(n_text.data(), n_text.data() + n_text.size(), s.n);
+    // A decimal integer and nothing else: "10abc" or "ten" is a damaged file, not n = 10.
+    if (n_text.empty() || ec != std::errc() || end != n_text.data() + n_text.size() || s.n < 2)
+      throw DataError(path + ": window metadata 'n' must be an integer >= 2, got \"" + n_text + "\"");
     s.rate_hz = nlohmann::json::parse(f.meta("rate_hz")).get<double>();
     const auto st = nlohmann::json::parse(f.meta("standardization"));
     s.feature_mean = st.at("mean").get<std::vector<double>>();
@@ -64,8 +70,6 @@ WindowSet load_windows(const std::string& path) {
     s.info = nlohmann::json::parse(f.meta("info"));
   } catch (const nlohmann::json::exception& e) {
     throw DataError(path + ": malformed window metadata (" + std::string(e.what()) + ")");
-  } catch (const std::logic_error&) {
-    throw DataError(path + ": malformed window metadata 'n'");
   }
   const auto F = static_cast<std::int64_t>(s.feature_names.size());
   const auto& X = f.get("X", io::DType::F32, {-1, s.n - 1, F});
