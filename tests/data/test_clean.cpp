@@ -134,3 +134,16 @@ TEST_CASE("clean: a quaternion whose dot product with the previous row's is nega
   CHECK(qz[20] == Approx(0.99619).epsilon(1e-4));
   for (std::size_t i = 1; i < qw.size(); ++i) CHECK(std::hypot(qw[i] - qw[i - 1], qz[i] - qz[i - 1]) < 0.02);
 }
+
+TEST_CASE("clean: a log written backwards reports the positive span of its times", "[clean][bad-input]") {
+  test::TempDir dir;
+  const std::string path = dir.file("reversed.csv");
+  {
+    io::CsvWriter w(path, {"time", "roll", "pitch", "yaw", "north_vel", "east_vel"});
+    for (int i = 79; i >= 0; --i) w.row({i / 8.0, 0.0, 0.0, 0.0, 1.0, 0.0});  // 9.875 s down to 0
+    w.commit();
+  }
+  const auto r = clean_log(path, "", dir.file("clean.csv"), test_config());
+  CHECK(r.duration_in_s == 9.875);
+  CHECK(r.dropped.at("time_order") == 79);  // every row after the first goes back in time
+}

@@ -122,6 +122,11 @@ TEST_CASE("CsvReader errors name the file, line and column", "[io][csv]") {
     const auto missing = dir.file("missing.csv");
     CHECK_THAT(data_error_of([&] { CsvReader reader(missing); }), Catch::StartsWith(missing + ": cannot open"));
   }
+  SECTION("CR-only line endings are named as such, not as duplicate columns") {
+    const auto path = dir.write("mac.csv", "time,yaw\r0,1\r0.1,1\r");
+    CHECK_THAT(data_error_of([&] { CsvReader reader(path); }),
+               Catch::StartsWith(path + ":1: lines end with a carriage return alone"));
+  }
   SECTION("empty file") {
     const auto path = dir.write("empty.csv", "");
     CHECK(data_error_of([&] { CsvReader reader(path); }) == path + ": empty file");

@@ -98,14 +98,15 @@ class Cleaner {
 
   CleanResult run() {
     std::vector<double> row;
+    // The span of the input's finite times: a log written backwards still has a positive length.
     double first_t = std::numeric_limits<double>::quiet_NaN(), last_t = first_t;
     while (reader_.next(row)) {
       if ((result_.rows_in & 0xffff) == 0) throw_if_interrupted();
       ++result_.rows_in;
       const double t = row[t_col_];
       if (std::isfinite(t)) {
-        if (std::isnan(first_t)) first_t = t;
-        last_t = t;
+        first_t = std::isnan(first_t) ? t : std::min(first_t, t);
+        last_t = std::isnan(last_t) ? t : std::max(last_t, t);
       }
       if (const char* reason = per_row_reason(row)) {
         drop(reason);

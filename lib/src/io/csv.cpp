@@ -93,6 +93,11 @@ struct CsvReader::Impl {
       ++line_number;
       if (length > 0 && start[length - 1] == '\r') --length;
       line = std::string_view(start, length);
+      // A carriage return inside the first line: the file ends its lines with CR alone (classic
+      // Mac), and its whole content would read as one header line of "duplicate" columns.
+      if (line_number == 1 && std::memchr(line.data(), '\r', line.size()) != nullptr)
+        throw DataError(located(path, 1, 0, "lines end with a carriage return alone (CR, not LF or CR LF); "
+                                            "convert the file first, e.g. tr '\\r' '\\n' < in.csv > out.csv"));
       return true;
     }
   }
