@@ -42,7 +42,20 @@ TEST_CASE("make_model validates against the type's own declarations and ignores 
   c["units"] = "not mlstm's";  // train.model carries every type's keys
   CHECK(make_model<float>(c)->config().at("hidden") == 3);
   CHECK_THROWS_WITH(make_model<float>({{"type", "mlp"}, {"features", 3}, {"steps", 4}, {"units", {4, 0}}}),
-                    Catch::Contains("units") && Catch::Contains("non-empty list of integers >= 1"));
+                    Catch::Contains("units") && Catch::Contains("integers from 1 to 65536"));
+}
+
+TEST_CASE("hyperparameter errors name the key: huge layer widths, an even kernel, heads that do not divide d_model",
+          "[models][registry][bad-input]") {
+  // 1e12 units would be an allocation failure, not a message naming the key.
+  CHECK_THROWS_WITH(make_model<float>({{"type", "mlp"}, {"features", 3}, {"steps", 4}, {"units", {1000000000000LL}}}),
+                    Catch::Contains("mlp /model/units: must be a non-empty list of at most 32 integers from 1 to 65536"));
+  CHECK_THROWS_WITH(make_model<float>({{"type", "cnn"}, {"features", 3}, {"steps", 4}, {"channels", {70000}}}),
+                    Catch::Contains("/model/channels"));
+  CHECK_THROWS_WITH(make_model<float>({{"type", "cnn"}, {"features", 3}, {"steps", 4}, {"kernel", 4}}),
+                    Catch::Contains("cnn /model/kernel: must be odd"));
+  CHECK_THROWS_WITH(make_model<float>({{"type", "transformer"}, {"features", 3}, {"steps", 4}, {"d_model", 30}, {"heads", 4}}),
+                    Catch::Contains("model.d_model = 30 is not a multiple of model.heads = 4"));
 }
 
 TEST_CASE("the train section declares each hyperparameter name once, listing its types", "[models][registry]") {

@@ -18,7 +18,7 @@ CnnModel<T>::CnnModel(Index features, Index steps, std::vector<Index> channels, 
     : Model<T>(features, steps), channels_(std::move(channels)), kernel_(kernel) {
   if (features < 1 || steps < 1 || channels_.empty())
     throw ConfigError("cnn: features and steps must be at least 1 and there must be at least one convolution");
-  if (kernel < 1 || kernel % 2 == 0) throw ConfigError("cnn: the kernel must be odd (padding kernel/2 keeps the length)");
+  if (kernel < 1 || kernel % 2 == 0) throw ConfigError("cnn: model.kernel = " + std::to_string(kernel) + " must be odd (padding kernel/2 keeps the length)");
   for (Index c : channels_)
     if (c < 1) throw ConfigError("cnn: every convolution needs at least 1 channel");
   const Index L = Index(channels_.size());
@@ -147,7 +147,7 @@ const ModelType& cnn_model_type() {
                               "CNN",
                               {{"channels", params::Type::Json, nlohmann::json::array({32, 64}), {}, {}, {},
                                 "channels of the convolutions", check_positive_int_list},
-                               {"kernel", params::Type::Int, 3, 1.0, 63.0, {}, "odd kernel size of the convolutions", {}}},
+                               {"kernel", params::Type::Int, 3, 1.0, 63.0, {}, "odd kernel size of the convolutions", check_odd}},
                               {},
                               "CNNModel",
                               build<float>,

@@ -76,10 +76,18 @@ std::optional<std::string> check_positive(const nlohmann::json& v) {
 }
 
 std::optional<std::string> check_positive_int_list(const nlohmann::json& v) {
-  bool ok = v.is_array() && !v.empty();
+  bool ok = v.is_array() && !v.empty() && v.size() <= static_cast<std::size_t>(kMaxLayers);
   if (ok)
-    for (const auto& e : v) ok = ok && e.is_number_integer() && e.get<long long>() >= 1;
-  if (!ok) return "must be a non-empty list of integers >= 1";
+    for (const auto& e : v)
+      ok = ok && e.is_number_integer() && e.get<long long>() >= 1 && e.get<long long>() <= kMaxLayerWidth;
+  if (!ok)
+    return "must be a non-empty list of at most " + std::to_string(kMaxLayers) + " integers from 1 to " +
+           std::to_string(kMaxLayerWidth);
+  return std::nullopt;
+}
+
+std::optional<std::string> check_odd(const nlohmann::json& v) {
+  if (!v.is_number_integer() || v.get<long long>() % 2 == 0) return "must be odd (padding kernel/2 keeps the length)";
   return std::nullopt;
 }
 

@@ -19,7 +19,9 @@ TransformerModel<T>::TransformerModel(Index features, Index steps, Index d_model
     : Model<T>(features, steps), d_(d_model), heads_(heads), ff_(ff), layers_(layers) {
   if (features < 1 || steps < 1 || d_model < 1 || heads < 1 || ff < 1 || layers < 1)
     throw ConfigError("transformer: features, steps, d_model, heads, ff and layers must all be at least 1");
-  if (d_model % heads != 0) throw ConfigError("transformer: d_model must be a multiple of heads");
+  if (d_model % heads != 0)
+    throw ConfigError("transformer: model.d_model = " + std::to_string(d_model) + " is not a multiple of model.heads = " +
+                      std::to_string(heads) + " (each head takes d_model / heads of the embedding)");
   const std::int64_t d = d_model;
   this->add_parameter("embed.weight", {d, features});
   this->add_parameter("embed.bias", {d});

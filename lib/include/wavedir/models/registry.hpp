@@ -57,9 +57,16 @@ const params::Param* find_hyperparameter(const ModelType& type, const std::strin
 // the shared ones for every type.
 nlohmann::json resolve_hyperparameters(const ModelType& type, const nlohmann::json& config);
 
-// Checks for hyperparameter declarations: a number > 0; a non-empty list of integers >= 1.
+// Bounds on layer lists (units, channels): far above any useful model, low enough that a typo
+// such as 1e12 is an error naming the key rather than an allocation failure.
+constexpr long long kMaxLayers = 32;
+constexpr long long kMaxLayerWidth = 65536;
+
+// Checks for hyperparameter declarations: a number > 0; a non-empty list of at most kMaxLayers
+// integers from 1 to kMaxLayerWidth; an odd integer.
 std::optional<std::string> check_positive(const nlohmann::json& v);
 std::optional<std::string> check_positive_int_list(const nlohmann::json& v);
+std::optional<std::string> check_odd(const nlohmann::json& v);
 
 // The `train` section's model.* declarations (see the header comment), model.type first.
 std::vector<params::Param> train_model_params();
