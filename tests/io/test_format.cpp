@@ -88,7 +88,10 @@ TEST_CASE("bad format files are ConfigErrors naming the file and the JSON pointe
   CHECK(config_error_of(dir, R"({"format_version": 2, "sources": [)" + kSource + "]}") ==
         "/format_version: format version 2 is not supported (this wavedir reads version 1)");
   CHECK(config_error_of(dir, R"({"sources": [{"file": "a"}]})") == "/sources/0/columns: a source must map at least one column");
-  CHECK_THAT(config_error_of(dir, R"({"sources": [)"), Catch::StartsWith("not valid JSON"));
+  CHECK(config_error_of(dir, R"({"rate_hz": 40, "rate_hz": 50, "sources": [)" + kSource + "]}") ==
+        "/rate_hz: duplicate key 'rate_hz' (JSON would keep only the last value)");
+  const auto broken = dir.write("broken.json", R"({"sources": [)");
+  CHECK_THROWS_WITH(wavedir::io::load_format(broken), Catch::StartsWith(broken + ":1:14: invalid JSON"));
   CHECK(config_error_of(dir, "[1]") == "/: expected an object");
 }
 
