@@ -1,0 +1,65 @@
+#pragma once
+// The estimate of a record (docs/spectral.md): Welch cross-spectra of the chosen samples, the
+// band (configured, or half to twice the peak), the band's direction, spread, period and
+// height, the separate peaks' bands, and in vessel mode the Doppler check. Whole record, per
+// transect (segmented vessel logs) and per sliding window.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/spectral/moments.hpp"
+#include "wavedir/spectral/record.hpp"
+
+namespace wavedir::spectral {
+
+// Samples [begin, end) of record.pieces[piece].
+struct Interval {
+  std::size_t piece = 0;
+  long begin = 0, end = 0;
+};
+
+struct BandResult {
+  double low_hz = 0.0, high_hz = 0.0, dir_from_deg = 0.0, spread_deg = 0.0, energy_fraction = 0.0;
+};
+
+struct Estimate {
+  BandEstimate band;          // the estimate over the band; band.tp_s is in encounter frequency for a vessel
+  double tp_s = 0.0;          // the period reported: the wave period where it can be resolved, else encounter
+  bool tp_is_encounter = false;
+  double hs_total_m = 0.0;    // 4 sqrt(m0) over [min_hz, max_hz]
+  int segments = 0;           // Welch segments averaged (about 2 x segments degrees of freedom, less with overlap)
+  double df_hz = 0.0;
+  std::vector<BandResult> bands;  // the separate peaks when there are more than one
+  // vessel mode
+  bool vessel = false;
+  double speed_mps = 0.0;     // of the mean velocity over ground
+  double u_cos_mu = 0.0;      // mean velocity along the waves' propagation (> 0: following seas)
+  double turning_wave_hz = 0.0;
+  double rel_dir_deg = 0.0;   // direction from, relative to the bow (clockwise, (-180, 180])
+  std::string flag;           // "" or "doppler"
+  nlohmann::json to_json() const;
+};
+
+// The estimate over `intervals`. DataError naming the shortfall when they hold no segment.
+Estimate estimate_intervals(const Record& record, const std::vector<Interval>& intervals, const SpectralConfig& config);
+
+struct WindowEstimate {
+  double start_s = 0.0;
+  int transect = -1;
+  Estimate estimate;
+};
+
+struct Analysis {
+  Estimate whole;
+  std::vector<std::pair<int, Estimate>> transects;  // segmented vessel logs: per transect id
+  int transects_too_short = 0;
+  std::vector<WindowEstimate> windows;               // kept windows (config.window_s > 0)
+  int windows_dropped = 0;                           // fewer than two segments after the cuts
+};
+
+// Whole record (DataError "shorter than one segment" when it holds none), then the transects
+// and the windows.
+Analysis analyse(const Record& record, const SpectralConfig& config);
+
+}  // namespace wavedir::spectral

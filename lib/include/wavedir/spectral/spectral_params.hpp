@@ -1,0 +1,39 @@
+#pragma once
+// The `spectral` section (docs/parameters.md, docs/spectral.md): declared once, with defaults.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/params.hpp"
+
+namespace wavedir::spectral {
+
+enum class Mode { Buoy, Vessel };
+enum class VesselHeave { Accel, Heave };
+
+struct SpectralConfig {
+  Mode mode = Mode::Buoy;
+  double segment_s = 64.0;   // resolved: the per-mode default when the key is null
+  double window_s = 0.0;     // 0: the whole record
+  double step_s = 0.0;       // resolved: half the window when null
+  bool band_given = false;
+  double band_low_hz = 0.0, band_high_hz = 0.0;
+  double min_hz = 0.04;
+  double max_hz = 0.0;       // 0: per mode (Nyquist for a buoy, 0.6 Hz for a vessel)
+  double max_gap_s = 1.0;
+  double bands_min_fraction = 0.1;
+  VesselHeave vessel_heave = VesselHeave::Accel;
+  double doppler_factor = 2.0;
+};
+
+// Per-mode defaults of the null keys.
+constexpr double kBuoySegmentS = 64.0;
+constexpr double kVesselSegmentS = 32.0;
+constexpr double kVesselMaxHz = 0.6;
+
+const params::Section& spectral_section();
+// From a resolved `spectral` section. ConfigError naming the key for inconsistent values
+// (a window shorter than two segments, a band whose low edge is not below its high edge).
+SpectralConfig spectral_config_from_json(const nlohmann::json& section);
+
+}  // namespace wavedir::spectral

@@ -1,0 +1,185 @@
+#include "wavedir/spectral/moments.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
+
+namespace wavedir::spectral {
+
+Moments moments_at(const Matrix3c& s) {
+  Moments m;
+  const double zz = s(0, 0).real(), nn = s(1, 1).real(), ee = s(2, 2).real();
+  const double horizontal = nn + ee;
+  if (!(zz > 0) || !(horizontal > 0)) return m;
+  const double norm = std::sqrt(zz * horizontal);
+  m.a1 = s(0, 1).imag() / norm;
+  m.b1 = s(0, 2).imag() / norm;
+  m.a2 = (nn - ee) / horizontal;
+  m.b2 = 2.0 * s(1, 2).real() / horizontal;
+  m.coherence = std::min(1.0, (std::norm(s(0, 1)) + std::norm(s(0, 2))) / (zz * horizontal));
+  return m;
+}
+
+double direction_from_deg(double a1, double b1) { return wrap360(rad_to_deg(std::atan2(b1, a1))); }
+
+double first_moment_spread_deg(double a1, double b1) {
+  const double m1 = std::min(1.0, std::hypot(a1, b1));
+  return rad_to_deg(std::sqrt(2.0 * (1.0 - m1)));
+}
+
+namespace {
+
+bool in_band(double f, double low, double high) { return f >= low - 1e-12 && f <= high + 1e-12; }
+
+}  // namespace
+
+double peak_frequency_hz(const CrossSpectra& spectra, double low_hz, double high_hz) {
+  double best = -1.0, f_best = 0.0;
+  for (std::size_t k = 0; k < spectra.s.size(); ++k) {
+    if (!in_band(spectra.freq_hz[k], low_hz, high_hz)) continue;
+    if (spectra.s[k](0, 0).real() > best) {
+      best = spectra.s[k](0, 0).real();
+      f_best = spectra.freq_hz[k];
+    }
+  }
+  if (best < 0) throw DataError("no spectral bin lies in [" + std::to_string(low_hz) + ", " + std::to_string(high_hz) + "] Hz");
+  return f_best;
+}
+
+BandEstimate estimate_band(const CrossSpectra& spectra, double low_hz, double high_hz) {
+  BandEstimate b;
+  b.low_hz = low_hz;
+  b.high_hz = high_hz;
+  double weight = 0.0, a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0, coherence = 0.0, peak = -1.0;
+  std::size_t k_peak = 0;
+  for (std::size_t k = 0; k < spectra.s.size(); ++k) {
+    if (!in_band(spectra.freq_hz[k], low_hz, high_hz)) continue;
+    const double e = spectra.s[k](0, 0).real();
+    const Moments m = moments_at(spectra.s[k]);
+    weight += e;
+    a1 += e * m.a1;
+    b1 += e * m.b1;
+    a2 += e * m.a2;
+    b2 += e * m.b2;
+    coherence += e * m.coherence;
+    ++b.bins;
+    if (e > peak) {
+      peak = e;
+      k_peak = k;
+    }
+  }
+  if (b.bins == 0)
+    throw DataError("no spectral bin lies in the band [" + std::to_string(low_hz) + ", " + std::to_string(high_hz) +
+                    "] Hz (bins are " + std::to_string(spectra.df_hz()) + " Hz apart)");
+  if (!(weight > 0)) throw DataError("the band [" + std::to_string(low_hz) + ", " + std::to_string(high_hz) + "] Hz holds no energy");
+  b.a1 = a1 / weight;
+  b.b1 = b1 / weight;
+  b.a2 = a2 / weight;
+  b.b2 = b2 / weight;
+  b.confidence = coherence / weight;
+  b.dir_from_deg = direction_from_deg(b.a1, b.b1);
+  b.spread_deg = first_moment_spread_deg(b.a1, b.b1);
+  b.energy = weight * spectra.df_hz();
+  b.hs_m = 4.0 * std::sqrt(b.energy);
+  // The peak between bins: the vertex of the parabola through the peak bin and its neighbours.
+  double f_peak = spectra.freq_hz[k_peak];
+  if (k_peak > 0 && k_peak + 1 < spectra.s.size()) {
+    const double l = spectra.s[k_peak - 1](0, 0).real(), c = peak, r = spectra.s[k_peak + 1](0, 0).real();
+    const double denominator = l - 2.0 * c + r;
+    if (denominator < 0) f_peak += std::clamp(0.5 * (l - r) / denominator, -0.5, 0.5) * spectra.df_hz();
+  }
+  b.tp_s = 1.0 / f_peak;
+  return b;
+}
+
+std::vector<PeakBand> peak_bands(const CrossSpectra& spectra, double low_hz, double high_hz, double min_fraction,
+                                 double valley_ratio) {
+  std::vector<std::size_t> bins;
+  for (std::size_t k = 0; k < spectra.s.size(); ++k)
+    if (in_band(spectra.freq_hz[k], low_hz, high_hz)) bins.push_back(k);
+  if (bins.empty()) throw DataError("no spectral bin lies in [" + std::to_string(low_hz) + ", " + std::to_string(high_hz) + "] Hz");
+  const std::size_t n = bins.size();
+  std::vector<double> raw(n), smooth(n);
+  for (std::size_t i = 0; i < n; ++i) raw[i] = spectra.s[bins[i]](0, 0).real();
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t j = (i == 0 ? 0 : i - 1); j <= std::min(n - 1, i + 1); ++j, ++count) sum += raw[j];
+    smooth[i] = sum / count;
+  }
+  double total = 0.0;
+  for (double e : raw) total += e;
+
+  // Band edges as bin positions [begin, end); start from every local maximum, then merge the
+  // bands whose valley is not deep enough or whose energy is too small, weakest first.
+  struct Band {
+    std::size_t begin, end, peak;
+  };
+  std::vector<Band> bands;
+  std::vector<std::size_t> peaks;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool left = i == 0 || smooth[i] > smooth[i - 1];
+    const bool right = i + 1 == n || smooth[i] >= smooth[i + 1];
+    if (left && right) peaks.push_back(i);
+  }
+  if (peaks.empty()) peaks.push_back(static_cast<std::size_t>(std::max_element(smooth.begin(), smooth.end()) - smooth.begin()));
+  std::size_t begin = 0;
+  for (std::size_t p = 0; p < peaks.size(); ++p) {
+    std::size_t end = n;
+    if (p + 1 < peaks.size()) {
+      const auto valley = std::min_element(smooth.begin() + static_cast<long>(peaks[p]), smooth.begin() + static_cast<long>(peaks[p + 1]) + 1);
+      end = static_cast<std::size_t>(valley - smooth.begin());
+      if (end == peaks[p]) ++end;
+    }
+    bands.push_back({begin, end, peaks[p]});
+    begin = end;
+  }
+  auto energy = [&](const Band& b) {
+    double e = 0.0;
+    for (std::size_t i = b.begin; i < b.end; ++i) e += raw[i];
+    return total > 0 ? e / total : 0.0;
+  };
+  auto valley_ok = [&](std::size_t i) {  // between bands i and i + 1
+    const double v = smooth[bands[i].end];
+    return v < valley_ratio * std::min(smooth[bands[i].peak], smooth[bands[i + 1].peak]);
+  };
+  for (;;) {
+    if (bands.size() < 2) break;
+    // The weakest band that fails a test merges into the neighbour across its shallower valley.
+    long worst = -1;
+    double worst_energy = 2.0;
+    for (std::size_t i = 0; i < bands.size(); ++i) {
+      const bool shallow = (i > 0 && !valley_ok(i - 1)) || (i + 1 < bands.size() && !valley_ok(i));
+      const double e = energy(bands[i]);
+      if ((shallow || e < min_fraction) && e < worst_energy) {
+        worst_energy = e;
+        worst = static_cast<long>(i);
+      }
+    }
+    if (worst < 0) break;
+    const auto w = static_cast<std::size_t>(worst);
+    std::size_t into;
+    if (w == 0) into = 1;
+    else if (w + 1 == bands.size()) into = w - 1;
+    else into = smooth[bands[w - 1].end] >= smooth[bands[w].end] ? w - 1 : w + 1;  // across the higher valley
+    Band merged{std::min(bands[w].begin, bands[into].begin), std::max(bands[w].end, bands[into].end),
+                smooth[bands[w].peak] >= smooth[bands[into].peak] ? bands[w].peak : bands[into].peak};
+    const std::size_t first = std::min(w, into);
+    bands.erase(bands.begin() + static_cast<long>(first), bands.begin() + static_cast<long>(first) + 2);
+    bands.insert(bands.begin() + static_cast<long>(first), merged);
+  }
+  std::vector<PeakBand> out;
+  const double half_bin = 0.5 * spectra.df_hz();
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    PeakBand b;
+    b.low_hz = i == 0 ? low_hz : spectra.freq_hz[bins[bands[i].begin]] - half_bin;
+    b.high_hz = i + 1 == bands.size() ? high_hz : spectra.freq_hz[bins[bands[i].end - 1]] + half_bin;
+    b.energy_fraction = energy(bands[i]);
+    out.push_back(b);
+  }
+  return out;
+}
+
+}  // namespace wavedir::spectral

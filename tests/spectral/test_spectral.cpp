@@ -1,0 +1,250 @@
+// The cross-spectral estimate against hand-computed values and synthetic seas of known
+// direction, spread and period (docs/spectral.md).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+
+#include "synthetic.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/spectral/analysis.hpp"
+#include "wavedir/spectral/doppler.hpp"
+#include "wavedir/spectral/moments.hpp"
+#include "wavedir/spectral/spectral_params.hpp"
+#include "wavedir/spectral/welch.hpp"
+
+using namespace wavedir;
+using namespace wavedir::spectral;
+using wavedir::spectral::test::Component;
+
+namespace {
+
+// A small deterministic generator, so the seas are the same everywhere.
+struct SplitMix {
+  std::uint64_t state;
+  double uniform() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) / 9007199254740992.0;
+  }
+};
+
+double angle_error(double a_deg, double b_deg) { return std::abs(wrap180(a_deg - b_deg)); }
+
+// 4 x the standard deviation of column 1 (the vertical): the Hs the record actually holds.
+double record_hs(const std::vector<std::vector<double>>& rows, double sign = 1.0) {
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& r : rows) {
+    sum += sign * r[1];
+    sum2 += r[1] * r[1];
+  }
+  const double n = static_cast<double>(rows.size());
+  return 4.0 * std::sqrt(sum2 / n - (sum / n) * (sum / n));
+}
+
+SpectralConfig config(Mode mode) {
+  params::Json section = params::with_defaults(spectral_section(), {{"mode", mode == Mode::Buoy ? "buoy" : "vessel"}});
+  return spectral_config_from_json(section);
+}
+
+Estimate whole(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows, const SpectralConfig& c) {
+  return analyse(build_record(columns, rows, c), c).whole;
+}
+
+// A narrow sea around f0 from one direction: 40 components in f0 +- 0.02 Hz.
+std::vector<Component> narrow_sea(double f0, double from_deg, double hs_m, std::uint64_t seed) {
+  SplitMix rng{seed};
+  std::vector<Component> out;
+  const int n = 40;
+  const double a = hs_m / 4.0 * std::sqrt(2.0 / n);  // sum of a^2 / 2 = (hs / 4)^2
+  for (int i = 0; i < n; ++i) out.push_back({f0 - 0.02 + 0.04 * (i + rng.uniform()) / n, from_deg, a, 2 * kPi * rng.uniform()});
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Welch: a sine's density integrates to its variance, and the peak lies at its frequency", "[spectral]") {
+  // 1 Hz sampling, 64-sample segments: 0.125 Hz is bin 8 exactly; variance of A sin = A^2 / 2.
+  const int n = 64;
+  std::vector<double> z(640), zero(640, 0.0);
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = 2.0 * std::sin(2 * kPi * 0.125 * static_cast<double>(i));
+  WelchAccumulator welch(n, 1.0);
+  for (long s : segment_starts(0, 640, n)) welch.add(z.data() + s, zero.data() + s, zero.data() + s);
+  REQUIRE(welch.segments() == 19);  // (640 - 64) / 32 + 1
+  const CrossSpectra spectra = welch.result();
+  double m0 = 0.0;
+  for (const auto& s : spectra.s) m0 += s(0, 0).real() * spectra.df_hz();
+  CHECK(m0 == Approx(2.0).epsilon(1e-9));
+  CHECK(peak_frequency_hz(spectra, 0.01, 0.5) == Approx(0.125));
+}
+
+TEST_CASE("moments: hand-computed cross-spectra of single waves from the four cardinal points", "[spectral]") {
+  // A wave from the north travels south: at the crest (z = cos) the orbit moves south, so the
+  // north displacement is -sin, whose Fourier coefficient is +i times that of cos.
+  // S = conj(Z) X: S_zn = i, S_ze = 0 -> a1 = 1, b1 = 0 -> from 0 deg.
+  Matrix3c s = Matrix3c::Zero();
+  s(0, 0) = 1.0;
+  s(1, 1) = 1.0;
+  s(0, 1) = {0.0, 1.0};
+  s(1, 0) = std::conj(s(0, 1));
+  Moments m = moments_at(s);
+  CHECK(m.a1 == Approx(1.0));
+  CHECK(m.b1 == Approx(0.0).margin(1e-12));
+  CHECK(m.a2 == Approx(1.0));
+  CHECK(m.coherence == Approx(1.0));
+  CHECK(direction_from_deg(m.a1, m.b1) == Approx(0.0).margin(1e-12));
+  CHECK(first_moment_spread_deg(m.a1, m.b1) == Approx(0.0).margin(1e-6));
+  // From the south: the orbit moves north at the crest (+sin), S_zn = -i -> 180 deg.
+  s(0, 1) = {0.0, -1.0};
+  s(1, 0) = std::conj(s(0, 1));
+  CHECK(direction_from_deg(moments_at(s).a1, moments_at(s).b1) == Approx(180.0));
+  // From the east (90): the east displacement is -sin, S_ze = i; from the west S_ze = -i.
+  s = Matrix3c::Zero();
+  s(0, 0) = 1.0;
+  s(2, 2) = 1.0;
+  s(0, 2) = {0.0, 1.0};
+  s(2, 0) = std::conj(s(0, 2));
+  CHECK(direction_from_deg(moments_at(s).a1, moments_at(s).b1) == Approx(90.0));
+  CHECK(moments_at(s).a2 == Approx(-1.0));
+  s(0, 2) = {0.0, -1.0};
+  s(2, 0) = std::conj(s(0, 2));
+  CHECK(direction_from_deg(moments_at(s).a1, moments_at(s).b1) == Approx(270.0));
+  // First-moment spread by hand: m1 = 0.5 -> sqrt(2 * 0.5) = 1 rad = 57.2958 deg.
+  CHECK(first_moment_spread_deg(0.3, 0.4) == Approx(57.29578).epsilon(1e-6));
+  // cos-2s with s = 10: m1 = 10 / 11 -> sqrt(2 / 11) = 0.426401 rad = 24.4310 deg.
+  CHECK(first_moment_spread_deg(10.0 / 11.0, 0.0) == Approx(24.4310).margin(0.0001));
+}
+
+TEST_CASE("buoy and vessel: single seas from each quadrant and across 0/360 within 2 degrees", "[spectral]") {
+  const double rate = 2.0, duration = 600.0;
+  for (double from : {0.0, 1.5, 45.0, 100.0, 135.0, 200.0, 250.0, 315.0, 358.5}) {
+    CAPTURE(from);
+    const auto sea = narrow_sea(0.2, from, 1.0, static_cast<std::uint64_t>(from * 10) + 1);
+    const auto buoy_log = test::buoy_rows(sea, rate, duration);
+    const double hs = record_hs(buoy_log);  // about 1 m; the beats of a narrow sea move it
+    const Estimate buoy = whole(test::kBuoyColumns, buoy_log, config(Mode::Buoy));
+    CHECK(angle_error(buoy.band.dir_from_deg, from) < 2.0);
+    CHECK(buoy.tp_s == Approx(5.0).margin(0.4));
+    CHECK(buoy.band.hs_m == Approx(hs).epsilon(0.05));
+    CHECK(buoy.band.confidence > 0.99);
+    for (double heading : {0.0, 70.0, 190.0, 300.0}) {
+      CAPTURE(heading);
+      const Estimate vessel = whole(test::kVesselColumns, test::vessel_rows(sea, heading, rate, duration), config(Mode::Vessel));
+      CHECK(angle_error(vessel.band.dir_from_deg, from) < 2.0);
+      CHECK(angle_error(vessel.rel_dir_deg, from - heading) < 2.0);
+      CHECK(vessel.flag.empty());
+      CHECK(vessel.band.hs_m == Approx(hs).epsilon(0.08));  // from the acceleration / w^4 at the bins
+    }
+  }
+  // The INS's heave (positive down) gives the same direction as the acceleration.
+  auto c = config(Mode::Vessel);
+  c.vessel_heave = VesselHeave::Heave;
+  const auto sea = narrow_sea(0.2, 222.0, 1.0, 7);
+  CHECK(angle_error(whole(test::kVesselColumns, test::vessel_rows(sea, 40.0, rate, duration), c).band.dir_from_deg, 222.0) < 2.0);
+}
+
+TEST_CASE("a cos-2s sea (s = 10) recovers its mean direction and its first-moment spread of 24.4 degrees", "[spectral]") {
+  // 1200 components, frequencies spread over 0.12 to 0.30 Hz, each direction a quantile of
+  // D(theta) ~ cos^(2s)(theta / 2) (shuffled), so the sea's true m1 is s / (s + 1).
+  const double s = 10.0, mean_from = 17.0;
+  std::vector<double> cdf(3601);
+  double sum = 0.0;
+  for (int i = 0; i <= 3600; ++i) {
+    const double theta = deg_to_rad(-180.0 + 0.1 * i);
+    sum += std::pow(std::cos(theta / 2.0), 2.0 * s);
+    cdf[static_cast<std::size_t>(i)] = sum;
+  }
+  for (auto& v : cdf) v /= sum;
+  SplitMix rng{11};
+  const int n = 1200;
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  for (int i = n - 1; i > 0; --i) std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(rng.uniform() * (i + 1))]);
+  std::vector<Component> sea;
+  for (int i = 0; i < n; ++i) {
+    const double q = (order[static_cast<std::size_t>(i)] + 0.5) / n;
+    const auto at = std::lower_bound(cdf.begin(), cdf.end(), q) - cdf.begin();
+    const double f = 0.12 + 0.18 * (i + rng.uniform()) / n;
+    const double shape = std::exp(-std::pow((f - 0.2) / 0.04, 2));
+    sea.push_back({f, mean_from - 180.0 + 0.1 * static_cast<double>(at), 0.05 * std::sqrt(shape), 2 * kPi * rng.uniform()});
+  }
+  auto c = config(Mode::Buoy);
+  c.band_given = true;
+  c.band_low_hz = 0.12;
+  c.band_high_hz = 0.30;
+  const Estimate e = whole(test::kBuoyColumns, test::buoy_rows(sea, 2.0, 3600.0), c);
+  CHECK(angle_error(e.band.dir_from_deg, mean_from) < 2.0);
+  CHECK(e.band.spread_deg == Approx(24.43).margin(3.0));
+  // The same sea through a vessel at a heading: the same answer.
+  auto cv = config(Mode::Vessel);
+  cv.band_given = true;
+  cv.band_low_hz = 0.12;
+  cv.band_high_hz = 0.30;
+  const Estimate v = whole(test::kVesselColumns, test::vessel_rows(sea, 123.0, 2.0, 3600.0), cv);
+  CHECK(angle_error(v.band.dir_from_deg, mean_from) < 2.0);
+  CHECK(v.band.spread_deg == Approx(24.43).margin(3.0));
+}
+
+TEST_CASE("a bimodal sea (swell plus wind sea) is reported per band", "[spectral]") {
+  auto sea = narrow_sea(0.08, 250.0, 1.0, 3);
+  const auto wind = narrow_sea(0.25, 20.0, 0.8, 5);
+  sea.insert(sea.end(), wind.begin(), wind.end());
+  const Estimate e = whole(test::kBuoyColumns, test::buoy_rows(sea, 2.0, 1800.0), config(Mode::Buoy));
+  REQUIRE(e.bands.size() == 2);
+  CHECK(e.bands[0].high_hz < 0.2);
+  CHECK(angle_error(e.bands[0].dir_from_deg, 250.0) < 2.0);
+  CHECK(angle_error(e.bands[1].dir_from_deg, 20.0) < 2.0);
+  // Energy shares as in (1.0^2, 0.8^2) / (1.0^2 + 0.8^2) = 0.61, 0.39.
+  CHECK(e.bands[0].energy_fraction == Approx(0.61).margin(0.05));
+  CHECK(e.bands[1].energy_fraction == Approx(0.39).margin(0.05));
+  // The headline band is the one around the highest peak: not an average of the two.
+  CHECK(angle_error(e.band.dir_from_deg, 250.0) < 2.0);
+  // A single sea has a single band, and no band list.
+  CHECK(whole(test::kBuoyColumns, test::buoy_rows(narrow_sea(0.2, 90.0, 1.0, 9), 2.0, 600.0), config(Mode::Buoy)).bands.empty());
+}
+
+TEST_CASE("a record shorter than one segment is a clear error", "[spectral]") {
+  const auto rows = test::buoy_rows(narrow_sea(0.2, 90.0, 1.0, 1), 2.0, 40.0);  // 40 s, segments of 64 s
+  const auto c = config(Mode::Buoy);
+  const Record record = build_record(test::kBuoyColumns, rows, c);
+  REQUIRE_THROWS_AS(analyse(record, c), DataError);
+  REQUIRE_THROWS_WITH(analyse(record, c), Catch::Contains("shorter than one segment") && Catch::Contains("64"));
+  // A missing column is named.
+  REQUIRE_THROWS_WITH(build_record({"time", "disp_up", "disp_north"}, {{0, 0, 0}, {1, 0, 0}}, c), Catch::Contains("disp_east"));
+}
+
+TEST_CASE("windows: at least two segments each, gaps break the record and windows that lose segments are dropped", "[spectral]") {
+  auto c = config(Mode::Buoy);
+  params::Json section = params::with_defaults(spectral_section(), {{"window_s", 96}, {"step_s", 48}});
+  c = spectral_config_from_json(section);
+  auto rows = test::buoy_rows(narrow_sea(0.2, 300.0, 1.0, 2), 2.0, 600.0);
+  // A 10 s hole at 300 s: longer than max_gap_s.
+  rows.erase(rows.begin() + 600, rows.begin() + 620);
+  const Record record = build_record(test::kBuoyColumns, rows, c);
+  REQUIRE(record.pieces.size() == 2);
+  const Analysis a = analyse(record, c);
+  // Starts 0, 48, ..., 480 (11 windows); the ones around the hole keep fewer than two
+  // 64 s segments: 240 (240..336 holds 240..300 and 310..336) and 288.
+  CHECK(a.windows.size() + static_cast<std::size_t>(a.windows_dropped) == 11);
+  CHECK(a.windows_dropped == 2);
+  for (const auto& w : a.windows) CHECK(angle_error(w.estimate.band.dir_from_deg, 300.0) < 3.0);
+  // A window shorter than two segments is a config error naming the key.
+  REQUIRE_THROWS_WITH(spectral_config_from_json(params::with_defaults(spectral_section(), {{"window_s", 80}})),
+                      Catch::Contains("spectral.window_s"));
+}
+
+TEST_CASE("Doppler: encounter frequency, its inversion and the turning point", "[spectral]") {
+  // a = U cos mu = 1.5 m/s following: f* = g / (4 pi a) = 9.80665 / 18.8496 = 0.52026 Hz, where
+  // the encounter frequency peaks at g / (8 pi a) = 0.26013 Hz.
+  CHECK(turning_wave_hz(1.5) == Approx(0.520258).epsilon(1e-5));
+  CHECK(encounter_hz(0.520258, 1.5) == Approx(0.260129).epsilon(1e-5));
+  // Tp 4 s (0.25 Hz) following at 1.5 m/s: w_e = 1.5708 - 1.5708^2 1.5 / 9.80665 = 1.19339 rad/s.
+  CHECK(encounter_hz(0.25, 1.5) == Approx(1.19339 / (2 * kPi)).epsilon(1e-5));
+  CHECK(*wave_hz(encounter_hz(0.25, 1.5), 1.5) == Approx(0.25).epsilon(1e-9));
+  CHECK(*wave_hz(encounter_hz(0.25, -1.5), -1.5) == Approx(0.25).epsilon(1e-9));
+  CHECK_FALSE(wave_hz(0.27, 1.5).has_value());
+  // Waves slower than the vessel (f > 2 f*) have a negative encounter frequency.
+  CHECK(encounter_hz(1.1, 1.5) < 0.0);
+  CHECK(std::isinf(turning_wave_hz(-1.0)));
+}
