@@ -233,7 +233,7 @@ TEST_CASE("canonical.json reads a canonical log exactly as no format does", "[io
   TempDir dir;
   std::string header, values;
   for (const auto& name : wavedir::io::canonical_log_columns()) {
-    if (name == "lat" || name == "lon" || name == "wave_dir_deg") continue;  // optional
+    if (name == "lat" || name == "lon" || name == "wave_dir_deg" || name.rfind("disp_", 0) == 0) continue;  // optional
     header += (header.empty() ? "" : ",") + name;
     values += (values.empty() ? "" : ",") + std::to_string(values.size() * 0.25);
   }

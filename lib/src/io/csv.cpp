@@ -126,7 +126,18 @@ struct CsvReader::Impl {
     std::string_view line;
     for (int skipped = 0; skipped < options.skip_lines; ++skipped)
       if (!next_line(line)) throw DataError(located(path, 0, 0, "empty file"));
-    if (!next_content_line(line)) throw DataError(located(path, 0, 0, "empty file"));
+    if (options.header_in_comment) {
+      // "# year,month,...": the first non-blank line, without its comment character.
+      do {
+        if (!next_line(line)) throw DataError(located(path, 0, 0, "empty file"));
+      } while (is_blank(line));
+      if (options.comment == '\0' || line.front() != options.comment)
+        throw DataError(located(path, line_number, 0, std::string("expected the header row to begin with the comment character '") +
+                                                          (options.comment == '\0' ? std::string("(none set)") : std::string(1, options.comment)) + "'"));
+      line.remove_prefix(1);
+    } else if (!next_content_line(line)) {
+      throw DataError(located(path, 0, 0, "empty file"));
+    }
     header_line = line_number;
     if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // UTF-8 byte order mark
     split(line);

@@ -15,8 +15,13 @@ const std::vector<std::string>& canonical_log_columns() {
       "time",    "accel_x",  "accel_y",  "accel_z",  "gyro_x",       "gyro_y",       "gyro_z",      "mag_x",
       "mag_y",   "mag_z",    "north_vel", "east_vel", "down_vel",    "alt",          "roll",        "pitch",
       "yaw",     "w_quat",   "x_quat",   "y_quat",   "z_quat",       "heave_period", "heave_motion", "heave_accel",
-      "lat",     "lon",      "wave_dir_deg"};
+      "lat",     "lon",      "wave_dir_deg", "disp_east", "disp_north", "disp_up"};
   return columns;
+}
+
+const std::vector<std::string>& calendar_fields() {
+  static const std::vector<std::string> fields = {"year", "month", "day", "hour", "minute", "second", "millisecond"};
+  return fields;
 }
 
 namespace {
@@ -102,7 +107,7 @@ class Section {
   const std::string& file_;
 };
 
-const std::vector<std::string> kSourceKeys = {"separator", "skip_lines", "units_row", "comment", "time"};
+const std::vector<std::string> kSourceKeys = {"separator", "skip_lines", "units_row", "comment", "header_in_comment", "time"};
 
 // Source-level settings, read from "defaults" first and then from each source, which wins.
 void read_source_settings(const Section& section, SourceSpec& spec, const std::string& file) {
@@ -110,10 +115,23 @@ void read_source_settings(const Section& section, SourceSpec& spec, const std::s
   spec.skip_lines = section.count("skip_lines", spec.skip_lines);
   spec.units_row = section.boolean("units_row", spec.units_row);
   spec.comment = section.character("comment", spec.comment, true);
+  spec.header_in_comment = section.boolean("header_in_comment", spec.header_in_comment);
+  if (spec.header_in_comment && section.has("header_in_comment") && spec.comment == '\0')
+    section.fail(section.at("header_in_comment"), "needs a \"comment\" character (the one the header row begins with)");
   if (section.has("time")) {
     const Section time(section.value("time"), section.at("time"), file);
-    time.allow_only({"column", "scale", "offset", "wrap"});
+    time.allow_only({"column", "calendar", "scale", "offset", "wrap"});
     spec.time_column = time.string("column", spec.time_column);
+    if (time.has("column")) spec.calendar_columns.clear();  // a source's column wins over calendar defaults
+    if (time.has("calendar")) {
+      if (time.has("column")) time.fail(time.at("calendar"), "give either \"column\" or \"calendar\", not both");
+      const Section calendar(time.value("calendar"), time.at("calendar"), file);
+      calendar.allow_only(calendar_fields());
+      spec.calendar_columns.clear();
+      for (const auto& field : calendar_fields()) spec.calendar_columns.push_back(calendar.string(field, ""));
+      for (const char* required : {"year", "month", "day"})
+        if (!calendar.has(required)) calendar.fail(calendar.at(required), "missing (required: the source column of the " + std::string(required) + ")");
+    }
     spec.time_scale = time.positive_number("scale", spec.time_scale);
     spec.time_offset = time.number("offset", spec.time_offset);
     spec.time_wrap = time.number("wrap", spec.time_wrap);

@@ -13,7 +13,20 @@ CsvOptions csv_options(const SourceSpec& spec) {
   options.skip_lines = spec.skip_lines;
   options.units_row = spec.units_row;
   options.comment = spec.comment;
+  options.header_in_comment = spec.header_in_comment;
   return options;
+}
+
+// Days from 1970-01-01 to the proleptic Gregorian date (y, m, d): years counted from March, so
+// the leap day is the last day of the shifted year.
+double days_since_epoch(double year, double month, double day) {
+  const long y = static_cast<long>(year) - (month <= 2 ? 1 : 0);
+  const long m = static_cast<long>(month);
+  const long era = (y >= 0 ? y : y - 399) / 400;
+  const long year_of_era = y - era * 400;                                   // [0, 399]
+  const long day_of_year = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + static_cast<long>(day) - 1;  // [0, 365]
+  const long day_of_era = year_of_era * 365 + year_of_era / 4 - year_of_era / 100 + day_of_year;
+  return static_cast<double>(era * 146097 + day_of_era - 719468);  // 719468: 0000-03-01 to 1970-01-01
 }
 
 // Degrees to radians for the Euler angles and the angular rates when the format says so.
@@ -27,7 +40,11 @@ double unit_factor(const std::string& canonical, const LogFormat& format) {
 }  // namespace
 
 SourceStream::SourceStream(const SourceSpec& spec, const std::string& path, const LogFormat& format, bool strictly_increasing)
-    : reader_(path, csv_options(spec)), spec_(spec), time_column_(reader_.require_column(spec.time_column)), strictly_increasing_(strictly_increasing) {
+    : reader_(path, csv_options(spec)),
+      spec_(spec),
+      time_column_(spec.calendar_columns.empty() ? reader_.require_column(spec.time_column) : -1),
+      strictly_increasing_(strictly_increasing) {
+  for (const auto& name : spec.calendar_columns) calendar_.push_back(name.empty() ? -1 : reader_.require_column(name));
   for (const auto& map : spec.columns) {
     const int column = map.optional ? reader_.column_index(map.source) : reader_.require_column(map.source);
     if (column < 0) continue;
@@ -58,9 +75,23 @@ double SourceStream::seconds(double raw_time) {
   return (raw_time + wraps_ * spec_.time_wrap) * spec_.time_scale + spec_.time_offset;
 }
 
+// Seconds since 1970 (UTC) of the row's calendar columns; NaN when a field is missing or out of
+// its range (month 1..12, day 1..31, hour 0..23, minute 0..59, second 0..60, ms 0..999.999).
+double SourceStream::calendar_seconds() const {
+  static const double lows[7] = {-9999, 1, 1, 0, 0, 0, 0}, highs[7] = {9999, 12, 31, 23, 59, 60, 999.999999};
+  double v[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (std::size_t i = 0; i < calendar_.size(); ++i) {
+    if (calendar_[i] < 0) continue;
+    v[i] = reader_.number(calendar_[i]);
+    if (!(v[i] >= lows[i] && v[i] <= highs[i])) return std::nan("");
+    if (i < 5 && v[i] != std::floor(v[i])) return std::nan("");  // year .. minute are whole numbers
+  }
+  return days_since_epoch(v[0], v[1], v[2]) * 86400.0 + v[3] * 3600.0 + v[4] * 60.0 + v[5] + v[6] * 1e-3;
+}
+
 bool SourceStream::read(Sample& sample) {
   while (reader_.next()) {
-    const double time = seconds(reader_.number(time_column_));
+    const double time = seconds(time_column_ >= 0 ? reader_.number(time_column_) : calendar_seconds());
     if (strictly_increasing_ && (!std::isfinite(time) || (have_time_ && time <= last_time_))) continue;
     if (std::isfinite(time)) {
       have_time_ = true;

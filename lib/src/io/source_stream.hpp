@@ -33,10 +33,12 @@ class SourceStream {
     double scale, offset;
   };
   double seconds(double raw_time);
+  double calendar_seconds() const;
 
   CsvReader reader_;
   const SourceSpec& spec_;
-  int time_column_;
+  int time_column_;           // -1 when the time comes from calendar columns
+  std::vector<int> calendar_;  // per calendar field its column, -1 where absent
   std::vector<Input> inputs_;
   std::vector<std::string> outputs_;
   bool strictly_increasing_;

@@ -17,6 +17,7 @@ struct CsvOptions {
   bool units_row = false;   // a second header line of units, skipped
   int skip_lines = 0;       // lines before the header (banners), skipped
   char comment = '\0';      // lines starting with this char are skipped ('\0': none)
+  bool header_in_comment = false;  // the header line begins with `comment`, which is removed
 };
 
 class CsvReader {

@@ -12,7 +12,8 @@
 namespace wavedir::io {
 
 // The canonical raw-log columns (docs/design.md §4) in their canonical order, `time` first;
-// `lat`, `lon` and `wave_dir_deg` are optional. A format may only produce these names.
+// `lat`, `lon` and `wave_dir_deg` are optional; `disp_east`, `disp_north`, `disp_up` (metres) are
+// a wave buoy's displacements, which `spectral --mode buoy` reads. A format may only produce these names.
 const std::vector<std::string>& canonical_log_columns();
 
 enum class Frame { NED, ENU };
@@ -38,12 +39,23 @@ struct SourceSpec {
   double time_scale = 1.0;   // seconds = (unwrapped raw time) * time_scale + time_offset
   double time_offset = 0.0;
   double time_wrap = 0.0;    // a raw clock that wraps at this value (sbgECom: 2^32 us); 0: none
+  // Time from calendar columns (UTC) instead of time_column: the source columns of year, month,
+  // day, hour, minute, second, millisecond ("" where absent: 0); raw time = seconds since
+  // 1970-01-01T00:00:00Z. Empty when the time is one column.
+  std::vector<std::string> calendar_columns;
+  // The header row begins with the comment character ("# year,month,..."): the first line that
+  // is not blank (after skip_lines) is the header, with the comment character removed; other
+  // comment lines are skipped as usual.
+  bool header_in_comment = false;
   std::vector<ColumnMap> columns;
   // Four source columns holding a quaternion in `quaternion_order`; empty when the
   // quaternion (if any) is mapped column by column.
   std::vector<std::string> quaternion_columns;
   QuaternionOrder quaternion_order = QuaternionOrder::WXYZ;
 };
+
+// The calendar fields in SourceSpec::calendar_columns order.
+const std::vector<std::string>& calendar_fields();  // year, month, day, hour, minute, second, millisecond
 
 struct LogFormat {
   std::string path;  // the format file, for messages
