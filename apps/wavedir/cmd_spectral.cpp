@@ -1,9 +1,30 @@
-// spectral: training-free cross-spectral estimate, not available yet in this version (it answers so, exit 2).
+// spectral: the training-free first-order cross-spectral estimate (docs/spectral.md).
 #include "commands.hpp"
 #include "common.hpp"
+#include "wavedir/experiment/spectral_run.hpp"
+#include "wavedir/spectral/spectral_params.hpp"
 
 namespace wavedir::app {
 
-void add_spectral_command(CLI::App& app) { add_unavailable_command(app, "spectral", "training-free cross-spectral estimate"); }
+void add_spectral_command(CLI::App& app) {
+  struct Options {
+    CommonOptions common;
+    std::string input, format, out, series;
+  };
+  auto o = std::make_shared<Options>();
+  const Sections sections = {&spectral::spectral_section()};
+  auto* cmd = app.add_subcommand("spectral", "training-free wave direction from the cross-spectra of heave and slopes or displacements");
+  add_config_options(cmd, o->common, sections);
+  add_param_alias(cmd, o->common, "--mode", "spectral.mode");
+  add_param_alias(cmd, o->common, "--reference-dir", "spectral.reference_dir_deg");
+  cmd->add_option("--input,-i", o->input, "log: canonical CSV, or an export read through --format")->required()->check(CLI::ExistingPath);
+  cmd->add_option("--format", o->format, "format file for another export (configs/formats/)")->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", o->out, "report JSON to write")->required();
+  cmd->add_option("--series", o->series, "per-window CSV to write (needs spectral.window_s)");
+  cmd->callback([o, sections] {
+    const auto config = resolve_config(sections, o->common);
+    print_result(experiment::run_spectral_command(config, o->input, o->format, {o->out, o->series}).to_report());
+  });
+}
 
 }  // namespace wavedir::app

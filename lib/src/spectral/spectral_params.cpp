@@ -57,6 +57,10 @@ const params::Section& spectral_section() {
            "in following seas a window is flagged `doppler` when the wave frequency g / (4 pi U cos mu), above which "
            "encounter frequencies are ambiguous, lies below this factor x the peak's wave frequency",
            {}},
+          {"reference_dir_deg", Type::Number, Json(), 0.0, 359.999999, {},
+           "known direction the waves come from, deg (a simulation's truth): the report's metrics then hold the "
+           "errors of the whole record, the transects and the windows; null: no metrics",
+           {}},
       }};
   return s;
 }
@@ -88,6 +92,10 @@ SpectralConfig spectral_config_from_json(const Json& j) {
   c.bands_min_fraction = params::at(j, "bands.min_fraction").get<double>();
   c.vessel_heave = params::at(j, "vessel.heave").get<std::string>() == "heave" ? VesselHeave::Heave : VesselHeave::Accel;
   c.doppler_factor = params::at(j, "vessel.doppler_factor").get<double>();
+  if (!j.at("reference_dir_deg").is_null()) {
+    c.has_reference = true;
+    c.reference_dir_deg = j.at("reference_dir_deg").get<double>();
+  }
   return c;
 }
 

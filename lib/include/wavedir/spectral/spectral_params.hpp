@@ -24,6 +24,8 @@ struct SpectralConfig {
   double bands_min_fraction = 0.1;
   VesselHeave vessel_heave = VesselHeave::Accel;
   double doppler_factor = 2.0;
+  bool has_reference = false;
+  double reference_dir_deg = 0.0;
 };
 
 // Per-mode defaults of the null keys.

@@ -1,0 +1,32 @@
+#pragma once
+// `wavedir spectral` as a library function (docs/spectral.md): a log in, the whole-record
+// estimate (and per transect, per window) out as a typed result with to_report(), and the
+// per-window series CSV.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/io/report.hpp"
+#include "wavedir/spectral/analysis.hpp"
+
+namespace wavedir::experiment {
+
+struct SpectralOutputs {
+  std::string report, series;  // series: "" = not written
+};
+
+struct SpectralCommandResult {
+  spectral::Analysis analysis;
+  io::Report report{"spectral"};  // results: the estimates; metrics: errors against spectral.reference_dir_deg
+  nlohmann::json to_report() const { return report.to_json(); }
+};
+
+// Reads `input` (through `format_path` when given) with the resolved `spectral` section of
+// `config`, writes outputs.series (one row per kept window: time, dir_from_deg, spread_deg,
+// tp_s, hs_m, confidence, flag; a flagged window's numbers empty) and outputs.report, each
+// atomically. ConfigError for a bad section or --series without spectral.window_s; DataError
+// for a log without the mode's columns or shorter than one segment.
+SpectralCommandResult run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
+                                           const SpectralOutputs& outputs);
+
+}  // namespace wavedir::experiment

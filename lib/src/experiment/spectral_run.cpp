@@ -1,0 +1,122 @@
+#include "wavedir/experiment/spectral_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/io/atomic_file.hpp"
+#include "wavedir/io/csv.hpp"
+
+namespace wavedir::experiment {
+namespace {
+
+// Median and 90th percentile (nearest rank) of absolute errors.
+nlohmann::json error_summary(std::vector<double> errors) {
+  if (errors.empty()) return {{"count", 0}};
+  std::sort(errors.begin(), errors.end());
+  auto rank = [&](double q) { return errors[std::min(errors.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(errors.size())) - 1))]; };
+  double sum = 0.0;
+  for (double e : errors) sum += e;
+  return {{"count", errors.size()}, {"median_deg", rank(0.5)}, {"p90_deg", rank(0.9)}, {"mean_deg", sum / static_cast<double>(errors.size())},
+          {"max_deg", errors.back()}};
+}
+
+std::string series_text(const spectral::Analysis& analysis) {
+  std::string text = "time,dir_from_deg,spread_deg,tp_s,hs_m,confidence,flag\n";
+  for (const auto& w : analysis.windows) {
+    const auto& e = w.estimate;
+    io::append_number(text, w.start_s);
+    if (e.flag.empty()) {
+      for (double v : {e.band.dir_from_deg, e.band.spread_deg, e.tp_s, e.band.hs_m, e.band.confidence}) {
+        text += ',';
+        io::append_number(text, v);
+      }
+      text += ",\n";
+    } else {
+      text += ",,,,,," + e.flag + "\n";
+    }
+  }
+  return text;
+}
+
+}  // namespace
+
+SpectralCommandResult run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
+                                           const SpectralOutputs& outputs) {
+  const auto c = spectral::spectral_config_from_json(config.at("spectral"));
+  if (!outputs.series.empty() && c.window_s <= 0)
+    throw ConfigError("--series needs spectral.window_s (the series has one row per sliding window)");
+  SpectralCommandResult result;
+  io::Report& report = result.report;
+  report.set_config(config);
+  const auto record = spectral::load_record(input, format_path, c);
+  report.add_input(input, record.rows);
+  if (!format_path.empty()) report.add_input(format_path);
+  result.analysis = spectral::analyse(record, c);
+  const auto& a = result.analysis;
+
+  nlohmann::json results = a.whole.to_json();
+  results["mode"] = c.mode == spectral::Mode::Buoy ? "buoy" : "vessel";
+  results["record"] = {{"rate_hz", record.rate_hz}, {"rows", record.rows}, {"rows_unused", record.rows_unused},
+                       {"pieces", record.pieces.size()}, {"start_s", record.start_time}, {"end_s", record.end_time},
+                       {"segmented", record.segmented}};
+  results["parameters"] = {{"segment_s", c.segment_s}, {"window_s", c.window_s > 0 ? nlohmann::json(c.window_s) : nlohmann::json()},
+                           {"step_s", c.window_s > 0 ? nlohmann::json(c.step_s) : nlohmann::json()},
+                           {"overlap", 0.5}, {"window_function", "hann"}};
+  if (record.segmented) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& [id, e] : a.transects) {
+      auto j = e.to_json();
+      j["transect"] = id;
+      list.push_back(j);
+    }
+    results["transects"] = list;
+    results["transects_too_short"] = a.transects_too_short;
+  }
+  if (c.window_s > 0) {
+    int flagged = 0;
+    for (const auto& w : a.windows) flagged += w.estimate.flag.empty() ? 0 : 1;
+    results["windows"] = {{"kept", a.windows.size()}, {"dropped", a.windows_dropped}, {"flagged", flagged}};
+  }
+  report.results() = results;
+
+  if (c.has_reference) {
+    auto error = [&](double dir) { return std::abs(wrap180(dir - c.reference_dir_deg)); };
+    nlohmann::json m = {{"reference_dir_deg", c.reference_dir_deg},
+                        {"dir_error_deg", wrap180(a.whole.band.dir_from_deg - c.reference_dir_deg)}};
+    if (record.segmented) {
+      std::vector<double> errors, unflagged;
+      for (const auto& [id, e] : a.transects) {
+        errors.push_back(error(e.band.dir_from_deg));
+        if (e.flag.empty()) unflagged.push_back(error(e.band.dir_from_deg));
+      }
+      m["transect_abs_error"] = error_summary(errors);
+      m["transect_abs_error_unflagged"] = error_summary(unflagged);
+    }
+    if (c.window_s > 0) {
+      std::vector<double> errors, all;
+      for (const auto& w : a.windows) {
+        all.push_back(error(w.estimate.band.dir_from_deg));
+        if (w.estimate.flag.empty()) errors.push_back(error(w.estimate.band.dir_from_deg));
+      }
+      m["window_abs_error"] = error_summary(errors);              // the windows the series reports
+      m["window_abs_error_including_flagged"] = error_summary(all);
+    }
+    report.metrics() = m;
+  }
+
+  // Both files or neither: the series is committed only once the report is ready.
+  std::unique_ptr<io::AtomicFile> series;
+  if (!outputs.series.empty()) {
+    series = std::make_unique<io::AtomicFile>(outputs.series);
+    series->write(series_text(a));
+  }
+  report.finish();
+  if (series) series->commit();
+  if (!outputs.report.empty()) report.write(outputs.report);
+  return result;
+}
+
+}  // namespace wavedir::experiment
