@@ -30,7 +30,7 @@ const params::Section& spectral_section() {
            "(or heave) with the slopes from pitch and roll, turned to north and east by the yaw",
            {}},
           {"segment_s", Type::Number, Json(), 1.0, {}, {},
-           "Welch segment length, s (Hann window, 50 % overlap); null: 64 s (buoy) or 32 s (vessel)", {}},
+           "Welch segment length, s (Hann window, 50 % overlap); null: 64 s (buoy) or 16 s (vessel: a transect of the sea scenario lasts about 32 s)", {}},
           {"window_s", Type::Number, Json(), 1.0, {}, {},
            "sliding window for the series, s (at least two segments, 1.5 x segment_s); null: the whole record only", {}},
           {"step_s", Type::Number, Json(), 0.1, {}, {}, "step between window starts, s; null: half the window", {}},
@@ -38,9 +38,9 @@ const params::Section& spectral_section() {
            "[low, high] Hz of the estimate (encounter frequency in vessel mode); null: half to twice the peak "
            "frequency, within [min_hz, max_hz]",
            check_band},
-          {"min_hz", Type::Number, 0.04, 0.0, {}, {},
-           "lowest frequency searched for the peak and the bands, Hz (below it heave filters and the double "
-           "integration of accelerations leave noise)",
+          {"min_hz", Type::Number, Json(), 0.0, {}, {},
+           "lowest frequency searched for the peak and the bands, Hz; null: 0.04 Hz (buoy) or 0.1 Hz (vessel: "
+           "the acceleration divided by w^4 turns low-frequency noise into spurious long waves)",
            {}},
           {"max_hz", Type::Number, Json(), 0.001, {}, {},
            "highest frequency searched, Hz; null: the Nyquist frequency (buoy) or 0.6 Hz (vessel: below the "
@@ -85,7 +85,7 @@ SpectralConfig spectral_config_from_json(const Json& j) {
     c.band_low_hz = band[0].get<double>();
     c.band_high_hz = band[1].get<double>();
   }
-  c.min_hz = j.at("min_hz").get<double>();
+  c.min_hz = j.at("min_hz").is_null() ? (c.mode == Mode::Buoy ? kBuoyMinHz : kVesselMinHz) : j.at("min_hz").get<double>();
   c.max_hz = j.at("max_hz").is_null() ? 0.0 : j.at("max_hz").get<double>();
   if (c.max_hz > 0 && c.max_hz <= c.min_hz) throw ConfigError("spectral.max_hz: must be above spectral.min_hz");
   c.max_gap_s = j.at("max_gap_s").get<double>();

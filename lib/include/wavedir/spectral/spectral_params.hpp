@@ -18,7 +18,7 @@ struct SpectralConfig {
   double step_s = 0.0;       // resolved: half the window when null
   bool band_given = false;
   double band_low_hz = 0.0, band_high_hz = 0.0;
-  double min_hz = 0.04;
+  double min_hz = 0.04;      // resolved: the per-mode default when the key is null
   double max_hz = 0.0;       // 0: per mode (Nyquist for a buoy, 0.6 Hz for a vessel)
   double max_gap_s = 1.0;
   double bands_min_fraction = 0.1;
@@ -30,8 +30,10 @@ struct SpectralConfig {
 
 // Per-mode defaults of the null keys.
 constexpr double kBuoySegmentS = 64.0;
-constexpr double kVesselSegmentS = 32.0;
+constexpr double kVesselSegmentS = 16.0;
 constexpr double kVesselMaxHz = 0.6;
+constexpr double kBuoyMinHz = 0.04;
+constexpr double kVesselMinHz = 0.1;
 
 const params::Section& spectral_section();
 // From a resolved `spectral` section. ConfigError naming the key for inconsistent values
