@@ -130,7 +130,11 @@ TEST_CASE("buoy and vessel: single seas from each quadrant and across 0/360 with
     CHECK(buoy.band.confidence > 0.99);
     for (double heading : {0.0, 70.0, 190.0, 300.0}) {
       CAPTURE(heading);
-      const Estimate vessel = whole(test::kVesselColumns, test::vessel_rows(sea, heading, rate, duration), config(Mode::Vessel));
+      // 64 s segments as for the buoy: with the vessel's 16 s default, the acceleration divided by
+      // w^4 at bin centres 0.0625 Hz apart overstates Hs (leakage into the lower bin), see docs/spectral.md.
+      auto c = config(Mode::Vessel);
+      c.segment_s = 64.0;
+      const Estimate vessel = whole(test::kVesselColumns, test::vessel_rows(sea, heading, rate, duration), c);
       CHECK(angle_error(vessel.band.dir_from_deg, from) < 2.0);
       CHECK(angle_error(vessel.rel_dir_deg, from - heading) < 2.0);
       CHECK(vessel.flag.empty());

@@ -48,7 +48,7 @@ Piece resample(const std::vector<RowValues>& rows, std::size_t begin, std::size_
   std::size_t j = begin;
   for (long k = 0;; ++k) {
     const double t = p.t0 + static_cast<double>(k) / rate;
-    if (t > t_last + 1e-9) break;
+    if (t > t_last + 0.01 / rate) break;  // a hundredth of a step: times near 1.7e9 s carry 2e-7 s of round-off
     while (j + 1 < end && rows[j + 1].t < t) ++j;
     const RowValues& a = rows[j];
     const RowValues& b = rows[std::min(j + 1, end - 1)];

@@ -1,0 +1,127 @@
+// `wavedir spectral` end to end: a committed Spotter-style displacement export (a bimodal sea of
+// known directions, scripts/make_spotter_fixture.py), a synthetic vessel log, and the errors.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "../spectral/synthetic.hpp"
+#include "run_command.hpp"
+#include "temp_dir.hpp"
+#include "wavedir/core/angles.hpp"
+#include "wavedir/io/csv.hpp"
+
+using wavedir::test::run_wavedir;
+using wavedir::test::source_path;
+using wavedir::test::TempDir;
+
+namespace {
+
+double angle_error(double a, double b) { return std::abs(wavedir::wrap180(a - b)); }
+
+// A canonical CSV of `rows` under `columns`, velocities replaced by (vn, ve).
+std::string write_vessel_log(const TempDir& dir, const std::string& name, double vn, double ve) {
+  using namespace wavedir::spectral::test;
+  const auto rows = vessel_rows({{0.2, 0.0, 0.25, 0.3}, {0.205, 0.0, 0.25, 2.1}, {0.195, 0.0, 0.25, 4.0}}, 30.0, 10.0, 240.0);
+  std::string text;
+  for (const auto& c : kVesselColumns) text += (text.empty() ? "" : ",") + c;
+  text += "\n";
+  for (auto r : rows) {
+    r[6] = vn;
+    r[7] = ve;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i) text += ',';
+      wavedir::io::append_number(text, r[i]);
+    }
+    text += '\n';
+  }
+  return dir.write(name, text);
+}
+
+}  // namespace
+
+TEST_CASE("spectral --mode buoy on a Spotter displacement export: per-band directions, the report and the series", "[e2e][spectral]") {
+  TempDir dir;
+  const auto input = source_path("tests/fixtures/spotter/displacement.csv");
+  const auto r = run_wavedir("spectral --mode buoy --input " + input + " --format " + source_path("configs/formats/spotter-displacement.json") +
+                             " --set spectral.window_s=128 --out " + dir.file("r.json") + " --series " + dir.file("s.csv"));
+  REQUIRE(r.exit_code == 0);
+  const auto printed = nlohmann::json::parse(r.out);
+  const auto written = nlohmann::json::parse(wavedir::test::read_text(dir.file("r.json")));
+  CHECK(printed == written);
+  CHECK(printed["command"] == "spectral");
+  const auto& results = printed["results"];
+  // The swell (Hs 0.8 m at 0.08 Hz from 250) is the higher peak; the wind sea (Hs 0.5 m at
+  // 0.22 Hz from 20) is its own band, not averaged in.
+  CHECK(angle_error(results["dir_from_deg"].get<double>(), 250.0) < 2.0);
+  CHECK(results["tp_s"].get<double>() == Approx(12.5).margin(1.0));
+  REQUIRE(results["bands"].size() == 2);
+  CHECK(angle_error(results["bands"][0]["dir_from_deg"].get<double>(), 250.0) < 2.0);
+  CHECK(angle_error(results["bands"][1]["dir_from_deg"].get<double>(), 20.0) < 2.0);
+  // Energy shares 0.8^2 : 0.5^2 = 0.72 : 0.28 (the realized sea differs a little).
+  CHECK(results["bands"][0]["energy_fraction"].get<double>() == Approx(0.72).margin(0.05));
+  // Total Hs sqrt(0.8^2 + 0.5^2) = 0.94 m.
+  CHECK(results["hs_total_m"].get<double>() == Approx(0.943).margin(0.06));
+  CHECK(results["segments"] == 19);  // (1600 - 160) / 80 + 1 segments of 64 s at 2.5 Hz
+  CHECK(results["record"]["rate_hz"].get<double>() == Approx(2.5));
+  CHECK(results["windows"]["kept"] == 8);  // 640 s, windows of 128 s every 64 s: starts 0 .. 448
+  const auto series = wavedir::test::read_text(dir.file("s.csv"));
+  CHECK(series.rfind("time,dir_from_deg,spread_deg,tp_s,hs_m,confidence,flag\n1672920000,", 0) == 0);
+  CHECK(std::count(series.begin(), series.end(), '\n') == 9);
+}
+
+TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following seas are flagged doppler", "[e2e][spectral]") {
+  TempDir dir;
+  // Waves from the north (towards the south) seen at 0.2 Hz encounter frequency (bin 8 of 40 s segments).
+  SECTION("head seas: 1.5 m/s towards the north") {
+    const auto log = write_vessel_log(dir, "head.csv", 1.5, 0.0);
+    const auto r = run_wavedir("spectral --mode vessel --input " + log + " --set spectral.segment_s=40 --out " + dir.file("r.json") + " --reference-dir 0");
+    REQUIRE(r.exit_code == 0);
+    const auto results = nlohmann::json::parse(r.out)["results"];
+    CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
+    CHECK(angle_error(results["vessel"]["rel_dir_deg"].get<double>(), -30.0) < 2.0);  // heading 30: waves 30 deg to port
+    CHECK(results["flag"] == "");
+    CHECK(results["tp_kind"] == "wave");
+    // w_e = w + w^2 U / g at 0.2 Hz: w = (sqrt(1 + 4 U w_e / g) - 1) g / (2 U) = 1.0788 rad/s, T = 5.82 s.
+    CHECK(results["tp_s"].get<double>() == Approx(5.82).margin(0.2));
+    CHECK(results["vessel"]["tp_encounter_s"].get<double>() == Approx(5.0).margin(0.2));
+    CHECK(std::abs(nlohmann::json::parse(r.out)["metrics"]["dir_error_deg"].get<double>()) < 2.0);
+  }
+  SECTION("following seas: 1.5 m/s towards the south, windows flagged with their numbers empty") {
+    const auto log = write_vessel_log(dir, "follow.csv", -1.5, 0.0);
+    const auto r = run_wavedir("spectral --mode vessel --input " + log + " --out " + dir.file("r.json") +
+                               " --set spectral.segment_s=40 --set spectral.window_s=96 --series " + dir.file("s.csv"));
+    REQUIRE(r.exit_code == 0);
+    const auto results = nlohmann::json::parse(r.out)["results"];
+    // f* = g / (4 pi 1.5) = 0.520 Hz, below 2 x the peak's wave frequency (0.270 Hz).
+    CHECK(results["flag"] == "doppler");
+    CHECK(results["tp_kind"] == "encounter");
+    CHECK(results["vessel"]["turning_wave_hz"].get<double>() == Approx(0.5203).margin(1e-3));
+    const auto series = wavedir::test::read_text(dir.file("s.csv"));
+    CHECK_THAT(series, Catch::Contains("\n0,,,,,,doppler\n"));
+  }
+}
+
+TEST_CASE("spectral errors: too short a record, --series without a window, a bad mode; nothing written", "[e2e][spectral]") {
+  TempDir dir;
+  std::string text = "time,disp_up,disp_north,disp_east\n";
+  for (int i = 0; i < 100; ++i) text += std::to_string(i * 0.4) + "," + std::to_string(std::sin(i * 0.5)) + ",0,0\n";
+  const auto short_log = dir.write("short.csv", text);
+  auto r = run_wavedir("spectral --input " + short_log + " --out " + dir.file("r.json"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("shorter than one segment") && Catch::Contains("spectral.segment_s is 64"));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("r.json")));
+  r = run_wavedir("spectral --input " + short_log + " --out " + dir.file("r.json") + " --series " + dir.file("s.csv"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("spectral.window_s"));
+  r = run_wavedir("spectral --mode boat --input " + short_log + " --out " + dir.file("r.json"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("spectral.mode"));
+  r = run_wavedir("spectral --mode vessel --input " + short_log + " --out " + dir.file("r.json"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("missing column 'heave_accel'"));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("r.json")));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("s.csv")));
+}
