@@ -71,6 +71,65 @@ def plot_noise(study, out_dir, svg):
     return rows
 
 
+def plot_sea(args):
+    """The sea evaluation's figure: each estimate's absolute direction over time against the truth.
+
+    args.study is a manifest JSON written by scripts/sea_eval.sh: {"truth_deg": 335,
+    "lines": [{"label", "csv", "time", "dir", "points": bool}], "constants": [{"label", "deg"}]};
+    each CSV's rows with an empty `dir` cell (a flagged spectral window) are left out. Writes
+    DIR/sea.png (or .svg)."""
+    import csv
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    with open(args.study) as f:
+        manifest = json.load(f)
+    base = os.path.dirname(os.path.abspath(args.study))
+    truth = manifest["truth_deg"]
+
+    def unwrap_near_truth(d):  # plotted within +-180 of the truth, so 355 and 5 stay together
+        return truth + ((np.asarray(d) - truth + 180.0) % 360.0 - 180.0)
+
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    for line in manifest.get("lines", []):
+        path = line["csv"] if os.path.isabs(line["csv"]) else os.path.join(base, line["csv"])
+        times, dirs = [], []
+        with open(path) as f:
+            for row in csv.DictReader(f):
+                if row.get(line["dir"], "") in ("", "nan"):
+                    continue
+                times.append(float(row[line["time"]]))
+                dirs.append(float(row[line["dir"]]))
+        if not times:
+            continue
+        t = np.asarray(times)
+        order = np.argsort(t)
+        t, d = t[order], unwrap_near_truth(np.asarray(dirs)[order])
+        if line.get("points"):
+            ax.plot(t / 60.0, d, "o", ms=3, label=line["label"])
+        else:
+            d = np.where(np.abs(np.diff(d, prepend=d[0])) > 90.0, np.nan, d)  # no vertical strokes across a wrap
+            ax.plot(t / 60.0, d, lw=0.8, label=line["label"])
+    for constant in manifest.get("constants", []):
+        ax.axhline(unwrap_near_truth(constant["deg"]), ls=":", lw=1.2, color="grey")
+        ax.annotate(constant["label"], (0.005, unwrap_near_truth(constant["deg"])), xycoords=("axes fraction", "data"),
+                    fontsize=8, va="bottom", color="grey")
+    ax.axhline(truth, color="k", lw=1.5, label=f"truth {truth:g} deg")
+    ax.set_xlabel("time (min)")
+    ax.set_ylabel("wave direction from (deg, clockwise from north)")
+    ax.set_ylim(truth - 180, truth + 180)
+    ax.legend(fontsize=8, loc="lower right", ncol=2)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, "sea." + ("svg" if args.svg else "png"))
+    fig.savefig(path, dpi=130)
+    print(f"plot.py: wrote {path}", file=sys.stderr)
+    return 0
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -78,7 +137,14 @@ def main(argv):
     p.add_argument("study")
     p.add_argument("--out", required=True)
     p.add_argument("--svg", action="store_true")
+    p = sub.add_parser("sea", help="the sea evaluation: direction over time of each estimate against the truth")
+    p.add_argument("study", help="manifest JSON written by scripts/sea_eval.sh")
+    p.add_argument("--out", required=True)
+    p.add_argument("--svg", action="store_true")
+    p.set_defaults(func=plot_sea)
     args = parser.parse_args(argv)
+    if args.command == "sea":
+        return plot_sea(args)
     with open(args.study) as f:
         study = json.load(f)
     if args.command == "noise":

@@ -104,7 +104,7 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
   }
 }
 
-TEST_CASE("spectral errors: too short a record, --series without a window, a bad mode; nothing written", "[e2e][spectral]") {
+TEST_CASE("spectral errors: too short a record, --series without a window, a bad mode, and nothing written", "[e2e][spectral]") {
   TempDir dir;
   std::string text = "time,disp_up,disp_north,disp_east\n";
   for (int i = 0; i < 100; ++i) text += std::to_string(i * 0.4) + "," + std::to_string(std::sin(i * 0.5)) + ",0,0\n";
