@@ -75,7 +75,8 @@ def plot_sea(args):
     """The sea evaluation's figure: each estimate's absolute direction over time against the truth.
 
     args.study is a manifest JSON written by scripts/sea_eval.sh: {"truth_deg": 335,
-    "lines": [{"label", "csv", "time", "dir", "points": bool}], "constants": [{"label", "deg"}]};
+    "lines": [{"label", "csv", "time", "dir", "points": bool, "offset_s" or "offsets_s" (one per log
+    a CSV concatenates), "lw", "alpha"}], "constants": [{"label", "deg"}]};
     each CSV's rows with an empty `dir` cell (a flagged spectral window) are left out. Writes
     DIR/sea.png (or .svg)."""
     import csv
@@ -95,12 +96,18 @@ def plot_sea(args):
     fig, ax = plt.subplots(figsize=(11, 4.5))
     for line in manifest.get("lines", []):
         path = line["csv"] if os.path.isabs(line["csv"]) else os.path.join(base, line["csv"])
-        times, dirs = [], []
+        # Logs concatenated in one CSV restart their time: the k-th log is shifted by offsets_s[k].
+        offsets = line.get("offsets_s", [line.get("offset_s", 0.0)])
+        times, dirs, log, last = [], [], 0, None
         with open(path) as f:
             for row in csv.DictReader(f):
+                t_row = float(row[line["time"]])
+                if last is not None and t_row < last:
+                    log += 1
+                last = t_row
                 if row.get(line["dir"], "") in ("", "nan"):
                     continue
-                times.append(float(row[line["time"]]))
+                times.append(t_row + offsets[min(log, len(offsets) - 1)])
                 dirs.append(float(row[line["dir"]]))
         if not times:
             continue
@@ -111,7 +118,7 @@ def plot_sea(args):
             ax.plot(t / 60.0, d, "o", ms=3, label=line["label"])
         else:
             d = np.where(np.abs(np.diff(d, prepend=d[0])) > 90.0, np.nan, d)  # no vertical strokes across a wrap
-            ax.plot(t / 60.0, d, lw=0.8, label=line["label"])
+            ax.plot(t / 60.0, d, lw=line.get("lw", 0.8), alpha=line.get("alpha", 1.0), label=line["label"])
     for constant in manifest.get("constants", []):
         ax.axhline(unwrap_near_truth(constant["deg"]), ls=":", lw=1.2, color="grey")
         ax.annotate(constant["label"], (0.005, unwrap_near_truth(constant["deg"])), xycoords=("axes fraction", "data"),

@@ -125,3 +125,28 @@ TEST_CASE("spectral errors: too short a record, --series without a window, a bad
   CHECK_FALSE(wavedir::test::file_exists(dir.file("r.json")));
   CHECK_FALSE(wavedir::test::file_exists(dir.file("s.csv")));
 }
+
+TEST_CASE("spectral --mode vessel on the simulated sea scenario: per transect and per window against the truth", "[e2e][spectral][slow]") {
+  // The first trajectory of configs/sim/sea.json (waves from 335 deg, 360 s), cleaned and
+  // segmented with the sea presets. Measured: whole record -0.74 deg; the bounds leave room.
+  TempDir dir;
+  auto sim = nlohmann::json::parse(wavedir::test::read_text(source_path("configs/sim/sea.json")));
+  sim["simulate"]["trajectories"] = nlohmann::json::array({sim["simulate"]["trajectories"][0]});
+  const auto config = dir.write("sea1.json", sim.dump());
+  REQUIRE(run_wavedir("simulate --config " + config + " --out " + dir.path()).exit_code == 0);
+  REQUIRE(run_wavedir("clean --config " + source_path("configs/clean/sea.json") + " --input " + dir.file("traj_00.csv") + " --out " +
+                      dir.file("c.csv")).exit_code == 0);
+  REQUIRE(run_wavedir("segment --config " + source_path("configs/segment/sea.json") + " --input " + dir.file("c.csv") + " --out " +
+                      dir.file("s.csv")).exit_code == 0);
+  const auto r = run_wavedir("spectral --config " + source_path("configs/eval/sea.json") + " --input " + dir.file("s.csv") + " --out " +
+                             dir.file("r.json") + " --series " + dir.file("w.csv"));
+  REQUIRE(r.exit_code == 0);
+  const auto report = nlohmann::json::parse(r.out);
+  CHECK(std::abs(report["metrics"]["dir_error_deg"].get<double>()) < 5.0);
+  CHECK(report["metrics"]["transect_abs_error"]["count"].get<int>() >= 6);
+  CHECK(report["metrics"]["transect_abs_error"]["median_deg"].get<double>() < 10.0);
+  CHECK(report["metrics"]["window_abs_error"]["median_deg"].get<double>() < 12.0);
+  CHECK(report["results"]["hs_total_m"].get<double>() == Approx(0.5).margin(0.1));
+  // No period check on the whole record: it mixes every heading of the flower, so its peak is an
+  // average of encounter periods (4.9 s measured), not the sea's 4 s.
+}
