@@ -20,6 +20,9 @@ clockwise from north, in degrees (docs/design.md §1).
   plot.py noise STUDY.json --out DIR
       noise.png: angular score against the sensor noise scale (scripts/noise_study.sh); prints
         the Markdown table of the same numbers.
+  plot.py sea MANIFEST.json --out DIR
+      sea.png: each estimate's absolute direction over time against the truth, from the
+        manifest scripts/sea_eval.sh writes (docs/sea.md).
 """
 import argparse
 import csv
@@ -408,6 +411,74 @@ def plot_noise(args):
     return [path]
 
 
+# ---- sea ----------------------------------------------------------------------------------------
+
+def plot_sea(args):
+    """The sea evaluation's figure: each estimate's absolute direction over time against the truth.
+
+    args.study is a manifest JSON written by scripts/sea_eval.sh: {"truth_deg": 335,
+    "lines": [{"label", "csv", "time", "dir", "points": bool, "offset_s" or "offsets_s" (one per log
+    a CSV concatenates), "lw", "alpha"}], "constants": [{"label", "deg"}]};
+    each CSV's rows with an empty `dir` cell (a flagged spectral window) are left out. Writes
+    DIR/sea.png (or .svg)."""
+    import csv
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    with open(args.study) as f:
+        manifest = json.load(f)
+    base = os.path.dirname(os.path.abspath(args.study))
+    truth = manifest["truth_deg"]
+
+    def unwrap_near_truth(d):  # plotted within +-180 of the truth, so 355 and 5 stay together
+        return truth + ((np.asarray(d) - truth + 180.0) % 360.0 - 180.0)
+
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    for line in manifest.get("lines", []):
+        path = line["csv"] if os.path.isabs(line["csv"]) else os.path.join(base, line["csv"])
+        # Logs concatenated in one CSV restart their time: the k-th log is shifted by offsets_s[k].
+        offsets = line.get("offsets_s", [line.get("offset_s", 0.0)])
+        times, dirs, log, last = [], [], 0, None
+        with open(path) as f:
+            for row in csv.DictReader(f):
+                t_row = float(row[line["time"]])
+                if last is not None and t_row < last:
+                    log += 1
+                last = t_row
+                if row.get(line["dir"], "") in ("", "nan"):
+                    continue
+                times.append(t_row + offsets[min(log, len(offsets) - 1)])
+                dirs.append(float(row[line["dir"]]))
+        if not times:
+            continue
+        t = np.asarray(times)
+        order = np.argsort(t)
+        t, d = t[order], unwrap_near_truth(np.asarray(dirs)[order])
+        if line.get("points"):
+            ax.plot(t / 60.0, d, "o", ms=3, label=line["label"])
+        else:
+            d = np.where(np.abs(np.diff(d, prepend=d[0])) > 90.0, np.nan, d)  # no vertical strokes across a wrap
+            ax.plot(t / 60.0, d, lw=line.get("lw", 0.8), alpha=line.get("alpha", 1.0), label=line["label"])
+    for constant in manifest.get("constants", []):
+        ax.axhline(unwrap_near_truth(constant["deg"]), ls=":", lw=1.2, color="grey")
+        ax.annotate(constant["label"], (0.005, unwrap_near_truth(constant["deg"])), xycoords=("axes fraction", "data"),
+                    fontsize=8, va="bottom", color="grey")
+    ax.axhline(truth, color="k", lw=1.5, label=f"truth {truth:g} deg")
+    ax.set_xlabel("time (min)")
+    ax.set_ylabel("wave direction from (deg, clockwise from north)")
+    ax.set_ylim(truth - 180, truth + 180)
+    ax.legend(fontsize=8, loc="lower right", ncol=2)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, "sea." + ("svg" if args.svg else "png"))
+    fig.savefig(path, dpi=130)
+    print(f"plot.py: wrote {path}", file=sys.stderr)
+    return [path]
+
+
 # ---- command line -----------------------------------------------------------------------------
 
 def main(argv):
@@ -429,6 +500,7 @@ def main(argv):
     p.add_argument("--report", help="the eval report (reference direction, smoothing, sectors)")
     command("compare", "Table III as bars from a compare report", plot_compare, "report")
     command("noise", "angular score against the noise scale", plot_noise, "study")
+    command("sea", "the sea evaluation: direction over time of each estimate against the truth", plot_sea, "study")
     args = parser.parse_args(argv)
     args.func(args)
     return 0

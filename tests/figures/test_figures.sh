@@ -38,6 +38,12 @@ run train "$work/train.json" -- train_loss
 run eval "$work/predictions.csv" --report "$work/eval.json" -- eval_direction eval_scatter eval_sectors eval_track
 run compare "$work/compare/compare.json" -- compare
 run noise docs/figures/noise_study.json -- noise
+# The sea figure's manifest (as scripts/sea_eval.sh writes it), over this test's predictions.
+cat > "$work/sea_manifest.json" <<JSON
+{"truth_deg": 290, "lines": [{"label": "LSTM, smoothed", "csv": "$work/predictions.csv", "time": "time",
+  "dir": "wave_dir_smooth_deg"}], "constants": [{"label": "heading shortcut", "deg": 290}]}
+JSON
+run sea "$work/sea_manifest.json" -- sea
 
 "$PY" - "${expect[@]}" <<'PYEOF'
 import os, sys
