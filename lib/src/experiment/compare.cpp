@@ -12,6 +12,7 @@
 #include "wavedir/data/window_set.hpp"
 #include "wavedir/experiment/compare_params.hpp"
 #include "wavedir/experiment/eval_run.hpp"
+#include "wavedir/experiment/scored_trial.hpp"
 #include "wavedir/experiment/train_run.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/metrics/eval_params.hpp"
@@ -44,36 +45,7 @@ std::string feature_set_name(const std::vector<std::string>& names) {
   return "custom (" + std::to_string(names.size()) + " features)";
 }
 
-Json model_hyperparameters(const Json& model_config) {
-  Json h = Json::object();
-  for (auto it = model_config.begin(); it != model_config.end(); ++it)
-    if (it.key() != "type" && it.key() != "features" && it.key() != "steps" && it.key() != "parameters")
-      h[it.key()] = it.value();
-  return h;
-}
-
-// The windows of a `wavedir window` folder, checked to belong together.
-struct CompareData {
-  std::string train_path, test_path, train_sha, test_sha;
-  data::WindowSet train, test;
-};
-
-CompareData load_compare_data(const std::string& data_dir) {
-  CompareData d;
-  d.train_path = (fs::path(data_dir) / "train.safetensors").string();
-  d.test_path = (fs::path(data_dir) / "test.safetensors").string();
-  for (const auto& p : {d.train_path, d.test_path})
-    if (!fs::is_regular_file(p)) throw DataError(p + ": missing (the folder must be written by `wavedir window`)");
-  d.train = data::load_windows(d.train_path);
-  d.test = data::load_windows(d.test_path);
-  if (d.train.feature_names != d.test.feature_names || d.train.n != d.test.n)
-    throw DataError(data_dir + ": train.safetensors and test.safetensors differ in their features or n");
-  if (d.train.count == 0) throw DataError(d.train_path + ": no training window");
-  if (d.test.count == 0) throw DataError(d.test_path + ": no test window");
-  d.train_sha = sha256_file_hex(d.train_path);
-  d.test_sha = sha256_file_hex(d.test_path);
-  return d;
-}
+using CompareData = WindowFolder;
 
 // The trial's train section: the shared one, the model's own values, one thread (parallelism
 // is across trials).
@@ -136,27 +108,10 @@ TrialOutcome run_compare_trial(const TrialSpec& spec, const CompareModel& model,
   Json trial_config = {{"train", spec.sections["train"]}};
   for (const char* s : {"clean", "segment"})
     if (config.contains(s)) trial_config[s] = config[s];
-  TrialOutcome out;
-  out.extra = {{"key", model.key}, {"label", model.label}, {"type", model.model.at("type")}, {"test_windows", d.test.count}};
-  try {
-    train::TrainCallbacks train_callbacks;
-    train_callbacks.on_epoch = [&](const train::EpochStats&) { epoch_done(); };
-    auto run = run_train(trial_config, d.train, train_callbacks);
-    const auto evaluation = metrics::evaluate(predict_samples(*run.model, d.test), eval_config);
-    out.metrics = evaluation.metrics;
-    out.timings = run.timings;
-    out.extra["model"] = run.model->config();
-    out.extra["model"]["parameters"] = run.model->num_params();
-    out.extra["training"] = {{"final_train_loss", run.results["final_train_loss"]},
-                             {"train_windows", run.result.train_windows},
-                             {"val_windows", run.result.val_windows},
-                             {"epochs_run", run.result.history.size()}};
-  } catch (const DataError& e) {
-    // Deterministic for the trial's config (a non-finite loss, a set that does not fit): a row
-    // with null metrics and the reason, not a failed comparison.
-    out.ok = false;
-    out.error = e.what();
-  }
+  TrialOutcome out = train_and_score(trial_config, d.train, d.test, eval_config, epoch_done);
+  out.extra["key"] = model.key;
+  out.extra["label"] = model.label;
+  out.extra["type"] = model.model.at("type");
   return out;
 }
 
@@ -211,7 +166,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
   const Json eval_json = params::with_defaults(metrics::eval_section(), config.value("eval", Json::object()));
   const auto cc = compare_config_from_json(config.value("compare", Json::object()), train_json);
   const auto eval_config = metrics::eval_config_from_json(eval_json);
-  const auto d = load_compare_data(data_dir);
+  const auto d = load_window_folder(data_dir);
   const std::string features = feature_set_name(d.train.feature_names);
   const auto plan = plan_compare(cc, train_json, eval_json, d, data_dir);
   spdlog::info("compare: {} models x {} seeds on {} training / {} test windows ({} features)", cc.models.size(),

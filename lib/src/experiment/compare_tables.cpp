@@ -4,52 +4,13 @@
 #include <cstdio>
 
 #include "wavedir/experiment/compare.hpp"
+#include "wavedir/experiment/table_text.hpp"
 #include "wavedir/metrics/metric_table.hpp"
 
 namespace wavedir::experiment {
 namespace {
 
 using Json = nlohmann::json;
-
-std::string fixed(const Json& v, int decimals) {
-  if (!v.is_number()) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v.get<double>());
-  return buf;
-}
-
-std::string grouped(double x) {  // 12,345
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.0f", std::round(x));
-  std::string s = buf, out;
-  const std::size_t start = (!s.empty() && s[0] == '-') ? 1 : 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (i > start && (s.size() - i) % 3 == 0) out += ',';
-    out += s[i];
-  }
-  return out;
-}
-
-std::string csv_cell(const Json& v) {
-  if (v.is_null()) return "";
-  if (v.is_string()) {
-    const std::string s = v.get<std::string>();
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-  }
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  return v.dump();
-}
-
-// row[block][name][field], null when any level is missing.
-Json stat_field(const Json& row, const char* block, const std::string& name, const char* field) {
-  if (!row.contains(block) || !row[block].is_object()) return Json();
-  const Json& b = row[block];
-  if (!b.contains(name) || !b[name].is_object()) return Json();
-  return b[name].value(field, Json());
-}
 
 Json parameters(const Json& row) {
   return row.contains("model") && row["model"].is_object() ? row["model"].value("parameters", Json()) : Json();
@@ -103,8 +64,8 @@ std::string compare_markdown(const Json& table, const Json& context) {
   std::string out = "# Model comparison (`wavedir compare`)\n\n";
   out += "Windows `" + context.value("data", std::string("?")) + "`: features \"" + context.value("features", std::string("?")) +
          "\", split " + (split.is_object() ? split.value("method", std::string("?")) : std::string("?")) + ", n = " +
-         num(context.value("n", Json())) + ", " + grouped(windows.value("train", 0.0)) + " training / " +
-         grouped(windows.value("test", 0.0)) + " test windows. Shared: lr " + num(shared.value("lr", Json())) + ", " +
+         num(context.value("n", Json())) + ", " + grouped_text(windows.value("train", 0.0)) + " training / " +
+         grouped_text(windows.value("test", 0.0)) + " test windows. Shared: lr " + num(shared.value("lr", Json())) + ", " +
          num(shared.value("epochs", Json())) + " epochs, batch " + num(shared.value("batch_size", Json())) +
          " (a row's own values are listed with its hyperparameters). MAPE floor " + num(context.value("mape_floor", Json())) +
          ". Mean ± sample standard deviation over seeds " + seeds + "; training time and windows/s are means.\n\n";
@@ -125,9 +86,9 @@ std::string compare_markdown(const Json& table, const Json& context) {
     out += "| " + label + " |";
     for (const auto& m : columns)
       out += " " + metrics::format_mean_std(m, row.contains("metrics") ? row["metrics"].value(m.key, Json()) : Json()) + " |";
-    out += " " + (free ? "–" : grouped(params.is_number() ? params.get<double>() : 0.0)) + " | " +
-           (free ? "–" : fixed(stat_field(row, "timings", "train_s", "mean"), 1)) + " | " +
-           (free || !wps.is_number() ? std::string("–") : grouped(wps.get<double>())) + " | " + seeds_cell + " | " +
+    out += " " + (free ? "–" : grouped_text(params.is_number() ? params.get<double>() : 0.0)) + " | " +
+           (free ? "–" : fixed_text(stat_field(row, "timings", "train_s", "mean"), 1)) + " | " +
+           (free || !wps.is_number() ? std::string("–") : grouped_text(wps.get<double>())) + " | " + seeds_cell + " | " +
            row.value("features", std::string("?")) + " | " + (free ? "–" : hyper_text(row)) + " |\n";
   }
   out +=

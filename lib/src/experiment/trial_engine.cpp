@@ -79,17 +79,103 @@ std::string trial_hash(const TrialSpec& spec, const TrialEngineOptions& options)
                                             {"data_hash", spec.data_hash}}));
 }
 
+std::string plan_hash(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options) {
+  Json list = Json::array();
+  for (const auto& spec : specs) list.push_back({spec.id, trial_hash(spec, options)});
+  return sha256_hex(io::canonical_dump(list));
+}
+
+std::vector<int> shard_assignment(const std::vector<TrialSpec>& specs, int shard_count) {
+  if (shard_count < 1) throw ConfigError("shard count " + std::to_string(shard_count) + ": expected N >= 1");
+  std::vector<std::size_t> order(specs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return specs[a].cost > specs[b].cost; });
+  const std::size_t n = static_cast<std::size_t>(shard_count);
+  const std::size_t room = (specs.size() + n - 1) / n;  // at most ceil(M / N) trials per shard
+  std::vector<double> load(n, 0.0);
+  std::vector<std::size_t> count(n, 0);
+  std::vector<int> out(specs.size(), 1);
+  for (const std::size_t i : order) {
+    std::size_t best = n;
+    for (std::size_t k = 0; k < n; ++k)
+      if (count[k] < room && (best == n || load[k] < load[best])) best = k;
+    out[i] = static_cast<int>(best) + 1;
+    load[best] += std::max(0.0, specs[i].cost);
+    ++count[best];
+  }
+  return out;
+}
+
+Json spec_to_json(const TrialSpec& spec) {
+  return {{"id", spec.id},     {"group", spec.group}, {"sections", spec.sections}, {"seed", spec.seed},
+          {"cost", spec.cost}, {"work", spec.work},   {"data", spec.data},         {"data_hash", spec.data_hash}};
+}
+
+TrialSpec spec_from_json(const Json& j) {
+  for (const char* k : {"id", "group", "sections", "seed", "cost", "work", "data", "data_hash"})
+    if (!j.is_object() || !j.contains(k)) throw DataError(std::string("trial plan entry without \"") + k + "\"");
+  TrialSpec spec;
+  try {
+    spec.id = j.at("id").get<std::string>();
+    spec.group = j.at("group").get<std::string>();
+    spec.sections = j.at("sections");
+    spec.seed = j.at("seed").get<std::uint64_t>();
+    spec.cost = j.at("cost").get<double>();
+    spec.work = j.at("work").get<std::int64_t>();
+    spec.data = j.at("data").get<std::string>();
+    spec.data_hash = j.at("data_hash").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError("trial plan entry " + j.value("id", std::string("?")) + ": " + e.what());
+  }
+  return spec;
+}
+
+TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
+                        const std::vector<std::string>& source_dirs) {
+  TrialRun out;
+  std::error_code ec;
+  fs::create_directories(options.trials_dir, ec);
+  if (ec) throw DataError(options.trials_dir + ": cannot create the output folder (" + ec.message() + ")");
+  for (const auto& spec : specs) {
+    TrialResult t;
+    t.spec = spec;
+    t.hash = trial_hash(spec, options);
+    t.path = (fs::path(options.trials_dir) / (spec.id + ".json")).string();
+    bool found = false;
+    for (const auto& dir : source_dirs) {
+      auto rec = read_trial((fs::path(dir) / (spec.id + ".json")).string(), options);
+      if (!rec || rec->value("config_hash", "") != t.hash) continue;
+      t.record = std::move(*rec);
+      found = true;
+      break;
+    }
+    if (!found) {
+      std::string dirs;
+      for (const auto& d : source_dirs) dirs += (dirs.empty() ? "" : ", ") + d;
+      throw DataError(options.name + ": trial " + spec.id + " is in none of " + dirs +
+                      " with its hash (a shard that did not finish, or of another run)");
+    }
+    io::write_file_atomic(t.path, t.record.dump(2) + "\n");
+    t.reused = true;
+    ++out.reused;
+    out.trials.push_back(std::move(t));
+  }
+  return out;
+}
+
 TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOptions& options, const RunTrial& run_trial,
                     const TrialEngineCallbacks& callbacks) {
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
     throw ConfigError("shard " + std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count) +
                       ": expected K/N with 1 <= K <= N");
   std::set<std::string> ids;
+  for (const auto& spec : all_specs)
+    if (!ids.insert(spec.id).second) throw ConfigError(options.name + ": two trials named '" + spec.id + "'");
+  const auto shards = shard_assignment(all_specs, options.shard_count);
   TrialRun out;
   for (std::size_t i = 0; i < all_specs.size(); ++i) {
     const auto& spec = all_specs[i];
-    if (!ids.insert(spec.id).second) throw ConfigError(options.name + ": two trials named '" + spec.id + "'");
-    if (static_cast<int>(i % static_cast<std::size_t>(options.shard_count)) != options.shard_index - 1) continue;
+    if (shards[i] != options.shard_index) continue;
     TrialResult t;
     t.spec = spec;
     t.hash = trial_hash(spec, options);

@@ -1,5 +1,5 @@
 #pragma once
-// The trial engine under `wavedir compare` (and the later `sweep`): what every experiment that
+// The trial engine under `wavedir compare` and `wavedir sweep`: what every experiment that
 // runs many seeded trainings shares, with no knowledge of what a trial trains.
 //
 // A front end plans TrialSpecs (an id, the resolved config sections that determine the trial,
@@ -61,8 +61,9 @@ struct TrialEngineOptions {
   std::string format;            // the trial files' "format": "wavedir.compare.trial"
   int format_version = 1;        // bump when a trial file's content changes meaning
   int jobs = 1;
-  // Only the trials k (1-based) of every n, in plan order, are planned (sweep --shard K/N);
-  // a merge run without a shard reuses every shard's files.
+  // Only the trials of shard K of N (shard_assignment) are run (sweep --shard K/N); a run
+  // without a shard over the same folder reuses every shard's files, and collect_trials gathers
+  // them from several folders.
   int shard_index = 1, shard_count = 1;
 };
 
@@ -91,10 +92,32 @@ struct TrialRun {
 // The content hash of a trial (sha256 over its format, sections, seed and data hash).
 std::string trial_hash(const TrialSpec& spec, const TrialEngineOptions& options);
 
+// The hash of a whole plan (every trial's id and hash, in plan order): two shards belong to the
+// same run exactly when their plans hash the same.
+std::string plan_hash(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options);
+
+// The shard (1..shard_count) of every trial of the plan: deterministic, the trial counts of two
+// shards differ by at most one, and the cost is balanced greedily (the costliest trial first,
+// ties in plan order, each to the least loaded shard that still has room).
+std::vector<int> shard_assignment(const std::vector<TrialSpec>& specs, int shard_count);
+
+// A spec as JSON and back ({id, group, sections, seed, cost, work, data, data_hash}), so that a
+// run's output can carry its plan (sweep merge re-plans nothing). from_json throws DataError
+// naming the missing field.
+nlohmann::json spec_to_json(const TrialSpec& spec);
+TrialSpec spec_from_json(const nlohmann::json& j);
+
 // Plans, resumes, runs and writes the trials. Specs are validated first (distinct ids; ConfigError).
 // Throws what a trial throws (the first, after the other workers stopped), Interrupted on Ctrl-C.
 TrialRun run_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options, const RunTrial& run_trial,
                     const TrialEngineCallbacks& callbacks = {});
+
+// The finished trials of `specs` (all shards) gathered from the trial folders `source_dirs`
+// (each shard's DIR of options.trials_dir) and copied into options.trials_dir: each trial file
+// is taken from the first folder where its hash matches. DataError naming the trial and the
+// folders when one is missing or none matches (a shard not run, or of another plan).
+TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
+                        const std::vector<std::string>& source_dirs);
 
 // Mean and sample standard deviation (n - 1); std is nullopt for fewer than two values, both
 // for none.
