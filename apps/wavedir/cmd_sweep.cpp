@@ -1,10 +1,61 @@
-// sweep: run a hyperparameter grid, not available yet in this version (it answers so, exit 2).
-// It will be the second front end of experiment/trial_engine.hpp, beside compare.
+// sweep: every configuration of a hyperparameter grid trained and scored over seeds (the
+// paper's Table II), in parallel, resumable and shardable trials; `sweep merge` combines shards.
 #include "commands.hpp"
 #include "common.hpp"
+#include "progress.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/data/window.hpp"
+#include "wavedir/experiment/sweep.hpp"
+#include "wavedir/experiment/sweep_params.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/train/train_params.hpp"
 
 namespace wavedir::app {
 
-void add_sweep_command(CLI::App& app) { add_unavailable_command(app, "sweep", "run a hyperparameter grid"); }
+void add_sweep_command(CLI::App& app) {
+  struct Options {
+    CommonOptions common;
+    std::string data, out, merge_out;
+    std::vector<std::string> inputs, shards;
+  };
+  auto o = std::make_shared<Options>();
+  const Sections sections = {&experiment::sweep_section(), &data::window_section(), &train::train_section(),
+                             &metrics::eval_section()};
+  auto* cmd = app.add_subcommand("sweep", "train and score every configuration of a hyperparameter grid (the paper's Table II)");
+  add_config_options(cmd, o->common, sections);
+  auto* data = cmd->add_option("--data,-d", o->data,
+                               "folder written by `wavedir window` (grids over train and eval keys only)")
+                   ->check(CLI::ExistingDirectory);
+  cmd->add_option("--input,-i", o->inputs,
+                  "segmented CSV (repeat for several trajectories): windowed once per distinct window section")
+      ->check(CLI::ExistingFile)
+      ->excludes(data);
+  cmd->add_option("--out,-o", o->out,
+                  "output folder: sweep.json, sweep.csv, sweep.md, trials/ and windows/ (a rerun reuses finished trials)");
+  add_param_alias(cmd, o->common, "--jobs,-j", "sweep.jobs");
+  add_param_alias(cmd, o->common, "--shard", "sweep.shard");
+
+  auto* merge = cmd->add_subcommand("merge", "combine the outputs of a sweep's shards into the table of an unsharded run");
+  merge->add_option("--out,-o", o->merge_out, "output folder: sweep.json, sweep.csv, sweep.md and trials/")->required();
+  merge->add_option("shards", o->shards, "the shards' output folders (SHARD_OUT...)")->required()->check(CLI::ExistingDirectory);
+  merge->callback([o] {
+    const auto run = experiment::merge_sweeps(o->merge_out, o->shards);
+    print_result(run.to_report());
+  });
+
+  cmd->callback([o, sections, merge] {
+    if (merge->parsed()) return;
+    if (o->out.empty()) throw ConfigError("sweep: --out is required");
+    if (o->data.empty() && o->inputs.empty()) throw ConfigError("sweep: give --data WINDOW_DIR or --input SEG.csv ...");
+    const auto config = resolve_config(sections, o->common);
+    ProgressBar bar("sweep", "epochs");
+    experiment::SweepCallbacks callbacks;
+    callbacks.on_epoch = [&](std::int64_t done, std::int64_t total) { bar.update(done, total); };
+    experiment::SweepData d{o->data, o->inputs};
+    const auto run = experiment::run_sweep(config, d, o->out, callbacks);
+    bar.finish();
+    print_result(run.to_report());
+  });
+}
 
 }  // namespace wavedir::app

@@ -213,9 +213,11 @@ TEST_CASE("each command's help ends with the parameters of the sections it reads
   r = run_wavedir("compare --help");
   CHECK_THAT(r.out, Catch::Contains("= --set compare.jobs; integer, default 1, [1, 256]"));
   CHECK_THAT(r.out, Catch::Contains("Parameters of section 'compare'"));
-  r = run_wavedir("sweep");
+  r = run_wavedir("spectral");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("not available yet"));
+  r = run_wavedir("sweep --help");
+  CHECK_THAT(r.out, Catch::Contains("= --set sweep.shard"));
 }
 
 TEST_CASE("simulate refuses vehicle settings its integrator step cannot resolve: exit 2, the key, no output", "[e2e][sim]") {

@@ -4,6 +4,7 @@
 #include "wavedir/data/segment.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/experiment/compare_params.hpp"
+#include "wavedir/experiment/sweep_params.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/sim/sim_params.hpp"
 #include "wavedir/train/train_params.hpp"
@@ -12,7 +13,7 @@ namespace wavedir::experiment {
 
 std::vector<const params::Section*> all_sections() {
   return {&sim::simulate_section(), &data::clean_section(), &data::segment_section(), &data::window_section(), &train::train_section(), &metrics::eval_section(),
-          &compare_section()};
+          &compare_section(), &sweep_section()};
 }
 
 }  // namespace wavedir::experiment

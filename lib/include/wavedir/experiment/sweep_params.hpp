@@ -1,0 +1,65 @@
+#pragma once
+// The `sweep` config section (docs/sweep.md), declared once, and its typed form: which config
+// keys `wavedir sweep` varies over which values, over which seeds, whether it samples the grid,
+// how many trials run at once and which shard of the plan this run is.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/core/params.hpp"
+
+namespace wavedir::experiment {
+
+// One varied key ("train.lr") and its values, in the order given.
+struct SweepAxis {
+  std::string key;
+  std::vector<nlohmann::json> values;
+};
+
+struct SweepSample {
+  int trials = 0;          // configurations drawn from the grid, without replacement
+  std::uint64_t seed = 0;
+};
+
+struct SweepConfig {
+  // Plan order: the paper's Table II keys first (window.n, train.model.hidden,
+  // train.model.layers, train.lr), then the others alphabetically; the first varies slowest.
+  std::vector<SweepAxis> grid;
+  std::vector<std::uint64_t> seeds{0};
+  std::optional<SweepSample> sample;
+  int jobs = 1;
+  int shard_index = 1, shard_count = 1;
+};
+
+const params::Section& sweep_section();
+
+// "K/N" with 1 <= K <= N; ConfigError naming sweep.shard otherwise.
+std::pair<int, int> parse_shard(const std::string& text);
+
+// From the resolved `sweep` section. Every grid key is checked against the declarations of
+// `base_sections` (the sections a trial starts from: window, train, eval) before any work: an
+// unknown key gets a "did you mean", a value that does not validate names the key and the value,
+// and keys the sweep sets itself (train.seed: sweep.seeds; train.threads: one per trial) are
+// refused. ConfigError listing every problem.
+SweepConfig sweep_config_from_json(const nlohmann::json& sweep_section_json,
+                                   const std::vector<const params::Section*>& base_sections);
+
+// One configuration of the grid: its index in the full grid (plan order) and the varied keys'
+// values ({"train.lr": 0.001, "window.n": 10}).
+struct SweepPoint {
+  std::size_t index = 0;
+  nlohmann::json params = nlohmann::json::object();
+};
+
+// Every configuration of the grid in plan order, or the sample's draw of them (still in plan
+// order): deterministic for the sample's seed. ConfigError when the sample asks for more
+// configurations than the grid has.
+std::vector<SweepPoint> sweep_points(const SweepConfig& config);
+
+// `base` (whole config, sections as objects) with the point's values set at their dotted keys.
+nlohmann::json apply_point(const nlohmann::json& base, const SweepPoint& point);
+
+}  // namespace wavedir::experiment

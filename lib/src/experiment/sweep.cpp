@@ -1,0 +1,413 @@
+#include "wavedir/experiment/sweep.hpp"
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include <unistd.h>
+
+#include <spdlog/spdlog.h>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/sha256.hpp"
+#include "wavedir/data/schema.hpp"
+#include "wavedir/data/window.hpp"
+#include "wavedir/experiment/scored_trial.hpp"
+#include "wavedir/experiment/stage_runs.hpp"
+#include "wavedir/experiment/sweep_params.hpp"
+#include "wavedir/experiment/trial_engine.hpp"
+#include "wavedir/io/atomic_file.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/metrics/metric_table.hpp"
+#include "wavedir/models/model.hpp"
+#include "wavedir/train/train_params.hpp"
+
+namespace wavedir::experiment {
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+constexpr const char* kTrialFormat = "wavedir.sweep.trial";
+constexpr int kTrialFormatVersion = 1;
+const std::vector<std::string> kRowTimings = {"train_s", "windows_per_s"};
+
+std::vector<std::string> row_metric_keys() {
+  std::vector<std::string> keys;
+  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Seeds)) keys.push_back(m.key);
+  return keys;
+}
+
+TrialEngineOptions engine_options(const std::string& out_dir, int jobs, int shard_index, int shard_count) {
+  TrialEngineOptions o;
+  o.name = "sweep";
+  o.trials_dir = (fs::path(out_dir) / "trials").string();
+  o.format = kTrialFormat;
+  o.format_version = kTrialFormatVersion;
+  o.jobs = jobs;
+  o.shard_index = shard_index;
+  o.shard_count = shard_count;
+  return o;
+}
+
+// "003-n=10-hidden=20-layers=1-lr=0.001": the grid index keeps it unique, the values make it
+// readable; only file-name-safe characters.
+std::string point_id(const SweepPoint& point, const std::vector<SweepAxis>& grid) {
+  char index[32];
+  std::snprintf(index, sizeof index, "%03zu", point.index);
+  std::string id = index;
+  for (const auto& axis : grid) {
+    const std::string name = axis.key.substr(axis.key.rfind('.') + 1);
+    const Json& v = point.params.at(axis.key);
+    std::string text = v.is_string() ? v.get<std::string>() : v.dump();
+    for (char& c : text)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+    id += "-" + name + "=" + text;
+  }
+  if (id.size() > 120) id = id.substr(0, 120);
+  return id;
+}
+
+// One window set of the sweep: built (or found in OUT/windows/<hash>/) and loaded when a trial
+// first needs it; the entries exist before the trials start, each with its own lock.
+struct WindowSetEntry {
+  std::string hash, dir;
+  Json section;
+  std::mutex mu;
+  bool loaded = false;
+  data::WindowSet train, test;
+};
+
+void build_window_set(WindowSetEntry& e, const std::vector<std::string>& inputs) {
+  const fs::path dir(e.dir);
+  if (fs::is_regular_file(dir / "report.json") && fs::is_regular_file(dir / "train.safetensors") &&
+      fs::is_regular_file(dir / "test.safetensors"))
+    return;  // a finished earlier build: report.json is written last
+  // Built beside its place and renamed into it, so an interrupted build leaves no half set.
+  const fs::path tmp = dir.parent_path() / (".tmp-" + dir.filename().string() + "-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  fs::remove_all(dir, ec);
+  fs::create_directories(tmp, ec);
+  if (ec) throw DataError(tmp.string() + ": cannot create the window folder (" + ec.message() + ")");
+  spdlog::info("sweep: windowing {} logs for window set {} (n = {})", inputs.size(), e.hash.substr(0, 16),
+               e.section.value("n", 0));
+  try {
+    run_window_command(Json{{"window", e.section}}, inputs, tmp.string());
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  fs::rename(tmp, dir, ec);
+  if (ec) throw DataError(e.dir + ": cannot move the window set into place (" + ec.message() + ")");
+}
+
+const WindowSetEntry& window_set(WindowSetEntry& e, const std::vector<std::string>& inputs) {
+  std::lock_guard<std::mutex> lock(e.mu);
+  if (!e.loaded) {
+    if (!inputs.empty()) build_window_set(e, inputs);
+    auto folder = load_window_folder(e.dir);
+    e.train = std::move(folder.train);
+    e.test = std::move(folder.test);
+    e.loaded = true;
+  }
+  return e;
+}
+
+// A configuration of the plan: what its row shows besides the aggregate.
+Json configuration_info(const std::string& id, const SweepPoint& point, const Json& model_config, std::int64_t parameters) {
+  Json model = model_hyperparameters(model_config);
+  model["type"] = model_config.value("type", Json());
+  model["parameters"] = parameters;
+  return {{"id", id}, {"index", point.index}, {"params", point.params}, {"model", model}};
+}
+
+// One row per configuration with at least one trial in `run` (a shard: only its own).
+Json sweep_rows(const Json& configurations, const TrialRun& run) {
+  std::map<std::string, const TrialResult*> last_ok;
+  std::map<std::string, bool> present;
+  for (const auto& t : run.trials) {
+    present[t.spec.group] = true;
+    if (t.record.value("status", "") == "ok") last_ok[t.spec.group] = &t;
+  }
+  Json table = Json::array();
+  for (const auto& c : configurations) {
+    const std::string id = c.at("id").get<std::string>();
+    if (!present.count(id)) continue;
+    Json row = aggregate_group(run, id, row_metric_keys(), kRowTimings);
+    row["id"] = id;
+    row["index"] = c.at("index");
+    row["params"] = c.at("params");
+    row["model"] = c.at("model");
+    row["windows"] = {{"train", nullptr}, {"test", nullptr}};
+    if (last_ok.count(id)) {
+      const Json& r = last_ok[id]->record;
+      if (r.contains("model")) {
+        Json model = model_hyperparameters(r["model"]);
+        model["type"] = r["model"].value("type", Json());
+        model["parameters"] = r["model"].value("parameters", c["model"]["parameters"]);
+        row["model"] = model;
+      }
+      row["windows"] = {{"train", r.contains("training") ? r["training"].value("train_windows", Json()) : Json()},
+                        {"test", r.value("test_windows", Json())}};
+    }
+    table.push_back(row);
+  }
+  return table;
+}
+
+Json best_rows(const Json& table) {
+  Json best = Json::object();
+  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Seeds)) {
+    if (!m.lower_is_better) continue;
+    const Json* pick = nullptr;
+    double value = 0.0;
+    for (const auto& row : table) {
+      const Json mean = row["metrics"][m.key].value("mean", Json());
+      if (!mean.is_number()) continue;
+      const double v = mean.get<double>();
+      if (!pick || (*m.lower_is_better ? v < value : v > value)) {
+        pick = &row;
+        value = v;
+      }
+    }
+    if (pick) best[m.key] = {{"id", (*pick)["id"]}, {"params", (*pick)["params"]}, {"mean", value},
+                             {"lower_is_better", *m.lower_is_better}};
+  }
+  return best;
+}
+
+// The table, the best rows and the files, for a run and for a merge alike.
+void write_sweep_outputs(SweepRun& out, const TrialRun& run, const Json& results_base, const std::string& out_dir) {
+  out.table = sweep_rows(results_base.at("configurations"), run);
+  out.trained = run.run;
+  out.reused = run.reused;
+  Json trial_list = Json::array();
+  for (const auto& t : run.trials)
+    trial_list.push_back({{"trial", t.spec.id}, {"file", fs::path(t.path).lexically_relative(out_dir).string()},
+                          {"reused", t.reused}, {"config_hash", t.hash}, {"status", t.record.value("status", "")}});
+  Json results = results_base;
+  results["table"] = out.table;
+  results["best"] = best_rows(out.table);
+  results["trials"] = trial_list;
+  results["trained"] = out.trained;
+  results["reused"] = out.reused;
+  out.report.results() = results;
+  out.report.timings()["trials_train_s"] = run.run_train_s;
+  out.report.finish();
+  const auto varied = results.at("varied").get<std::vector<std::string>>();
+  io::write_file_atomic((fs::path(out_dir) / "sweep.csv").string(), sweep_csv(out.table, varied));
+  io::write_file_atomic((fs::path(out_dir) / "sweep.md").string(), sweep_markdown(out.table, out.to_report()["results"]));
+  out.report.write((fs::path(out_dir) / "sweep.json").string());
+}
+
+}  // namespace
+
+SweepRun run_sweep(const Json& config, const SweepData& data, const std::string& out_dir, const SweepCallbacks& callbacks) {
+  const bool from_logs = data.data_dir.empty();
+  if (from_logs == data.inputs.empty()) throw ConfigError("sweep: give either a window folder (--data) or segmented logs (--input)");
+  std::vector<const params::Section*> base = {&train::train_section(), &metrics::eval_section()};
+  if (from_logs) base.insert(base.begin(), &data::window_section());
+  const auto sc = sweep_config_from_json(config.value("sweep", Json::object()), {&data::window_section(),
+                                                                                   &train::train_section(),
+                                                                                   &metrics::eval_section()});
+  for (const auto& axis : sc.grid)
+    if (!from_logs && axis.key.rfind("window.", 0) == 0)
+      throw ConfigError("/sweep/grid/" + axis.key + ": a window key needs the segmented logs (--input), not a window folder (--data)");
+  const auto points = sweep_points(sc);
+
+  Json base_config = {{"train", params::with_defaults(train::train_section(), config.value("train", Json::object()))},
+                      {"eval", params::with_defaults(metrics::eval_section(), config.value("eval", Json::object()))}};
+  if (from_logs) base_config["window"] = params::with_defaults(data::window_section(), config.value("window", Json::object()));
+
+  // What determines the data: the window folder's files, or the logs (hashed once).
+  SweepRun out;
+  auto& report = out.report;
+  std::map<std::string, std::unique_ptr<WindowSetEntry>> sets;
+  std::unique_ptr<WindowFolder> folder;
+  std::string inputs_hash;
+  if (from_logs) {
+    Json shas = Json::array();
+    for (const auto& p : data.inputs) {
+      if (!fs::is_regular_file(p)) throw DataError(p + ": no such file");
+      const std::string sha = sha256_file_hex(p);
+      shas.push_back(sha);
+      report.add_input_hashed(p, sha);
+    }
+    inputs_hash = io::canonical_dump(shas);
+  } else {
+    folder = std::make_unique<WindowFolder>(load_window_folder(data.data_dir));
+    report.add_input_hashed(folder->train_path, folder->train_sha, folder->train.count);
+    report.add_input_hashed(folder->test_path, folder->test_sha, folder->test.count);
+  }
+  const std::string folder_hash =
+      folder ? sha256_hex(io::canonical_dump(Json{{"train_sha256", folder->train_sha}, {"test_sha256", folder->test_sha}})) : "";
+
+  // The plan: every configuration's model checked (ConfigError naming it) before any work.
+  std::vector<TrialSpec> specs;
+  Json configurations = Json::array();
+  for (const auto& point : points) {
+    const std::string id = point_id(point, sc.grid);
+    const Json cfg = apply_point(base_config, point);
+    Json train = cfg["train"];
+    train["threads"] = 1;
+    std::string data_hash, data_dir;
+    std::int64_t features = 0, steps = 0, count = 1;
+    if (from_logs) {
+      const Json window = cfg["window"];
+      const auto wc = data::window_config_from_json(window);
+      const std::string hash = sha256_hex(io::canonical_dump(
+          Json{{"window", window}, {"inputs", inputs_hash}, {"feature_definition_version", data::kFeatureDefinitionVersion}}));
+      if (!sets.count(hash)) {
+        auto e = std::make_unique<WindowSetEntry>();
+        e->hash = hash;
+        e->dir = (fs::path(out_dir) / "windows" / hash.substr(0, 16)).string();
+        e->section = window;
+        sets[hash] = std::move(e);
+      }
+      data_hash = hash;
+      data_dir = sets[hash]->dir;
+      features = static_cast<std::int64_t>(data::resolve_features(window.at("features"), "/window/features").size());
+      steps = wc.n - 1;
+    } else {
+      data_hash = folder_hash;
+      data_dir = data.data_dir;
+      features = folder->train.features;
+      steps = folder->train.steps;
+      count = folder->train.count;
+    }
+    double cost = 0.0;
+    int epochs = 0;
+    Json model_config;
+    std::int64_t parameters = 0;
+    try {
+      const auto tc = train::train_config_from_json(train);
+      model_config = train::model_config(tc, features, steps);
+      const auto probe = models::make_model<float>(model_config, 0);
+      parameters = probe->num_params();
+      model_config = probe->config();
+      epochs = tc.epochs;
+      // Forward multiply-adds of the whole trial (per window, when the count is not known yet).
+      cost = probe->macs_per_window() * double(tc.epochs) * double(count);
+    } catch (const ConfigError& e) {
+      throw ConfigError("sweep configuration " + id + " (" + point.params.dump() + "): " + e.what());
+    }
+    configurations.push_back(configuration_info(id, point, model_config, parameters));
+    for (const auto seed : sc.seeds) {
+      TrialSpec t;
+      t.id = id + "-seed" + std::to_string(seed);
+      t.group = id;
+      t.seed = seed;
+      t.sections = {{"train", train}, {"eval", cfg["eval"]}};
+      if (from_logs) t.sections["window"] = cfg["window"];
+      t.sections["train"]["seed"] = seed;
+      t.cost = cost;
+      t.work = epochs;
+      t.data = data_dir;
+      t.data_hash = data_hash;
+      specs.push_back(std::move(t));
+    }
+  }
+  if (folder) {
+    auto e = std::make_unique<WindowSetEntry>();
+    e->hash = folder_hash;
+    e->dir = data.data_dir;
+    e->train = std::move(folder->train);
+    e->test = std::move(folder->test);
+    e->loaded = true;
+    sets[folder_hash] = std::move(e);
+  }
+  spdlog::info("sweep: {} configurations x {} seeds, shard {}/{}, {} window set(s)", points.size(), sc.seeds.size(),
+               sc.shard_index, sc.shard_count, sets.size());
+
+  const auto options = engine_options(out_dir, sc.jobs, sc.shard_index, sc.shard_count);
+  const auto eval_config = metrics::eval_config_from_json(base_config["eval"]);
+  TrialEngineCallbacks engine_callbacks;
+  engine_callbacks.on_trial = callbacks.on_trial;
+  engine_callbacks.on_work = callbacks.on_epoch;
+  const auto run = run_trials(
+      specs, options,
+      [&](const TrialSpec& spec, const std::function<void()>& epoch_done) {
+        const auto& set = window_set(*sets.at(spec.data_hash), data.inputs);
+        Json trial_config = {{"train", spec.sections["train"]}};
+        for (const char* s : {"clean", "segment"})
+          if (config.contains(s)) trial_config[s] = config[s];
+        return train_and_score(trial_config, set.train, set.test, metrics::eval_config_from_json(spec.sections["eval"]),
+                               epoch_done);
+      },
+      engine_callbacks);
+  (void)eval_config;  // validated before any work
+
+  Json window_sets = Json::array();
+  for (const auto& [hash, e] : sets)
+    window_sets.push_back({{"hash", hash}, {"dir", e->dir}, {"n", e->loaded ? Json(e->train.n) : Json()}});
+  std::vector<std::string> varied;
+  for (const auto& axis : sc.grid) varied.push_back(axis.key);
+  Json plan = Json::array();
+  for (const auto& s : specs) plan.push_back(spec_to_json(s));
+  report.set_config(config);
+  report.set_threads(sc.jobs);
+  const Json results_base = {{"varied", varied},
+                             {"configurations", configurations},
+                             {"seeds", sc.seeds},
+                             {"shard", std::to_string(sc.shard_index) + "/" + std::to_string(sc.shard_count)},
+                             {"plan_hash", plan_hash(specs, options)},
+                             {"plan", plan},
+                             {"data", from_logs ? Json(data.inputs) : Json(data.data_dir)},
+                             {"window_sets", window_sets}};
+  write_sweep_outputs(out, run, results_base, out_dir);
+  return out;
+}
+
+SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
+  if (shard_dirs.empty()) throw ConfigError("sweep merge: no shard output given");
+  std::vector<Json> shards;
+  for (const auto& dir : shard_dirs) {
+    const std::string path = (fs::path(dir) / "sweep.json").string();
+    if (!fs::is_regular_file(path)) throw ConfigError(path + ": missing (not the output of `wavedir sweep`)");
+    Json j;
+    try {
+      j = Json::parse(io::read_file(path));
+    } catch (const std::exception& e) {
+      throw DataError(path + ": unreadable (" + std::string(e.what()) + ")");
+    }
+    if (j.value("command", "") != "sweep" || !j.contains("results") || !j["results"].contains("plan_hash"))
+      throw ConfigError(path + ": not the report of `wavedir sweep`");
+    if (!shards.empty() && j["results"]["plan_hash"] != shards.front()["results"]["plan_hash"])
+      throw ConfigError(path + ": a shard of another sweep (plan hash " + j["results"]["plan_hash"].get<std::string>().substr(0, 12) +
+                        ", " + shard_dirs.front() + " has " +
+                        shards.front()["results"]["plan_hash"].get<std::string>().substr(0, 12) +
+                        "): shards merge only when their config, grid, seeds and data are the same");
+    shards.push_back(std::move(j));
+  }
+  const Json& first = shards.front();
+  std::vector<TrialSpec> specs;
+  for (const auto& s : first["results"]["plan"]) specs.push_back(spec_from_json(s));
+  const int jobs = first.value("threads", 1);
+  const auto options = engine_options(out_dir, jobs, 1, 1);
+  if (plan_hash(specs, options) != first["results"]["plan_hash"])
+    throw DataError(shard_dirs.front() + "/sweep.json: its plan does not match its plan hash (edited by hand?)");
+  std::vector<std::string> trial_dirs;
+  for (const auto& dir : shard_dirs) trial_dirs.push_back((fs::path(dir) / "trials").string());
+  const auto run = collect_trials(specs, options, trial_dirs);
+
+  SweepRun out;
+  Json config = first.value("config", Json::object());
+  if (config.contains("sweep")) config["sweep"]["shard"] = "1/1";
+  out.report.set_config(config);
+  out.report.set_threads(jobs);
+  for (const auto& in : first.value("inputs", Json::array()))
+    out.report.add_input_hashed(in.value("path", ""), in.value("sha256", ""),
+                                in.contains("rows") && in["rows"].is_number_integer()
+                                    ? std::optional<std::int64_t>(in["rows"].get<std::int64_t>())
+                                    : std::nullopt);
+  Json results_base = first["results"];
+  for (const char* k : {"table", "best", "trials", "trained", "reused"}) results_base.erase(k);
+  results_base["shard"] = "1/1";
+  results_base["merged_from"] = shard_dirs;
+  write_sweep_outputs(out, run, results_base, out_dir);
+  return out;
+}
+
+}  // namespace wavedir::experiment

@@ -1,0 +1,233 @@
+#include "wavedir/experiment/sweep_params.hpp"
+
+#include <algorithm>
+#include <regex>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/rng.hpp"
+
+namespace wavedir::experiment {
+
+namespace {
+
+using params::Json;
+using params::Type;
+
+// The paper's Table II columns, in its order: they lead the plan and the tables.
+const std::vector<std::string>& table2_keys() {
+  static const std::vector<std::string> keys = {"window.n", "train.model.hidden", "train.model.layers", "train.lr"};
+  return keys;
+}
+
+std::optional<std::string> check_grid(const Json& v) {
+  if (!v.is_object())
+    return "must be an object of dotted config keys to lists of values ({\"train.lr\": [0.001, 0.0001]})";
+  for (auto it = v.begin(); it != v.end(); ++it)
+    if (!it.value().is_array() || it.value().empty()) return "\"" + it.key() + "\": expected a non-empty list of values";
+  return std::nullopt;
+}
+
+std::optional<std::string> check_seeds(const Json& v) {
+  bool ok = v.is_array() && !v.empty();
+  std::vector<long long> seen;
+  if (ok)
+    for (const auto& e : v) {
+      ok = ok && e.is_number_integer() && e.get<long long>() >= 0 &&
+           std::find(seen.begin(), seen.end(), e.get<long long>()) == seen.end();
+      if (ok) seen.push_back(e.get<long long>());
+    }
+  if (!ok) return "must be a non-empty list of distinct integers >= 0";
+  return std::nullopt;
+}
+
+std::optional<std::string> check_sample(const Json& v) {
+  if (v.is_null()) return std::nullopt;
+  const std::string shape = "must be null (the whole grid) or {\"method\": \"random\", \"trials\": K >= 1, \"seed\": S >= 0}";
+  if (!v.is_object()) return shape;
+  for (auto it = v.begin(); it != v.end(); ++it)
+    if (it.key() != "method" && it.key() != "trials" && it.key() != "seed")
+      return "unknown key \"" + it.key() + "\": " + shape;
+  if (v.value("method", Json("random")) != "random") return "method: only \"random\" is available";
+  if (!v.contains("trials") || !v["trials"].is_number_integer() || v["trials"].get<long long>() < 1) return shape;
+  if (v.contains("seed") && !(v["seed"].is_number_integer() && v["seed"].get<long long>() >= 0)) return shape;
+  return std::nullopt;
+}
+
+std::optional<std::string> check_shard(const Json& v) {
+  if (!v.is_string()) return "expected \"K/N\"";
+  try {
+    parse_shard(v.get<std::string>());
+  } catch (const ConfigError& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
+params::Section make_section() {
+  params::Section s;
+  s.name = "sweep";
+  s.help =
+      "A hyperparameter grid (the paper's Table II): every configuration of `grid` trained once per seed from the "
+      "window, train and eval sections, in parallel, resumable and shardable trials";
+  s.params.push_back({"grid", Type::Json, Json::object(), {}, {}, {},
+                      "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a "
+                      "configuration. Keys under window. need the segmented logs (--input)",
+                      check_grid});
+  s.params.push_back({"seeds", Type::Json, Json::array({0}), {}, {}, {},
+                      "repeats: each sets train.seed (the split keeps window.split.seed); rows give mean and sample std",
+                      check_seeds});
+  s.params.push_back({"sample", Type::Json, Json(), {}, {}, {},
+                      "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations drawn "
+                      "from the grid without replacement",
+                      check_sample});
+  s.params.push_back({"jobs", Type::Int, 1, 1.0, 256.0, {},
+                      "trials trained at once, each on one thread (--jobs); the results do not depend on it", {}});
+  s.params.push_back({"shard", Type::String, "1/1", {}, {}, {},
+                      "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; "
+                      "`wavedir sweep merge` combines the shards",
+                      check_shard});
+  return s;
+}
+
+int table2_rank(const std::string& key) {
+  const auto& keys = table2_keys();
+  const auto it = std::find(keys.begin(), keys.end(), key);
+  return it == keys.end() ? static_cast<int>(keys.size()) : static_cast<int>(it - keys.begin());
+}
+
+std::vector<std::string> declared_keys(const std::vector<const params::Section*>& sections) {
+  std::vector<std::string> keys;
+  for (const auto* s : sections)
+    for (const auto& p : s->params) keys.push_back(s->name + "." + p.name);
+  return keys;
+}
+
+Json::json_pointer pointer_of(const std::string& dotted) {
+  std::string p;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = dotted.find('.', start);
+    p += "/" + dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return Json::json_pointer(p);
+}
+
+}  // namespace
+
+const params::Section& sweep_section() {
+  static const params::Section section = make_section();
+  return section;
+}
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  static const std::regex re("^([0-9]{1,6})/([0-9]{1,6})$");
+  std::smatch m;
+  if (std::regex_match(text, m, re)) {
+    const int k = std::stoi(m[1]), n = std::stoi(m[2]);
+    if (n >= 1 && k >= 1 && k <= n) return {k, n};
+  }
+  throw ConfigError("sweep.shard: \"" + text + "\": expected K/N with 1 <= K <= N (\"2/4\")");
+}
+
+SweepConfig sweep_config_from_json(const Json& given, const std::vector<const params::Section*>& base_sections) {
+  const auto& section = sweep_section();
+  const auto problems = params::validate({&section}, Json{{"sweep", given}}, "sweep config");
+  std::vector<std::string> errors;
+  for (const auto& p : problems) errors.push_back(p.pointer + ": " + p.message);
+  const Json s = problems.empty() ? params::with_defaults(section, given) : Json();
+  SweepConfig c;
+  if (!s.is_null()) {
+    c.seeds = s.at("seeds").get<std::vector<std::uint64_t>>();
+    c.jobs = s.at("jobs").get<int>();
+    std::tie(c.shard_index, c.shard_count) = parse_shard(s.at("shard").get<std::string>());
+    if (!s.at("sample").is_null()) c.sample = SweepSample{s["sample"]["trials"].get<int>(), s["sample"].value("seed", 0ULL)};
+
+    if (s.at("grid").empty())
+      errors.push_back("/sweep/grid: empty; give the keys to vary ({\"train.lr\": [0.001, 0.0001]})");
+    const auto known = declared_keys(base_sections);
+    for (auto it = s.at("grid").begin(); it != s.at("grid").end(); ++it) {
+      const std::string& key = it.key();
+      const std::string at = "/sweep/grid/" + key;
+      if (key == "train.seed" || key == "train.threads") {
+        errors.push_back(at + ": set by the sweep itself (" +
+                         std::string(key == "train.seed" ? "the seeds are sweep.seeds" : "each trial runs on one thread") + ")");
+        continue;
+      }
+      const params::Param* p = params::find_param(base_sections, key);
+      if (!p) {
+        std::string msg = at + ": unknown key \"" + key + "\"";
+        const auto near = params::did_you_mean(key, known);
+        if (!near.empty()) msg += " (did you mean \"" + near + "\"?)";
+        errors.push_back(msg + "; a grid key names a parameter of the window, train or eval section");
+        continue;
+      }
+      const std::string section_name = key.substr(0, key.find('.'));
+      const params::Section* sec = nullptr;
+      for (const auto* b : base_sections)
+        if (b->name == section_name) sec = b;
+      SweepAxis axis{key, {}};
+      for (std::size_t i = 0; i < it.value().size(); ++i) {
+        const Json& value = it.value()[i];
+        Json one = Json::object();
+        one[pointer_of(key)] = value;
+        for (const auto& q : params::validate({sec}, one, "sweep.grid"))
+          errors.push_back(at + "/" + std::to_string(i) + ": " + key + " = " + value.dump() + ": " + q.message);
+        if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
+          errors.push_back(at + "/" + std::to_string(i) + ": " + key + " = " + value.dump() + " is listed twice");
+        axis.values.push_back(value);
+      }
+      c.grid.push_back(std::move(axis));
+    }
+    std::stable_sort(c.grid.begin(), c.grid.end(), [](const SweepAxis& a, const SweepAxis& b) {
+      const int ra = table2_rank(a.key), rb = table2_rank(b.key);
+      return ra != rb ? ra < rb : a.key < b.key;
+    });
+  }
+  if (!errors.empty()) {
+    std::string msg;
+    for (const auto& e : errors) msg += (msg.empty() ? "" : "; ") + e;
+    throw ConfigError(msg);
+  }
+  return c;
+}
+
+std::vector<SweepPoint> sweep_points(const SweepConfig& config) {
+  std::size_t total = 1;
+  for (const auto& axis : config.grid) total *= axis.values.size();
+  std::vector<std::size_t> chosen(total);
+  for (std::size_t i = 0; i < total; ++i) chosen[i] = i;
+  if (config.sample) {
+    const auto k = static_cast<std::size_t>(config.sample->trials);
+    if (k > total)
+      throw ConfigError("/sweep/sample/trials: " + std::to_string(k) + " configurations asked from a grid of " +
+                        std::to_string(total));
+    Rng rng(config.sample->seed);
+    rng.shuffle(chosen);
+    chosen.resize(k);
+    std::sort(chosen.begin(), chosen.end());
+  }
+  std::vector<SweepPoint> out;
+  for (const std::size_t index : chosen) {
+    SweepPoint point;
+    point.index = index;
+    std::size_t rest = index;
+    // The last axis varies fastest.
+    for (std::size_t a = config.grid.size(); a-- > 0;) {
+      const auto& axis = config.grid[a];
+      point.params[axis.key] = axis.values[rest % axis.values.size()];
+      rest /= axis.values.size();
+    }
+    out.push_back(std::move(point));
+  }
+  return out;
+}
+
+Json apply_point(const Json& base, const SweepPoint& point) {
+  Json out = base;
+  for (auto it = point.params.begin(); it != point.params.end(); ++it) out[pointer_of(it.key())] = it.value();
+  return out;
+}
+
+}  // namespace wavedir::experiment

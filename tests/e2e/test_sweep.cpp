@@ -1,0 +1,195 @@
+// End to end: `wavedir sweep` on simulated pool-small logs with configs/sweep/smoke.json
+// (2 sequence sizes x 2 hidden sizes x 2 seeds, 2 epochs): the table, --jobs 1 = --jobs 2,
+// shards merged = the unsharded run, resuming after SIGINT and after SIGKILL, config errors
+// before any work.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+#include "temp_dir.hpp"
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using wavedir::test::run_wavedir;
+using wavedir::test::source_path;
+using wavedir::test::TempDir;
+
+namespace {
+
+// simulate pool-small -> clean -> segment: the --input arguments of the three segmented logs.
+std::string pool_small_segments(const TempDir& dir) {
+  REQUIRE(run_wavedir("simulate --config " + source_path("configs/sim/pool-small.json") + " --out " + dir.file("sim")).exit_code == 0);
+  std::string inputs;
+  for (const std::string name : {"traj_00", "traj_01", "traj_02"}) {
+    REQUIRE(run_wavedir("clean --config " + source_path("configs/clean/pool.json") + " --input " +
+                        dir.file("sim/" + name + ".csv") + " --out " + dir.file(name + ".c.csv"))
+                .exit_code == 0);
+    REQUIRE(run_wavedir("segment --config " + source_path("configs/segment/pool.json") + " --input " + dir.file(name + ".c.csv") +
+                        " --out " + dir.file(name + ".s.csv"))
+                .exit_code == 0);
+    inputs += " --input " + dir.file(name + ".s.csv");
+  }
+  return inputs;
+}
+
+std::string smoke(const std::string& inputs) { return "sweep --config " + source_path("configs/sweep/smoke.json") + inputs; }
+
+Json run_ok(const std::string& args) {
+  const auto r = run_wavedir(args);
+  INFO(args << "\n" << r.err);
+  REQUIRE(r.exit_code == 0);
+  return Json::parse(r.out);
+}
+
+Json sweep_json(const std::string& out) { return Json::parse(wavedir::test::read_text(out + "/sweep.json")); }
+
+// Every row's id, params and metrics (timings differ between runs by design).
+void check_same_table(const Json& a, const Json& b) {
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    INFO("row " << i);
+    CHECK(a[i]["id"] == b[i]["id"]);
+    CHECK(a[i]["params"] == b[i]["params"]);
+    CHECK(a[i]["metrics"] == b[i]["metrics"]);
+    CHECK(a[i]["seeds"] == b[i]["seeds"]);
+  }
+}
+
+// Runs `args` in the background, sends `signal` once the first trial file exists, returns the
+// exit status.
+int interrupt_after_first_trial(const std::string& args, const std::string& out, const std::string& signal, const TempDir& dir) {
+  const std::string script = std::string(WAVEDIR_BINARY) + " " + args + " >/dev/null 2>&1 & pid=$!; " +
+                             "for i in $(seq 1 3000); do ls " + out + "/trials/*.json >/dev/null 2>&1 && break; sleep 0.01; done; " +
+                             "{ kill -" + signal + " $pid; wait $pid; echo $? > " + dir.file("rc") + "; } 2>/dev/null";
+  std::string quoted;
+  for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  REQUIRE(std::system(("bash -c '" + quoted + "'").c_str()) == 0);
+  return std::stoi(wavedir::test::read_text(dir.file("rc")));
+}
+
+}  // namespace
+
+TEST_CASE("wavedir sweep: the table, --jobs 1 = --jobs 2, shards merged = the unsharded run", "[e2e][sweep]") {
+  TempDir dir;
+  const auto inputs = pool_small_segments(dir);
+  const Json full = run_ok(smoke(inputs) + " --jobs 2 --out " + dir.file("full"));
+  CHECK(full["command"] == "sweep");
+  CHECK(full["threads"] == 2);
+  const auto& results = full["results"];
+  CHECK(results["trained"] == 8);
+  CHECK(results["varied"] == Json{"window.n", "train.model.hidden"});
+  const auto& table = results["table"];
+  REQUIRE(table.size() == 4);
+  // Plan order: n slowest.
+  CHECK(table[0]["params"] == Json{{"window.n", 6}, {"train.model.hidden", 4}});
+  CHECK(table[1]["params"] == Json{{"window.n", 6}, {"train.model.hidden", 8}});
+  CHECK(table[3]["params"] == Json{{"window.n", 10}, {"train.model.hidden", 8}});
+  for (const auto& row : table) {
+    CHECK(row["trials_ok"] == 2);
+    CHECK(row["seeds"] == Json{0, 1});
+    CHECK(row["metrics"]["angular_score_deg"]["values"].size() == 2);
+    CHECK(row["metrics"]["mape_pct"]["mean"].is_number());
+    CHECK_FALSE(row["metrics"].contains("train_s"));
+    CHECK(row["timings"]["train_s"]["mean"].is_number());
+    CHECK(row["model"]["type"] == "lstm");
+    CHECK(row["model"]["hidden"] == row["params"]["train.model.hidden"]);
+  }
+  // LSTM parameters: 4 (h (F + h + 2) ... ) differ with the hidden size only, not with n.
+  CHECK(table[0]["model"]["parameters"] == table[2]["model"]["parameters"]);
+  CHECK(table[0]["model"]["parameters"] != table[1]["model"]["parameters"]);
+  // Fewer windows fit with the longer sequence.
+  CHECK(table[2]["windows"]["train"].get<int>() < table[0]["windows"]["train"].get<int>());
+  CHECK(results["best"]["angular_score_deg"]["params"].is_object());
+  // Two window sets (n = 6 and 10) for four configurations.
+  CHECK(results["window_sets"].size() == 2);
+  int sets = 0;
+  for (const auto& e : fs::directory_iterator(dir.file("full/windows"))) sets += e.path().filename().string()[0] != '.';
+  CHECK(sets == 2);
+  for (const char* f : {"sweep.json", "sweep.csv", "sweep.md"}) CHECK(fs::exists(dir.file("full/" + std::string(f))));
+  const auto md = wavedir::test::read_text(dir.file("full/sweep.md"));
+  CHECK(md.find("| Sequence size n | Hidden | MAPE (%) | Angular score") != std::string::npos);
+  CHECK(sweep_json(dir.file("full"))["results"]["table"] == table);
+
+  // One job: the same table.
+  const Json one = run_ok(smoke(inputs) + " --jobs 1 --out " + dir.file("one"));
+  check_same_table(one["results"]["table"], table);
+
+  // Two shards, each with its own trials only, then merged.
+  int shard_trials = 0;
+  for (const std::string k : {"1", "2"}) {
+    const Json s = run_ok(smoke(inputs) + " --shard " + k + "/2 --out " + dir.file("s" + k));
+    CHECK(s["results"]["shard"] == k + "/2");
+    CHECK(s["results"]["trials"].size() == 4);
+    shard_trials += s["results"]["trained"].get<int>();
+    int ok = 0;
+    for (const auto& row : s["results"]["table"]) ok += row["trials_ok"].get<int>();
+    CHECK(ok == 4);
+  }
+  CHECK(shard_trials == 8);
+  const Json merged = run_ok("sweep merge --out " + dir.file("merged") + " " + dir.file("s1") + " " + dir.file("s2"));
+  CHECK(merged["results"]["shard"] == "1/1");
+  check_same_table(merged["results"]["table"], table);
+  CHECK(merged["results"]["best"] == results["best"]);
+  CHECK(fs::exists(dir.file("merged/sweep.md")));
+
+  // A rerun reuses every trial.
+  const Json again = run_ok(smoke(inputs) + " --out " + dir.file("full"));
+  CHECK(again["results"]["trained"] == 0);
+  CHECK(again["results"]["reused"] == 8);
+  check_same_table(again["results"]["table"], table);
+
+  // A shard of another sweep (other epochs) is refused, naming the folder; a missing shard too.
+  run_ok(smoke(inputs) + " --set train.epochs=1 --shard 2/2 --out " + dir.file("other"));
+  auto r = run_wavedir("sweep merge --out " + dir.file("bad") + " " + dir.file("s1") + " " + dir.file("other"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("another sweep") && Catch::Contains(dir.file("other")));
+  r = run_wavedir("sweep merge --out " + dir.file("bad2") + " " + dir.file("s1"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("did not finish"));
+}
+
+TEST_CASE("a sweep stopped by SIGINT or SIGKILL and rerun ends with the uninterrupted table", "[e2e][sweep]") {
+  TempDir dir;
+  const auto inputs = pool_small_segments(dir);
+  const std::string args = smoke(inputs) + " --set train.epochs=6";
+  const Json whole = run_ok(args + " --out " + dir.file("whole"));
+
+  for (const std::string signal : {"INT", "KILL"}) {
+    INFO("SIG" << signal);
+    const std::string out = dir.file("cut-" + signal);
+    const int rc = interrupt_after_first_trial(args + " --out " + out, out, signal, dir);
+    CHECK(rc == (signal == "INT" ? 130 : 128 + 9));
+    CHECK_FALSE(fs::exists(out + "/sweep.json"));
+    const Json resumed = run_ok(args + " --out " + out);
+    CHECK(resumed["results"]["reused"].get<int>() >= 1);
+    CHECK(resumed["results"]["trained"].get<int>() + resumed["results"]["reused"].get<int>() == 8);
+    check_same_table(resumed["results"]["table"], whole["results"]["table"]);
+  }
+}
+
+TEST_CASE("wavedir sweep refuses a bad grid before any work, exit 2", "[e2e][sweep]") {
+  TempDir dir;
+  const std::string any_file = source_path("configs/sweep/smoke.json");
+  auto r = run_wavedir("sweep --config " + any_file + " --set 'sweep.grid={\"train.model.hiden\": [10, 20]}' --input " +
+                       any_file + " --out " + dir.file("out"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/sweep/grid/train.model.hiden") && Catch::Contains("did you mean \"train.model.hidden\""));
+  CHECK_FALSE(fs::exists(dir.file("out")));
+  r = run_wavedir("sweep --set 'sweep.grid={\"train.lr\": [0.001, -1]}' --input " + any_file + " --out " + dir.file("out"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/sweep/grid/train.lr/1") && Catch::Contains("train.lr = -1"));
+  // A window key needs the logs, not a window folder.
+  r = run_wavedir("sweep --config " + any_file + " --data " + source_path("configs") + " --out " + dir.file("out"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/sweep/grid/window.n") && Catch::Contains("--input"));
+  r = run_wavedir("sweep --config " + any_file + " --input " + any_file + " --shard 3/2 --out " + dir.file("out"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("sweep.shard"));
+  r = run_wavedir("sweep --config " + any_file + " --out " + dir.file("out"));
+  CHECK(r.exit_code == 2);
+  CHECK_FALSE(fs::exists(dir.file("out")));
+}

@@ -1,0 +1,122 @@
+// The sweep section: grid validation before any work, the plan order of the configurations,
+// the random sample, --shard parsing; and the engine's cost-balanced shards.
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/data/window.hpp"
+#include "wavedir/experiment/sweep_params.hpp"
+#include "wavedir/experiment/trial_engine.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/train/train_params.hpp"
+
+using Json = nlohmann::json;
+using namespace wavedir::experiment;
+
+namespace {
+
+std::vector<const wavedir::params::Section*> base() {
+  return {&wavedir::data::window_section(), &wavedir::train::train_section(), &wavedir::metrics::eval_section()};
+}
+
+std::string config_error(const Json& sweep) {
+  try {
+    sweep_config_from_json(sweep, base());
+  } catch (const wavedir::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("the paper's grid is planned in Table II order: n slowest, lr fastest", "[sweep]") {
+  const Json grid = {{"train.lr", {0.001, 0.0001}}, {"train.model.layers", {1, 5}}, {"window.n", {10, 20, 30}},
+                     {"train.model.hidden", {10, 20, 100}}};
+  const auto c = sweep_config_from_json({{"grid", grid}}, base());
+  REQUIRE(c.grid.size() == 4);
+  CHECK(c.grid[0].key == "window.n");
+  CHECK(c.grid[1].key == "train.model.hidden");
+  CHECK(c.grid[2].key == "train.model.layers");
+  CHECK(c.grid[3].key == "train.lr");
+  CHECK(c.seeds == std::vector<std::uint64_t>{0});
+  CHECK(c.jobs == 1);
+  const auto points = sweep_points(c);
+  REQUIRE(points.size() == 36);
+  CHECK(points[0].params == Json{{"window.n", 10}, {"train.model.hidden", 10}, {"train.model.layers", 1}, {"train.lr", 0.001}});
+  CHECK(points[1].params == Json{{"window.n", 10}, {"train.model.hidden", 10}, {"train.model.layers", 1}, {"train.lr", 0.0001}});
+  CHECK(points[2].params["train.model.layers"] == 5);
+  // index 35 = the last of every axis; index 13 = n 20 (13 / 12 = 1), hidden 10 (13 % 12 / 4 = 0),
+  // layers 1 (13 % 4 / 2 = 0), lr 0.0001 (13 % 2 = 1).
+  CHECK(points[35].params == Json{{"window.n", 30}, {"train.model.hidden", 100}, {"train.model.layers", 5}, {"train.lr", 0.0001}});
+  CHECK(points[13].params == Json{{"window.n", 20}, {"train.model.hidden", 10}, {"train.model.layers", 1}, {"train.lr", 0.0001}});
+  for (std::size_t i = 0; i < points.size(); ++i) CHECK(points[i].index == i);
+
+  const Json cfg = apply_point({{"train", {{"model", {{"type", "lstm"}, {"hidden", 20}}}, {"lr", 0.1}}}, {"window", {{"n", 5}}}},
+                               points[13]);
+  CHECK(cfg["window"]["n"] == 20);
+  CHECK(cfg["train"]["model"] == Json{{"type", "lstm"}, {"hidden", 10}, {"layers", 1}});
+  CHECK(cfg["train"]["lr"] == 0.0001);
+}
+
+TEST_CASE("a random sample draws distinct configurations, the same for the same seed", "[sweep]") {
+  const Json grid = {{"window.n", {10, 20, 30}}, {"train.lr", {0.001, 0.0001}}};
+  const auto a = sweep_points(sweep_config_from_json({{"grid", grid}, {"sample", {{"method", "random"}, {"trials", 4}, {"seed", 7}}}}, base()));
+  const auto b = sweep_points(sweep_config_from_json({{"grid", grid}, {"sample", {{"trials", 4}, {"seed", 7}}}}, base()));
+  REQUIRE(a.size() == 4);
+  std::set<std::size_t> seen;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].index == b[i].index);
+    CHECK(a[i].index < 6);
+    if (i > 0) CHECK(a[i].index > a[i - 1].index);  // still in plan order
+    seen.insert(a[i].index);
+  }
+  CHECK(seen.size() == 4);
+  CHECK_THROWS_WITH(sweep_points(sweep_config_from_json({{"grid", grid}, {"sample", {{"trials", 7}}}}, base())),
+                    Catch::Contains("/sweep/sample/trials") && Catch::Contains("grid of 6"));
+}
+
+TEST_CASE("grid keys and values are checked against the declarations, each problem named", "[sweep]") {
+  auto msg = config_error({{"grid", {{"train.model.hiden", {10, 20}}}}});
+  CHECK_THAT(msg, Catch::Contains("/sweep/grid/train.model.hiden") && Catch::Contains("did you mean \"train.model.hidden\""));
+  msg = config_error({{"grid", {{"window.n", {10, 1}}}}});
+  CHECK_THAT(msg, Catch::Contains("/sweep/grid/window.n/1") && Catch::Contains("window.n = 1"));
+  msg = config_error({{"grid", {{"train.lr", {0.001, "fast"}}}}});
+  CHECK_THAT(msg, Catch::Contains("/sweep/grid/train.lr/1") && Catch::Contains("\"fast\""));
+  msg = config_error({{"grid", {{"train.seed", {1, 2}}}}});
+  CHECK_THAT(msg, Catch::Contains("sweep.seeds"));
+  msg = config_error({{"grid", {{"train.lr", {0.001, 0.001}}}}});
+  CHECK_THAT(msg, Catch::Contains("listed twice"));
+  msg = config_error({{"grid", {{"train.lr", Json::array()}}}});
+  CHECK_THAT(msg, Catch::Contains("/sweep/grid") && Catch::Contains("non-empty list"));
+  CHECK_THAT(config_error(Json::object()), Catch::Contains("/sweep/grid: empty"));
+  msg = config_error({{"grid", {{"train.lr", {0.1}}}}, {"shard", "3/2"}});
+  CHECK_THAT(msg, Catch::Contains("/sweep/shard"));
+  CHECK(config_error({{"grid", {{"eval.mape_floor", {0.05, 0.1}}}}, {"seeds", {0, 1, 2}}, {"shard", "2/3"}}).empty());
+}
+
+TEST_CASE("parse_shard reads K of N", "[sweep]") {
+  CHECK(parse_shard("1/1") == std::make_pair(1, 1));
+  CHECK(parse_shard("3/8") == std::make_pair(3, 8));
+  for (const char* bad : {"0/2", "3/2", "2", "1/0", "a/b", "1/2/3", " 1/2"}) CHECK_THROWS_AS(parse_shard(bad), wavedir::ConfigError);
+}
+
+TEST_CASE("shards: counts differ by at most one, the cost is balanced costliest first", "[sweep][trial_engine]") {
+  std::vector<TrialSpec> specs;
+  for (double cost : {1.0, 8.0, 2.0, 7.0, 3.0, 3.0}) {
+    TrialSpec t;
+    t.id = "t" + std::to_string(specs.size());
+    t.cost = cost;
+    specs.push_back(t);
+  }
+  // Costliest first: t1 (8) -> 1, t3 (7) -> 2, t4 (3) -> 2 (7 < 8), t5 (3) -> 1 (8 < 10),
+  // t2 (2) -> 2 (10 < 11), t0 (1) -> 1 (shard 2 is full): 12 and 12.
+  CHECK(shard_assignment(specs, 2) == std::vector<int>{1, 1, 2, 2, 2, 1});
+  CHECK(shard_assignment(specs, 1) == std::vector<int>(6, 1));
+  // Three shards of two trials: t1 -> 1, t3 -> 2, t4 -> 3, t5 -> 3 (3 < 7), t2 -> 2 (7 < 8), t0 -> 1.
+  CHECK(shard_assignment(specs, 3) == std::vector<int>{1, 1, 2, 2, 3, 3});
+  // More shards than trials: one each, the rest empty.
+  const auto many = shard_assignment(specs, 8);
+  CHECK(std::set<int>(many.begin(), many.end()).size() == 6);
+}
