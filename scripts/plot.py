@@ -71,6 +71,62 @@ def plot_noise(study, out_dir, svg):
     return rows
 
 
+def plot_sweep(args):
+    """`plot.py sweep SWEEP_JSON --out DIR [--by KEY] [--svg]`: the paper's sequence-size figures,
+    boxplots of MAPE and of the angular score by n (or another varied key, --by) over the rows
+    of a `wavedir sweep` table (each row's mean over its seeds; one box per value, spread by the
+    other hyperparameters). Writes DIR/sweep_by_<key>.png (or .svg) and prints the Markdown table
+    of each box's median, quartiles and row count."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    with open(args.sweep) as f:
+        report = json.load(f)
+    if report.get("command") != "sweep":
+        raise SystemExit(f"plot.py sweep: {args.sweep} is not the report of `wavedir sweep`")
+    key = args.by
+    metrics = [("mape_pct", "MAPE (%)"), ("angular_score_deg", "angular score (deg)")]
+    boxes = {}  # value of the key -> metric -> row means
+    for row in report["results"]["table"]:
+        if key not in row["params"]:
+            raise SystemExit(f"plot.py sweep: the sweep does not vary {key} (varied: {', '.join(row['params'])})")
+        values = boxes.setdefault(row["params"][key], {m: [] for m, _ in metrics})
+        for m, _ in metrics:
+            mean = row["metrics"].get(m, {}).get("mean")
+            if mean is not None:
+                values[m].append(mean)
+    if not boxes:
+        raise SystemExit(f"plot.py sweep: {args.sweep} has no rows")
+    order = sorted(boxes, key=lambda v: (not isinstance(v, (int, float)), v if isinstance(v, (int, float)) else str(v)))
+    label = "sequence size n" if key == "window.n" else key
+    fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8), dpi=100)
+    for ax, (m, title) in zip(axes, metrics):
+        ax.boxplot([boxes[v][m] for v in order], labels=[str(v) for v in order])
+        ax.set_xlabel(label)
+        ax.set_ylabel(title)
+        ax.set_title(f"{title} by {label}")
+        ax.grid(alpha=0.3, axis="y")
+    fig.tight_layout()
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, f"sweep_by_{key.split('.')[-1]}." + ("svg" if args.svg else "png"))
+    fig.savefig(path)
+    print(f"plot.py: wrote {path}", file=sys.stderr)
+    print(f"| {label} | rows | MAPE median (%) | MAPE quartiles | angular score median (deg) | angular score quartiles |")
+    print("|---|---:|---:|---|---:|---|")
+    for v in order:
+        cells = []
+        for m, _ in metrics:
+            x = boxes[v][m]
+            if x:
+                q1, med, q3 = np.percentile(x, [25, 50, 75])
+                cells += [f"{med:.2f}", f"{q1:.2f} to {q3:.2f}"]
+            else:
+                cells += ["–", "–"]
+        print(f"| {v} | {len(boxes[v][metrics[0][0]])} | " + " | ".join(cells) + " |")
+    return 0
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -78,6 +134,12 @@ def main(argv):
     p.add_argument("study")
     p.add_argument("--out", required=True)
     p.add_argument("--svg", action="store_true")
+    p = sub.add_parser("sweep", help="boxplots of MAPE and angular score by n over a sweep's rows")
+    p.add_argument("sweep", metavar="SWEEP_JSON")
+    p.add_argument("--out", required=True)
+    p.add_argument("--by", default="window.n", help="the varied key of the boxes (default window.n)")
+    p.add_argument("--svg", action="store_true")
+    p.set_defaults(func=plot_sweep)
     args = parser.parse_args(argv)
     with open(args.study) as f:
         study = json.load(f)
