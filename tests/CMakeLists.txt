@@ -54,6 +54,12 @@ add_test(NAME architecture.layering
           -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering.cmake)
 set_tests_properties(architecture.layering PROPERTIES LABELS fast)
 
+# The sweep's Slurm scripts against a real one-node cluster (scripts/slurm/local-cluster.sh):
+# label slurm, skipped (77) with a message where slurm-wlm and munge cannot be installed.
+add_test(NAME slurm.sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_sweep_slurm.sh $<TARGET_FILE:wavedir>)
+set_tests_properties(slurm.sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 if(WAVEDIR_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
