@@ -155,7 +155,7 @@ TEST_CASE("wavedir sweep: the table, --jobs 1 = --jobs 2, shards merged = the un
 TEST_CASE("a sweep stopped by SIGINT or SIGKILL and rerun ends with the uninterrupted table", "[e2e][sweep]") {
   TempDir dir;
   const auto inputs = pool_small_segments(dir);
-  const std::string args = smoke(inputs) + " --set train.epochs=6";
+  const std::string args = smoke(inputs) + " --set train.epochs=20";
   const Json whole = run_ok(args + " --out " + dir.file("whole"));
 
   for (const std::string signal : {"INT", "KILL"}) {
