@@ -59,6 +59,11 @@ add_test(NAME figures.every_subcommand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_figures.sh $<TARGET_FILE:wavedir> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/figures_work)
 set_tests_properties(figures.every_subcommand PROPERTIES LABELS figures)
+# The sweep's Slurm scripts against a real one-node cluster (scripts/slurm/local-cluster.sh):
+# label slurm, skipped (77) with a message where slurm-wlm and munge cannot be installed.
+add_test(NAME slurm.sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_sweep_slurm.sh $<TARGET_FILE:wavedir>)
+set_tests_properties(slurm.sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 if(WAVEDIR_BUILD_BENCH)
   add_subdirectory(bench)

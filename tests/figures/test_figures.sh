@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ctest `figures`: every subcommand of scripts/plot.py on reports this test writes with the real
-# CLI (the committed pool-small logs, a few epochs), and every PNG must exist, be non-empty and
+# CLI (the committed pool-small logs, a few epochs; the smoke sweep), and every PNG must exist, be non-empty and
 # decode with matplotlib's imread. A broken figure fails CI.
 #   test_figures.sh WAVEDIR SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -25,6 +25,7 @@ $W eval --model "$work/lstm.safetensors" --data "$work/windows/test.safetensors"
 $W compare --config configs/compare/paper-table3.json --set train.epochs=1 --set 'compare.seeds=[0,1]' \
   --set 'compare.models=[{"type":"lstm"},{"type":"mlp","units":[16]}]' \
   --data "$work/windows" --out "$work/compare" --jobs 1 >/dev/null 2>&1
+$W sweep --config configs/sweep/smoke.json "${inputs[@]}" --out "$work/sweep" >/dev/null 2>&1
 
 expect=()
 run() {  # run SUBCOMMAND ARGS... -- FIGURE...
@@ -38,6 +39,7 @@ run train "$work/train.json" -- train_loss
 run eval "$work/predictions.csv" --report "$work/eval.json" -- eval_direction eval_scatter eval_sectors eval_track
 run compare "$work/compare/compare.json" -- compare
 run noise docs/figures/noise_study.json -- noise
+run sweep "$work/sweep/sweep.json" -- sweep_by_n
 # The sea figure's manifest (as scripts/sea_eval.sh writes it), over this test's predictions.
 cat > "$work/sea_manifest.json" <<JSON
 {"truth_deg": 290, "lines": [{"label": "LSTM, smoothed", "csv": "$work/predictions.csv", "time": "time",
