@@ -7,8 +7,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "stream_fixture.hpp"
 #include "synthetic.hpp"
 #include "wavedir/train/predict.hpp"
+#include "wavedir/train/predictor.hpp"
 #include "wavedir/train/trainer.hpp"
 
 namespace {
@@ -103,4 +105,26 @@ TEST_CASE("training steps and one-window predictions do not allocate", "[train][
   expect_no_allocation({{"type", "transformer"}, {"d_model", 128}, {"heads", 8}, {"ff", 512}, {"layers", 2}}, 29, 26);
   expect_no_allocation({{"type", "resnet18"}, {"width", 0.25}}, 9, 26);
   expect_no_allocation({{"type", "resnet18"}}, 9, 26);  // width 1.0: 512 x 1536 convolution products
+}
+
+TEST_CASE("streaming prediction does not allocate once its rings are warm: memory does not grow", "[train][alloc][predict]") {
+  for (const auto& model : {nlohmann::json{{"type", "lstm"}}, nlohmann::json{{"type", "mlp"}}}) {
+    INFO("model " << model.dump());
+    train::Predictor p(test::stream_checkpoint(model, 10), test::stream_log_columns(), "test");
+    // Warm: past the spike, stationary, speed and 16 s smoothing windows.
+    int i = 0;
+    for (; i < 400; ++i) p.push(test::stream_log_row(i / test::kStreamRateHz, 0.4, 1.0).data());
+    std::vector<std::vector<double>> rows;
+    for (int k = 0; k < 5000; ++k) rows.push_back(test::stream_log_row((i + k) / test::kStreamRateHz, 0.4, 1.0));
+    new_calls = 0;
+    malloc_calls = 0;
+    int estimates = 0;
+    counting = true;
+    for (const auto& r : rows) estimates += p.push(r.data()) != nullptr;
+    counting = false;
+    INFO("resets " << p.resets() << ", dropped " << nlohmann::json(p.dropped()).dump());
+    CHECK(estimates == 5000);
+    CHECK(new_calls == 0);
+    CHECK(malloc_calls == 0);
+  }
 }

@@ -156,6 +156,28 @@ void LstmModel<T>::forward_single(const T* x, T* out) {
   nn::linear_forward(out, h_last, head_w_, head_w_ + 2 * H, H, Index(2), Index(1));
 }
 
+template <typename T>
+void LstmModel<T>::project_row(const T* z, T* proj) {
+  if (single_generation_ != this->params_generation()) refresh_single();
+  nn::lstm_single_project(single_packed_[0], this->features_, hidden_, z, proj);
+}
+
+template <typename T>
+void LstmModel<T>::forward_projected(const T* const* proj, Index extra_col, const T* extra, T* out) {
+  if (single_generation_ != this->params_generation()) refresh_single();
+  const Index H = hidden_, Tn = this->steps_;
+  nn::lstm_single_forward_projected(single_packed_[0], this->features_, H, Tn, proj, extra_col, extra, s_seq_[0],
+                                    s_gates_, s_c_);
+  const T* input = s_seq_[0];
+  for (Index l = 1; l < layers_; ++l) {
+    T* seq = s_seq_[l % 2];
+    nn::lstm_single_forward(single_packed_[std::size_t(l)], H, H, Tn, input, seq, s_gates_, s_c_);
+    input = seq;
+  }
+  const T* h_last = s_seq_[(layers_ - 1) % 2] + (Tn - 1) * H;
+  nn::linear_forward(out, h_last, head_w_, head_w_ + 2 * H, H, Index(2), Index(1));
+}
+
 template class LstmModel<float>;
 template class LstmModel<double>;
 

@@ -137,13 +137,45 @@ void lstm_single_forward(const T* packed, Index input, Index hidden, Index steps
   }
 }
 
+template <typename T>
+void lstm_single_project(const T* packed, Index input, Index hidden, const T* z, T* proj) {
+  const Index H4 = 4 * hidden;
+  VecMap<T>(proj, H4).noalias() = ConstMatMap<T>(packed, H4, input) * ConstVecMap<T>(z, input);
+}
+
+template <typename T>
+void lstm_single_forward_projected(const T* packed, Index input, Index hidden, Index steps, const T* const* proj,
+                                   Index extra_col, const T* extra, T* h, T* gates, T* c_work) {
+  using Arr = Eigen::Map<Eigen::Array<T, Eigen::Dynamic, 1>>;
+  const Index H = hidden, H4 = 4 * H;
+  VecMap<T> g(gates, H4);
+  Arr gi(gates, 2 * H), gg(gates + 2 * H, H), go(gates + 3 * H, H), gf(gates + H, H), c(c_work, H);
+  const Arr ii(gates, H);
+  const ConstMatMap<T> Whh(packed + H4 * input, H4, H);
+  const ConstVecMap<T> bias(packed + H4 * (input + H), H4);
+  c.setZero();
+  for (Index t = 0; t < steps; ++t) {
+    g.noalias() = bias + ConstVecMap<T>(proj[t], H4);
+    if (extra) g.noalias() += extra[t] * ConstVecMap<T>(packed + H4 * extra_col, H4);
+    if (t > 0) g.noalias() += Whh * ConstVecMap<T>(h + (t - 1) * H, H);
+    gi = gi.logistic();  // i and f
+    gg = gg.tanh();
+    go = go.logistic();
+    c = gf * c + ii * gg;
+    Arr(h + t * H, H) = go * c.tanh();
+  }
+}
+
 #define WAVEDIR_INSTANTIATE(T)                                                                     \
   template void lstm_forward<T>(const LstmShape&, const T*, const LstmParams<T>&, const LstmCache<T>&); \
   template void lstm_backward<T>(const LstmShape&, const T*, const LstmParams<T>&, const LstmCache<T>&, \
                                  const T*, const T*, const T*, T*, T*, T*, const LstmGrads<T>&,       \
                                  const LstmBackwardWork<T>&);                                   \
   template void lstm_single_pack<T>(T*, Index, Index, const LstmParams<T>&);                         \
-  template void lstm_single_forward<T>(const T*, Index, Index, Index, const T*, T*, T*, T*);
+  template void lstm_single_forward<T>(const T*, Index, Index, Index, const T*, T*, T*, T*);                  \
+  template void lstm_single_project<T>(const T*, Index, Index, const T*, T*);                                 \
+  template void lstm_single_forward_projected<T>(const T*, Index, Index, Index, const T* const*, Index, const T*, \
+                                                 T*, T*, T*);
 WAVEDIR_INSTANTIATE(float)
 WAVEDIR_INSTANTIATE(double)
 #undef WAVEDIR_INSTANTIATE

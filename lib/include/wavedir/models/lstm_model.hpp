@@ -25,6 +25,14 @@ class LstmModel final : public Model<T> {
   void forward_single(const T* x, T* out) override;
   double macs_per_window() const override;
 
+  // Streaming (train::Predictor): the first layer's input projection of one standardized row
+  // z [F] -> proj [4H], computed once per row ...
+  void project_row(const T* z, T* proj);
+  // ... and forward_single from the steps' projections (proj[t] for step t), with feature
+  // `extra_col` of step t set to extra[t] (extra null: none); see
+  // nn::lstm_single_forward_projected. out[2] equals forward_single on the same window.
+  void forward_projected(const T* const* proj, Index extra_col, const T* extra, T* out);
+
   Index hidden() const { return hidden_; }
   Index layers() const { return layers_; }
 

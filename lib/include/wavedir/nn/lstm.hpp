@@ -89,6 +89,18 @@ void lstm_single_pack(T* packed, Index input, Index hidden, const LstmParams<T>&
 template <typename T>
 void lstm_single_forward(const T* packed, Index input, Index hidden, Index steps, const T* x, T* h, T* gates, T* c);
 
+// Streaming (one row at a time, each row in n - 1 overlapping windows): a row's input
+// projection is computed once, proj [4H] = W_ih z (no bias), from a packed layer ...
+template <typename T>
+void lstm_single_project(const T* packed, Index input, Index hidden, const T* z, T* proj);
+// ... and a window's first layer then runs from its steps' projections: step t's gate input is
+// bias + proj[t] + W_ih[:, extra_col] * extra[t] (extra null: no such term; it carries a
+// feature whose value depends on the window, left at zero in proj) + W_hh h_{t-1}. Equals
+// lstm_single_forward on the window with that feature set to extra[t]. Allocation-free.
+template <typename T>
+void lstm_single_forward_projected(const T* packed, Index input, Index hidden, Index steps, const T* const* proj,
+                                   Index extra_col, const T* extra, T* h, T* gates, T* c);
+
 // Forward multiply-adds per window (the FLOP convention of the PyTorch peer: 2 per MAC).
 inline double lstm_macs_per_window(Index input, Index hidden, Index steps) {
   return double(steps) * 4.0 * double(hidden) * double(input + hidden);
