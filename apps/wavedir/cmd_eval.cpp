@@ -12,6 +12,7 @@ void add_eval_command(CLI::App& app) {
     std::string model, format;
     std::vector<std::string> data;
     experiment::EvalOutputs outputs;
+    bool causal = false;
   };
   auto o = std::make_shared<Options>();
   const Sections sections = {&metrics::eval_section()};
@@ -24,11 +25,13 @@ void add_eval_command(CLI::App& app) {
   cmd->add_option("--format", o->format, "format file for logs from another export")->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", o->outputs.report, "report JSON to write")->required();
   cmd->add_option("--predictions", o->outputs.predictions, "per-window predictions CSV");
+  cmd->add_flag("--causal", o->causal,
+                 "score raw logs as `wavedir predict` streams them: causal cleaning, no segmentation, steady rows only");
   add_param_alias(cmd, o->common, "--reference-dir", "eval.reference_dir_deg");
   add_param_alias(cmd, o->common, "--smooth", "eval.smooth_s");
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
-    print_result(experiment::run_eval_command(o->model, o->data, o->format, config, o->outputs).to_report());
+    print_result(experiment::run_eval_command(o->model, o->data, o->format, config, o->outputs, o->causal).to_report());
   });
 }
 

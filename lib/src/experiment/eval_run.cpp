@@ -1,4 +1,5 @@
 #include "wavedir/experiment/eval_run.hpp"
+#include "wavedir/experiment/predict_run.hpp"
 
 #include <unistd.h>
 
@@ -214,9 +215,13 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
 }
 
 EvalCommandResult run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
-                                   const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs) {
+                                   const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs,
+                                   bool causal) {
   const auto eval_config = metrics::eval_config_from_json(config.at("eval"));
-  const auto run = run_eval(model_path, data, format_path, eval_config);
+  if (causal && data.size() == 1 && fs::path(data[0]).extension() == ".safetensors")
+    throw ConfigError("--causal scores raw logs as predict streams them, not a window file: give logs with --data");
+  const auto run = causal ? run_eval_causal(model_path, data, format_path, eval_config)
+                          : run_eval(model_path, data, format_path, eval_config);
   if (!outputs.predictions.empty()) metrics::write_predictions_csv(outputs.predictions, run.samples, run.evaluation);
   EvalCommandResult out;
   auto& report = out.report;
@@ -229,6 +234,7 @@ EvalCommandResult run_eval_command(const std::string& model_path, const std::vec
                       {"features", run.results["features"]},
                       {"features_carry_heading", run.results["features_carry_heading"]},
                       {"model", run.results["model"]}};
+  if (causal) report.results()["causal"] = run.results["causal"];
   report.finish();
   if (!outputs.report.empty()) report.write(outputs.report);
   return out;

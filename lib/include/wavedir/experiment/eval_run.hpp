@@ -39,10 +39,12 @@ struct EvalCommandResult {
   io::Report report{"eval"};  // metrics: the evaluation; results: baselines, windows, features, model
   nlohmann::json to_report() const { return report.to_json(); }
 };
-// run_eval with the resolved eval section in `config`, then the predictions CSV and the report,
-// each written atomically. ConfigError naming the key for a bad eval section.
+// run_eval (or, with `causal`, run_eval_causal of experiment/predict_run.hpp) with the resolved
+// eval section in `config`, then the predictions CSV and the report, each written atomically.
+// ConfigError naming the key for a bad eval section.
 EvalCommandResult run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
-                                   const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs);
+                                   const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs,
+                                   bool causal = false);
 
 // The targets, yaw, time, transect and trajectory of every window of `set`, predictions zero.
 metrics::EvalSamples window_samples(const data::WindowSet& set);

@@ -1,0 +1,62 @@
+#pragma once
+// `wavedir predict` and `eval --causal` as library functions: a log streamed row by row through
+// train::Predictor (docs/predict.md), and the predictions CSV of docs/design.md §5 with the
+// `steady` column after the columns of metrics::prediction_columns().
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/experiment/eval_run.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/metrics/metrics.hpp"
+#include "wavedir/metrics/samples.hpp"
+#include "wavedir/train/predictor.hpp"
+
+namespace wavedir::experiment {
+
+struct StreamStats {
+  std::int64_t lines = 0;      // data lines read (rows and unreadable lines)
+  std::int64_t estimates = 0;  // rows that produced an estimate
+  std::int64_t steady = 0;     // ... of which steady
+  std::int64_t resets = 0;     // reset events (one warning each)
+  std::map<std::string, std::int64_t> dropped;  // rows per reason
+  nlohmann::json to_json() const;
+};
+
+using EstimateSink = std::function<void(const train::Estimate&)>;
+
+// Streams `input` (canonical CSV, "-" for standard input; or an export read through
+// `format_path`, whose reader stops at a bad row with a DataError) through a Predictor built
+// from the checkpoint at `model_path`; `sink` gets each estimate as its row arrives, and every
+// reset is logged as one warning. A garbled line never stops the stream.
+StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
+                               const train::PredictorConfig& config, const EstimateSink& sink);
+
+// The predictions header: metrics::prediction_columns() then "steady".
+std::vector<std::string> stream_prediction_columns();
+// One estimate as a CSV line (with "\n") in those columns, through metrics::prediction_row;
+// values that do not exist (rel_true_deg without truth, wave_dir_smooth_deg when not steady)
+// are empty cells. Reuses its buffers.
+class PredictionLine {
+ public:
+  PredictionLine();
+  const std::string& format(const train::Estimate& estimate);
+
+ private:
+  metrics::EvalSamples samples_;
+  metrics::Evaluation evaluation_;
+  std::string text_;
+};
+
+// `eval --causal`: each log streamed as predict streams it (causal cleaning, no segmentation);
+// the steady estimates are scored, each run of consecutive steady estimates counting as a
+// transect (the smoothing restarts with it). Truth: the log's wave_dir_deg, else
+// config.reference_dir_deg (ConfigError when neither). DataError when nothing is steady.
+EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
+                        const metrics::EvalConfig& config);
+
+}  // namespace wavedir::experiment

@@ -1,0 +1,171 @@
+#include "wavedir/experiment/predict_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <spdlog/spdlog.h>
+
+#include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
+#include "wavedir/data/schema.hpp"
+#include "wavedir/io/csv.hpp"
+#include "wavedir/io/log_reader.hpp"
+#include "wavedir/io/stream_csv.hpp"
+#include "wavedir/metrics/metric_table.hpp"
+#include "wavedir/metrics/predictions.hpp"
+#include "wavedir/models/checkpoint.hpp"
+
+namespace wavedir::experiment {
+
+nlohmann::json StreamStats::to_json() const {
+  return {{"lines", lines}, {"estimates", estimates}, {"steady", steady}, {"resets", resets}, {"rows_dropped", dropped}};
+}
+
+StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
+                               const train::PredictorConfig& config, const EstimateSink& sink) {
+  auto checkpoint = models::load_checkpoint(model_path);
+  StreamStats stats;
+  const std::string name = input == "-" ? "<stdin>" : input;
+  auto warn = [&name](const train::ResetEvent& e) { spdlog::warn("{}: {}", name, e.message); };
+  std::vector<double> row;
+  auto emit = [&](const train::Estimate* e) {
+    if (!e) return;
+    ++stats.estimates;
+    stats.steady += e->steady ? 1 : 0;
+    sink(*e);
+  };
+  auto finish = [&](const train::Predictor& p) {
+    stats.resets = p.resets();
+    stats.dropped = p.dropped();
+  };
+  if (format_path.empty()) {
+    io::StreamCsvReader reader(input);
+    train::Predictor predictor(std::move(checkpoint), reader.header(), model_path, config);
+    predictor.set_reset_handler(warn);
+    for (;;) {
+      const auto status = reader.next(row);
+      if (status == io::StreamCsvReader::Status::End) break;
+      if ((++stats.lines & 0xfff) == 0) throw_if_interrupted();
+      if (status == io::StreamCsvReader::Status::Bad) {
+        predictor.push_unreadable(reader.error());
+        continue;
+      }
+      emit(predictor.push(row.data()));
+    }
+    finish(predictor);
+  } else {
+    auto reader = io::open_log(input, format_path);
+    train::Predictor predictor(std::move(checkpoint), reader->columns(), model_path, config);
+    predictor.set_reset_handler(warn);
+    while (reader->next(row)) {
+      if ((++stats.lines & 0xfff) == 0) throw_if_interrupted();
+      emit(predictor.push(row.data()));
+    }
+    finish(predictor);
+  }
+  return stats;
+}
+
+std::vector<std::string> stream_prediction_columns() {
+  auto columns = metrics::prediction_columns();
+  columns.push_back("steady");
+  return columns;
+}
+
+PredictionLine::PredictionLine() {
+  samples_.cos_pred.resize(1);
+  samples_.sin_pred.resize(1);
+  samples_.cos_true.resize(1);
+  samples_.sin_true.resize(1);
+  samples_.yaw.resize(1);
+  samples_.time.resize(1);
+  evaluation_.wave_dir_pred_deg.resize(1);
+  evaluation_.wave_dir_smooth_deg.resize(1);
+}
+
+const std::string& PredictionLine::format(const train::Estimate& e) {
+  samples_.cos_pred[0] = e.cos_pred;
+  samples_.sin_pred[0] = e.sin_pred;
+  const double rel_true = wrap_pi(e.yaw - e.wave_dir_true);
+  samples_.cos_true[0] = std::cos(rel_true);
+  samples_.sin_true[0] = std::sin(rel_true);
+  samples_.yaw[0] = e.yaw;
+  samples_.time[0] = e.time;
+  evaluation_.wave_dir_pred_deg[0] = e.wave_dir_pred_deg;
+  evaluation_.wave_dir_smooth_deg[0] = e.wave_dir_smooth_deg;
+  const auto values = metrics::prediction_row(samples_, evaluation_, 0);
+  text_.clear();
+  for (double v : values) {
+    if (!std::isnan(v)) io::append_number(text_, v);  // a value that does not exist is an empty cell
+    text_ += ',';
+  }
+  text_ += e.steady ? "1\n" : "0\n";
+  return text_;
+}
+
+EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
+                        const metrics::EvalConfig& config) {
+  const auto meta = models::load_checkpoint(model_path).meta;
+  train::PredictorConfig pc;
+  pc.smooth_s = config.smooth_s;
+  EvalRun run;
+  auto& s = run.samples;
+  std::int64_t estimates = 0, run_base = 0;
+  nlohmann::json streams = nlohmann::json::array();
+  for (std::size_t k = 0; k < logs.size(); ++k) {
+    std::int64_t max_run = -1;
+    const auto stats = stream_predictions(model_path, logs[k], format_path, pc, [&](const train::Estimate& e) {
+      if (!e.steady) return;
+      double truth = e.wave_dir_true;
+      if (std::isnan(truth)) {
+        if (!config.reference_dir_deg)
+          throw ConfigError(logs[k] + " has no wave_dir_deg column: give the true direction with --reference-dir DEG");
+        truth = deg_to_rad(*config.reference_dir_deg);
+      }
+      const double rel = wrap_pi(e.yaw - truth);
+      s.cos_pred.push_back(e.cos_pred);
+      s.sin_pred.push_back(e.sin_pred);
+      s.cos_true.push_back(std::cos(rel));
+      s.sin_true.push_back(std::sin(rel));
+      s.yaw.push_back(e.yaw);
+      s.time.push_back(e.time);
+      s.transect.push_back(static_cast<std::int32_t>(run_base + e.run));
+      s.trajectory.push_back(static_cast<std::int32_t>(k));
+      max_run = std::max(max_run, e.run);
+    });
+    run_base += max_run + 1;
+    estimates += stats.estimates;
+    run.inputs.push_back({logs[k], stats.lines});
+    streams.push_back(stats.to_json());
+  }
+  if (s.size() == 0) throw DataError(logs[0] + ": no steady estimate to evaluate");
+  // Runs are the transects, and within one the predictor allows no gap: the smoothing restarts
+  // at run changes only, exactly where predict's does.
+  metrics::EvalConfig ec = config;
+  if (!ec.max_gap_s) ec.max_gap_s = std::numeric_limits<double>::max();
+  run.evaluation = metrics::evaluate(s, ec);
+  TrainingDirections training;
+  if (!meta.training_mean_rel_deg || !meta.training_mean_wave_dir_deg)
+    throw DataError(model_path + ": checkpoint metadata 'training_mean_rel_deg' or 'training_mean_wave_dir_deg' missing");
+  training.mean_rel = deg_to_rad(*meta.training_mean_rel_deg);
+  training.mean_wave_dir = deg_to_rad(*meta.training_mean_wave_dir_deg);
+  const auto baselines = evaluate_baselines(s, training, ec);
+  auto summary = [](const metrics::Evaluation& e) {
+    nlohmann::json j;
+    for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) j[m.key] = e.metrics.value(m.key, nlohmann::json());
+    return j;
+  };
+  run.results = {{"metrics", run.evaluation.metrics},
+                 {"baselines", {{"constant", summary(baselines.constant)}, {"heading_shortcut", summary(baselines.heading_shortcut)}}},
+                 {"windows", static_cast<std::int64_t>(s.size())},
+                 {"features", meta.feature_names.value_or(std::vector<std::string>{})},
+                 {"features_carry_heading", data::features_carry_heading(meta.feature_names.value_or(std::vector<std::string>{}))},
+                 {"model", meta.model},
+                 {"causal", {{"estimates", estimates}, {"streams", streams}}}};
+  return run;
+}
+
+}  // namespace wavedir::experiment
