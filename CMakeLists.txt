@@ -42,6 +42,7 @@ set(WAVEDIR_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CX
 
 add_subdirectory(lib)
 add_subdirectory(apps/wavedir)
+add_subdirectory(apps/predict_example)
 if(WAVEDIR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -6,7 +6,16 @@ state_dict keys and layouts as a wavedir checkpoint, so load_state_dict(strict=T
 
 loads a wavedir checkpoint into its twin with strict=True, runs it and, given --expect (a JSON
 file {"x": [B][T][F], "output": [B][2]} as tests/models writes), compares the outputs.
-Needs Debian's python3-torch and python3-numpy (run with /usr/bin/python3).
+    /usr/bin/python3 scripts/torch_models.py export MODEL.safetensors --onnx MODEL.onnx
+
+exports the twin to ONNX for on-board stacks that run ONNX (docs/predict.md): input "window"
+[batch, n-1, F] float32 (standardized features, as wavedir builds a window), output "cos_sin"
+[batch, 2]; the graph is checked with onnx.checker and, where onnxruntime is installed, run
+against the twin. The checkpoint's metadata (n, rate_hz, features, standardization, clean and
+segment configs) goes into the ONNX model's metadata_props, so the file alone describes its
+input.
+Needs Debian's python3-torch and python3-numpy (run with /usr/bin/python3); export also needs
+python3-onnx.
 """
 import argparse
 import json
@@ -240,6 +249,49 @@ def load_wavedir_checkpoint(path):
     return model, config, meta
 
 
+def export_onnx(checkpoint, path, opset):
+    import os
+    import tempfile
+
+    import onnx
+
+    model, config, meta = load_wavedir_checkpoint(checkpoint)
+    model.eval()
+    steps, features = int(config["steps"]), int(config["features"])
+    x = torch.randn(3, steps, features, generator=torch.Generator().manual_seed(0))
+    # Written next to the target and renamed, so a failed export leaves no partial file.
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)) or ".", suffix=".onnx.tmp")
+    os.close(fd)
+    try:
+        with torch.no_grad():
+            torch.onnx.export(model, x, tmp, input_names=["window"], output_names=["cos_sin"],
+                              dynamic_axes={"window": {0: "batch"}, "cos_sin": {0: "batch"}}, opset_version=opset)
+        proto = onnx.load(tmp)
+        for key in ("n", "rate_hz", "feature_names", "standardization", "clean_config", "segment_config",
+                    "window_config", "model_type", "model"):
+            if key in meta:
+                entry = proto.metadata_props.add()
+                entry.key, entry.value = "wavedir." + key, meta[key]
+        onnx.checker.check_model(proto, full_check=True)
+        onnx.save(proto, tmp)
+        checked = "onnx.checker OK"
+        try:
+            import onnxruntime
+            sess = onnxruntime.InferenceSession(tmp)
+            with torch.no_grad():
+                ref = model(x).numpy()
+            got = sess.run(None, {"window": x.numpy()})[0]
+            checked += f"; onnxruntime max |onnx - torch| {float(np.max(np.abs(got - ref))):.3g}"
+        except ImportError:
+            checked += " (onnxruntime not installed: outputs not compared)"
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+    print(f"{checkpoint} -> {path}: model {json.dumps(config)}, input window [batch, {steps}, {features}], "
+          f"output cos_sin [batch, 2], opset {opset}; {checked}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -247,7 +299,14 @@ def main():
     c.add_argument("checkpoint")
     c.add_argument("--expect", help="JSON {x, output} written by the C++ side")
     c.add_argument("--tol", type=float, default=1e-5)
+    e = sub.add_parser("export", help="export a wavedir checkpoint's twin to ONNX (checked with onnx.checker)")
+    e.add_argument("checkpoint")
+    e.add_argument("--onnx", required=True, help="ONNX file to write")
+    e.add_argument("--opset", type=int, default=13)
     args = ap.parse_args()
+    if args.cmd == "export":
+        export_onnx(args.checkpoint, args.onnx, args.opset)
+        return
 
     model, config, meta = load_wavedir_checkpoint(args.checkpoint)
     names = {k for k, _ in model.named_parameters()}
