@@ -284,6 +284,9 @@ def export_onnx(checkpoint, path, opset):
             checked += f"; onnxruntime max |onnx - torch| {float(np.max(np.abs(got - ref))):.3g}"
         except ImportError:
             checked += " (onnxruntime not installed: outputs not compared)"
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 is not what a saved model should have
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):

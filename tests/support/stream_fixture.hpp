@@ -103,9 +103,8 @@ inline void stream_statistics(std::vector<double>& mean, std::vector<double>& st
 }
 
 // The clean section of the fixture's checkpoints: the spike test on the two channels that the
-// fixture holds constant (plus noise). On its smooth oscillating channels a trailing median/MAD
-// test with clean's defaults flags the rows where the signal leaves an extremum (the window
-// dwells there, so its MAD is the noise's): docs/predict.md.
+// fixture holds constant (plus noise), so that where a test turns the heading abruptly the
+// magnetometer's jump in slope is not taken for a spike (docs/predict.md).
 inline nlohmann::json stream_clean_config() { return {{"spike", {{"channels", {"gyro_z", "mag_z"}}}}}; }
 
 // The metadata of a checkpoint from `wavedir train` over paper features, n rows per window.

@@ -119,8 +119,9 @@ struct Predictor::Impl {
 
   // Cleaning state.
   double last_valid_t = -std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> spike_ring;  // [channel][2h+1] circular
+  std::vector<std::vector<double>> spike_ring;  // [channel][2h] the previous non-spike rows, circular
   std::size_t spike_count = 0, spike_pos = 0;
+  bool last_was_spike = false;
   std::vector<double> neighbours, scratch;
   struct Vel {
     double t, vn, ve;
@@ -224,7 +225,7 @@ struct Predictor::Impl {
       window.resize(steps * F);
     }
     out.resize(2);
-    const std::size_t h2 = 2 * static_cast<std::size_t>(clean.spike_half_window) + 1;
+    const std::size_t h2 = 2 * static_cast<std::size_t>(clean.spike_half_window);  // the previous 2h rows
     spike_ring.assign(spike_cols.size(), std::vector<double>(h2));
     neighbours.resize(h2);
     scratch.resize(h2);
@@ -329,18 +330,38 @@ struct Predictor::Impl {
     }
     const bool gap = t - last_valid_t > max_step;
     last_valid_t = t;
-    // Spike test on the trailing 2h+1 valid rows, this one included.
+    // Spike test on trailing rows only: Hampel's rule against the previous 2h rows, with the
+    // robust scale floored by their range as well as by spike.min_scale. A centred window
+    // sees a smooth signal on both sides; a trailing one lags it, and where a low-noise channel
+    // (the magnetometer in a turn) leaves a plateau its MAD alone would call every row a spike.
     const std::size_t h2 = neighbours.size();
-    for (std::size_t k = 0; k < spike_cols.size(); ++k) spike_ring[k][spike_pos] = row[spike_cols[k]];
-    spike_pos = (spike_pos + 1) % h2;
-    spike_count = std::min(spike_count + 1, h2);
     bool spike = false;
-    if (spike_count >= 3) {
+    if (spike_count >= 2) {
       for (std::size_t k = 0; k < spike_cols.size() && !spike; ++k) {
-        for (std::size_t j = 0; j < spike_count; ++j) neighbours[j] = spike_ring[k][(spike_pos + h2 - 1 - j) % h2];
-        spike = data::is_spike(row[spike_cols[k]], neighbours.data(), spike_count, clean.spike_threshold,
-                               clean.spike_min_scale, scratch.data());
+        double lo = spike_ring[k][0], hi = lo;
+        for (std::size_t j = 0; j < spike_count; ++j) {
+          neighbours[j] = spike_ring[k][j];
+          lo = std::min(lo, neighbours[j]);
+          hi = std::max(hi, neighbours[j]);
+        }
+        const double med = data::median_inplace(neighbours.data(), spike_count);
+        for (std::size_t j = 0; j < spike_count; ++j) scratch[j] = std::abs(spike_ring[k][j] - med);
+        const double mad = data::median_inplace(scratch.data(), spike_count);
+        const double scale = std::max({1.4826 * mad, clean.spike_min_scale, hi - lo});
+        spike = std::abs(row[spike_cols[k]] - med) > clean.spike_threshold * scale;
       }
+    }
+    // An isolated outlier is a spike; a second in a row is a new level (the reference lags a
+    // signal that moved on), so the reference restarts from it instead of refusing every row.
+    if (spike && last_was_spike) {
+      spike = false;
+      spike_count = spike_pos = 0;
+    }
+    last_was_spike = spike;
+    if (!spike) {  // a spike stays out of the reference rows
+      for (std::size_t k = 0; k < spike_cols.size(); ++k) spike_ring[k][spike_pos] = row[spike_cols[k]];
+      spike_pos = (spike_pos + 1) % h2;
+      spike_count = std::min(spike_count + 1, h2);
     }
     // Stationary: the trailing average of the horizontal velocity vector over the stationary
     // window stays below the threshold for the minimum duration.

@@ -5,7 +5,7 @@
 // standardization are the window stage's (docs/design.md §4), and when row t arrives the model
 // estimates row t from rows t-n+1 ... t-1 with row t's yaw, from a fresh recurrent state.
 //
-// Memory is bounded: rings of the last n rows, of the spike test's 2h+1 rows and of the rows
+// Memory is bounded: rings of the last n rows, of the spike test's 2h rows and of the rows
 // within the trailing averaging and smoothing windows; they grow only while those windows
 // widen. For the LSTM each row's first-layer input projection is computed once, when the row
 // arrives, and reused by the n-1 windows it is an input row of.
