@@ -41,23 +41,28 @@ for r in peer["results"]:
         if "stream_step" in r["infer"]:
             stream = r["infer"]["stream_step"]["median_ms"] * 1e3
 scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3}
-rows = {}
+rows, wall = {}, {}
 for b in ours["benchmarks"]:
     if b.get("aggregate_name") == "median":
-        rows[b["run_name"]] = b["real_time"] * scale[b["time_unit"]]
-print("| per row (median of 3) | wavedir us | target us |")
-print("|---|---|---|")
-labels = [("BM_PredictRow", "model (Predictor::push: cleaning, features, projection, window, steady, smoothing)", "2"),
+        name = b["run_name"].split("/")[0]
+        rows[name] = b["cpu_time"] * scale[b["time_unit"]]
+        wall[name] = b["real_time"] * scale[b["time_unit"]]
+# CPU time: on a shared, loaded machine the wall time also counts the time other processes
+# held the core (both are printed; the peer's latency is wall time).
+print("| per row (median of 3) | wavedir us (CPU) | wavedir us (wall) | target us |")
+print("|---|---|---|---|")
+labels = [("BM_ModelRow", "model (row's projection + window recurrence and head from stored projections)", "2"),
+          ("BM_PredictRow", "Predictor::push (+ causal cleaning, features, standardization, steady, smoothing)", ""),
           ("BM_PredictRowCsv", "with CSV parsing", "4"),
           ("BM_PredictRowCsvOut", "with CSV parsing and the output line", ""),
           ("BM_ForwardSingle", "forward_single on a whole window (no reuse), for reference", "")]
 for key, label, target in labels:
     if key in rows:
-        print(f"| {label} | {rows[key]:.2f} | {target} |")
+        print(f"| {label} | {rows[key]:.2f} | {wall[key]:.2f} | {target} |")
 print()
-print(f"PyTorch one-window latency (same run, same core): {single:.1f} us" if single else "PyTorch: no latency in peer.json")
+print(f"PyTorch one-window latency (same run, same core, wall time): {single:.1f} us" if single else "PyTorch: no latency in peer.json")
 if stream:
     print(f"PyTorch one streaming step (carried state, not the window semantics): {stream:.1f} us")
 if single and "BM_PredictRow" in rows:
-    print(f"ratio PyTorch one window / wavedir per row: {single / rows['BM_PredictRow']:.0f}x")
+    print(f"ratio PyTorch one window / wavedir per row (wall / wall): {single / wall['BM_PredictRow']:.0f}x")
 PY

@@ -5,6 +5,7 @@
 //                        smoothing
 //   BM_PredictRowCsv     the same from CSV text (io::StreamCsvReader on a file)
 //   BM_PredictRowCsvOut  ... and the output line formatted (experiment::PredictionLine)
+//   BM_ModelRow          the model's share: the row's projection + the window from stored ones
 //   BM_ForwardSingle     the model alone on one window (Model::forward_single), for reference
 // items_per_second = rows/s. Run on one core beside the PyTorch peer's one-window latency:
 //   scripts/bench_predict.sh
@@ -20,6 +21,7 @@
 #include "../support/stream_fixture.hpp"
 #include "wavedir/experiment/predict_run.hpp"
 #include "wavedir/io/stream_csv.hpp"
+#include "wavedir/models/lstm_model.hpp"
 #include "wavedir/train/predictor.hpp"
 
 namespace {
@@ -115,6 +117,27 @@ void predict_csv(benchmark::State& state, bool format) {
 void BM_PredictRowCsv(benchmark::State& state) { predict_csv(state, false); }
 void BM_PredictRowCsvOut(benchmark::State& state) { predict_csv(state, true); }
 
+// The model's share of a row: the new row's input projection, then the window's recurrence and
+// head from the n-1 stored projections (what Predictor::push does for the LSTM).
+void BM_ModelRow(benchmark::State& state) {
+  Eigen::setNbThreads(1);
+  auto ckpt = test::stream_checkpoint({{"type", "lstm"}, {"hidden", 20}, {"layers", 1}}, kN);
+  auto* lstm = dynamic_cast<models::LstmModel<float>*>(ckpt.model.get());
+  std::vector<float> z(26), proj(static_cast<std::size_t>(kN * 80)), alt(kN - 1, 0.1f);
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = 0.01f * static_cast<float>(k) - 0.1f;
+  std::vector<const float*> steps(kN - 1);
+  float out[2];
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    lstm->project_row(z.data(), proj.data() + (i % kN) * 80);
+    for (int k = 0; k < kN - 1; ++k) steps[static_cast<std::size_t>(k)] = proj.data() + ((i + 1 + k) % kN) * 80;
+    lstm->forward_projected(steps.data(), 12, alt.data(), out);
+    benchmark::DoNotOptimize(out);
+    ++i;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_ForwardSingle(benchmark::State& state) {
   Eigen::setNbThreads(1);
   auto ckpt = test::stream_checkpoint({{"type", "lstm"}, {"hidden", 20}, {"layers", 1}}, kN);
@@ -134,6 +157,7 @@ void BM_ForwardSingle(benchmark::State& state) {
 BENCHMARK(BM_PredictRow)->MinTime(1.0);
 BENCHMARK(BM_PredictRowCsv)->MinTime(1.0);
 BENCHMARK(BM_PredictRowCsvOut)->MinTime(1.0);
+BENCHMARK(BM_ModelRow)->MinTime(1.0);
 BENCHMARK(BM_ForwardSingle)->MinTime(1.0);
 
 BENCHMARK_MAIN();

@@ -135,7 +135,7 @@ struct Predictor::Impl {
 
   // The window ring: the last n accepted rows (slot = seq % n).
   std::int64_t count = 0;  // rows in the current window run
-  std::vector<double> r_time, r_yaw, r_truth, r_alt;
+  std::vector<double> r_time, r_yaw, r_cos_yaw, r_sin_yaw, r_truth, r_alt;
   std::vector<char> r_fast;
   std::vector<float> r_z;     // [n][F]
   std::vector<float> r_proj;  // [n][4H] for the LSTM
@@ -211,6 +211,8 @@ struct Predictor::Impl {
     const std::size_t slots = static_cast<std::size_t>(n);
     r_time.resize(slots);
     r_yaw.resize(slots);
+    r_cos_yaw.resize(slots);
+    r_sin_yaw.resize(slots);
     r_truth.resize(slots);
     r_alt.resize(slots);
     r_fast.resize(slots);
@@ -429,6 +431,8 @@ struct Predictor::Impl {
     }
     r_time[s] = t;
     r_yaw[s] = row[yaw_col];
+    r_cos_yaw[s] = std::cos(row[yaw_col]);  // once per row, for the steady test of n windows
+    r_sin_yaw[s] = std::sin(row[yaw_col]);
     r_truth[s] = truth_col >= 0 ? deg_to_rad(row[truth_col]) : kNaN;
     if (alt >= 0) {
       r_alt[s] = feat[static_cast<std::size_t>(alt)];
@@ -477,15 +481,23 @@ struct Predictor::Impl {
     est.sin_pred = out[1];
     est.wave_dir_pred_deg = absolute_direction_deg(est.yaw, std::atan2(est.sin_pred, est.cos_pred));
     // Steady: every row of the window moving, every yaw near the window's circular mean.
-    CircularMean yaw_mean;
+    double c = 0.0, sn = 0.0;
     bool fast = true;
     for (std::int64_t i = first; i < count; ++i) {
-      yaw_mean.add(r_yaw[slot(i)]);
+      c += r_cos_yaw[slot(i)];
+      sn += r_sin_yaw[slot(i)];
       fast = fast && r_fast[slot(i)];
     }
     bool steady = fast;
-    const double tol = deg_to_rad(segment.heading_tolerance_deg), mu = yaw_mean.mean();
-    for (std::int64_t i = first; i < count && steady; ++i) steady = std::abs(wrap_pi(r_yaw[slot(i)] - mu)) <= tol;
+    // |wrap(yaw - mean)| <= tol  <=>  cos(yaw - mean) >= cos(tol), with no trigonometry per row.
+    const double R = std::hypot(c, sn), cos_tol = std::cos(deg_to_rad(segment.heading_tolerance_deg));
+    if (R > 0.0) {
+      const double mc = c / R, ms = sn / R;
+      for (std::int64_t i = first; i < count && steady; ++i)
+        steady = r_cos_yaw[slot(i)] * mc + r_sin_yaw[slot(i)] * ms >= cos_tol;
+    } else {
+      steady = false;
+    }
     est.steady = steady;
     smooth_step();
     have_estimate = true;
