@@ -56,12 +56,6 @@ nlohmann::json resolve_config(const Sections& sections, const CommonOptions& opt
   return out;
 }
 
-void add_unavailable_command(CLI::App& app, const std::string& name, const std::string& description) {
-  auto* cmd = app.add_subcommand(name, description + " (not available yet)");
-  cmd->allow_extras();
-  cmd->callback([name] { throw ConfigError("wavedir " + name + " is not available yet in this version"); });
-}
-
 OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
   std::error_code ec;
   if (!std::filesystem::exists(dir_)) {

@@ -37,9 +37,6 @@ CLI::Option* add_param_alias(CLI::App* command, CommonOptions& options, const st
 // is validated too, so a typo anywhere is an error. Throws ConfigError listing every problem.
 nlohmann::json resolve_config(const Sections& sections, const CommonOptions& options);
 
-// A subcommand that a later release implements: says so and exits 2.
-void add_unavailable_command(CLI::App& app, const std::string& name, const std::string& description);
-
 // Creates `dir` when missing and removes it again on destruction unless keep() was called, so
 // a failed command leaves nothing behind.
 class OutputDir {

@@ -245,9 +245,8 @@ TEST_CASE("each command's help ends with the parameters of the sections it reads
   r = run_wavedir("compare --help");
   CHECK_THAT(r.out, Catch::Contains("= --set compare.jobs; integer, default 1, [1, 256]"));
   CHECK_THAT(r.out, Catch::Contains("Parameters of section 'compare'"));
-  r = run_wavedir("spectral");
-  CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("not available yet"));
+  r = run_wavedir("spectral --help");
+  CHECK_THAT(r.out, Catch::Contains("= --set spectral.mode"));
   r = run_wavedir("sweep --help");
   CHECK_THAT(r.out, Catch::Contains("= --set sweep.shard"));
 }
