@@ -1,5 +1,10 @@
 #include "run_command.hpp"
 
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "json_schema.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +23,19 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+// Every report a command prints must match its schema in docs/schemas/ (docs/regression.md):
+// so every e2e test checks the schema of the reports it makes.
+void check_printed_report(const std::string& out) {
+  if (out.empty() || out[0] != '{') return;
+  const auto report = nlohmann::json::parse(out, nullptr, false);
+  if (!report.is_object() || !report.contains("schema_version") || !report.contains("command")) return;
+  const auto errors = validate_report(report);
+  std::string text;
+  for (std::size_t i = 0; i < errors.size() && i < 10; ++i) text += "\n  " + errors[i];
+  INFO("the " << report["command"] << " report does not match docs/schemas/:" << text);
+  CHECK(errors.empty());
+}
+
 }  // namespace
 
 CommandResult run_wavedir(const std::string& args) {
@@ -32,6 +50,7 @@ CommandResult run_wavedir(const std::string& args) {
   r.err = slurp(err_path);
   std::remove(out_path.c_str());
   std::remove(err_path.c_str());
+  check_printed_report(r.out);
   return r;
 }
 

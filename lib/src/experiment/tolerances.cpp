@@ -1,0 +1,192 @@
+#include "wavedir/experiment/tolerances.hpp"
+
+#include <cmath>
+
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/suggest.hpp"
+#include "wavedir/io/atomic_file.hpp"
+
+namespace wavedir::experiment {
+
+using Json = nlohmann::json;
+
+const char* kind_name(QuantityKind kind) {
+  switch (kind) {
+    case QuantityKind::Metric: return "metric";
+    case QuantityKind::Loss: return "loss";
+    case QuantityKind::Count: return "count";
+    case QuantityKind::Value: return "value";
+  }
+  return "?";
+}
+
+double Tolerance::allowed(double baseline) const { return abs + rel * std::fabs(baseline); }
+
+namespace {
+
+const QuantityKind kKinds[] = {QuantityKind::Metric, QuantityKind::Loss, QuantityKind::Count, QuantityKind::Value};
+
+std::string escape_pointer_token(const std::string& token) {
+  std::string out;
+  for (char c : token) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& pointer, const std::string& message) {
+  throw ConfigError(source + ": " + (pointer.empty() ? "" : pointer + ": ") + message);
+}
+
+void check_keys(const Json& object, const std::vector<std::string>& allowed, const std::string& source,
+                const std::string& pointer) {
+  if (!object.is_object()) fail(source, pointer, "expected a JSON object");
+  for (const auto& [key, value] : object.items()) {
+    bool known = false;
+    for (const auto& a : allowed) known = known || a == key;
+    if (!known)
+      fail(source, pointer + "/" + escape_pointer_token(key), "unknown key" + did_you_mean_suffix(key, allowed));
+  }
+}
+
+double non_negative(const Json& object, const char* key, double fallback, const std::string& source,
+                    const std::string& pointer) {
+  if (!object.contains(key)) return fallback;
+  const auto& v = object[key];
+  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0)
+    fail(source, pointer + "/" + key, "expected a non-negative number, got " + v.dump());
+  return v.get<double>();
+}
+
+bool has_wildcard(const std::string& pattern) { return pattern.find('*') != std::string::npos; }
+
+// Glob over the characters of a pointer: '*' stops at '/', "**" does not.
+bool glob(const char* p, const char* s) {
+  if (*p == '\0') return *s == '\0';
+  if (p[0] == '*' && p[1] == '*') {
+    for (const char* t = s;; ++t) {
+      if (glob(p + 2, t)) return true;
+      if (*t == '\0') return false;
+    }
+  }
+  if (*p == '*') {
+    for (const char* t = s;; ++t) {
+      if (glob(p + 1, t)) return true;
+      if (*t == '\0' || *t == '/') return false;
+    }
+  }
+  return *p == *s && glob(p + 1, s + 1);
+}
+
+}  // namespace
+
+bool pointer_matches(const std::string& pattern, const std::string& pointer) {
+  if (pattern.empty()) return false;
+  if (pattern[0] == '/') return glob(pattern.c_str(), pointer.c_str());
+  // A relative pattern matches the pointer's last segments.
+  for (std::size_t i = 0; i < pointer.size(); ++i)
+    if (pointer[i] == '/' && glob(pattern.c_str(), pointer.c_str() + i + 1)) return true;
+  return false;
+}
+
+Tolerances::Tolerances() {
+  defaults_[0] = {0.05, 0.02, "default metric"};
+  defaults_[1] = {1e-4, 0.02, "default loss"};
+  defaults_[2] = {0.0, 0.0, "default count"};
+  defaults_[3] = {1e-9, 1e-9, "default value"};
+}
+
+const Tolerance& Tolerances::default_for(QuantityKind kind) const { return defaults_[static_cast<int>(kind)]; }
+
+Tolerances Tolerances::parse(const Json& doc, const std::string& source) {
+  Tolerances t;
+  check_keys(doc, {"description", "defaults", "rules"}, source, "");
+  if (doc.contains("description") && !doc["description"].is_string())
+    fail(source, "/description", "expected a string");
+  if (doc.contains("defaults")) {
+    const auto& d = doc["defaults"];
+    check_keys(d, {"metric", "loss", "count", "value"}, source, "/defaults");
+    for (QuantityKind k : kKinds) {
+      const std::string name = kind_name(k);
+      if (!d.contains(name)) continue;
+      const std::string at = "/defaults/" + name;
+      check_keys(d[name], {"abs", "rel"}, source, at);
+      auto& tol = t.defaults_[static_cast<int>(k)];
+      tol.abs = non_negative(d[name], "abs", tol.abs, source, at);
+      tol.rel = non_negative(d[name], "rel", tol.rel, source, at);
+      tol.source = source + " defaults." + name;
+    }
+  }
+  if (doc.contains("rules")) {
+    const auto& r = doc["rules"];
+    if (!r.is_object()) fail(source, "/rules", "expected an object of pattern: {abs, rel, ignore, why}");
+    for (const auto& [pattern, rule] : r.items()) {
+      const std::string at = "/rules/" + escape_pointer_token(pattern);
+      if (pattern.empty()) fail(source, at, "empty pattern");
+      check_keys(rule, {"abs", "rel", "ignore", "why"}, source, at);
+      ToleranceRule out;
+      out.pattern = pattern;
+      out.tolerance.abs = non_negative(rule, "abs", 0.0, source, at);
+      out.tolerance.rel = non_negative(rule, "rel", 0.0, source, at);
+      out.tolerance.source = pattern;
+      if (rule.contains("ignore")) {
+        if (!rule["ignore"].is_boolean()) fail(source, at + "/ignore", "expected true or false");
+        out.ignore = rule["ignore"].get<bool>();
+      }
+      if (rule.contains("why")) {
+        if (!rule["why"].is_string()) fail(source, at + "/why", "expected a string");
+        out.why = rule["why"].get<std::string>();
+      }
+      if (!out.ignore && !rule.contains("abs") && !rule.contains("rel"))
+        fail(source, at, "a rule needs \"abs\", \"rel\" or \"ignore\": true");
+      t.rules_.push_back(std::move(out));
+    }
+  }
+  return t;
+}
+
+Tolerances Tolerances::load(const std::string& path) {
+  const std::string text = io::read_file(path);
+  Json doc;
+  try {
+    doc = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    throw DataError(path + ": not valid JSON (" + e.what() + ")");
+  }
+  return parse(doc, path);
+}
+
+std::optional<Tolerance> Tolerances::lookup(const std::string& pointer, QuantityKind kind) const {
+  const ToleranceRule* best = nullptr;
+  for (const auto& rule : rules_) {
+    if (!pointer_matches(rule.pattern, pointer)) continue;
+    if (!best) {
+      best = &rule;
+      continue;
+    }
+    const bool exact = !has_wildcard(rule.pattern), best_exact = !has_wildcard(best->pattern);
+    if (exact != best_exact ? exact : rule.pattern.size() > best->pattern.size()) best = &rule;
+  }
+  if (!best) return default_for(kind);
+  if (best->ignore) return std::nullopt;
+  return best->tolerance;
+}
+
+Json Tolerances::to_json() const {
+  Json out = {{"defaults", Json::object()}, {"rules", Json::object()}};
+  for (QuantityKind k : kKinds) {
+    const auto& d = default_for(k);
+    out["defaults"][kind_name(k)] = {{"abs", d.abs}, {"rel", d.rel}};
+  }
+  for (const auto& r : rules_) {
+    Json rule = {{"abs", r.tolerance.abs}, {"rel", r.tolerance.rel}};
+    if (r.ignore) rule["ignore"] = true;
+    if (!r.why.empty()) rule["why"] = r.why;
+    out["rules"][r.pattern] = rule;
+  }
+  return out;
+}
+
+}  // namespace wavedir::experiment

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The regression suite's pipeline (docs/regression.md): simulate pool-small, clean and segment
+# every trajectory, window with body features and the trajectory split, train the paper's LSTM
+# for a few epochs, evaluate it, and compare all six models with one epoch. Every report lands
+# in OUT/reports/<name>.json, the names the committed baselines in tests/regression/baselines/ use.
+#   bash tests/regression/run_pipeline.sh WAVEDIR_BINARY OUT
+set -euo pipefail
+W=$1
+out=$2
+src=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$out"
+mkdir -p "$out/reports"
+r=$out/reports
+$W simulate --config "$src/configs/sim/pool-small.json" --out "$out/sim" >"$r/simulate.json"
+inputs=()
+for log in "$out"/sim/traj_*.csv; do
+  name=$(basename "$log" .csv)
+  $W clean --config "$src/configs/clean/pool.json" --input "$log" --out "$out/$name.clean.csv" >"$r/clean_$name.json"
+  $W segment --config "$src/configs/segment/pool.json" --input "$out/$name.clean.csv" --out "$out/$name.seg.csv" \
+    >"$r/segment_$name.json"
+  inputs+=(--input "$out/$name.seg.csv")
+done
+$W window --config "$src/configs/window/body-trajectory.json" "${inputs[@]}" --out "$out/windows" >"$r/window.json"
+# A few epochs: enough that the LSTM's loss has moved well away from its start, so a broken
+# optimiser or model shows in the metrics, and short enough for CI.
+$W train --config "$src/configs/train/paper-lstm.json" --set train.epochs=5 --data "$out/windows" \
+  --out "$out/lstm.safetensors" >"$r/train.json"
+$W eval --model "$out/lstm.safetensors" --data "$out/windows/test.safetensors" --out "$out/eval_file.json" >"$r/eval.json"
+$W compare --config "$src/configs/compare/paper-table3.json" --set train.epochs=1 --set 'compare.seeds=[0]' \
+  --data "$out/windows" --out "$out/compare" >"$r/compare.json"
