@@ -54,6 +54,9 @@ add_test(NAME architecture.layering
           -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/layering.cmake)
 set_tests_properties(architecture.layering PROPERTIES LABELS fast)
 
+# The regression suite: the small pipeline against committed baselines (docs/regression.md).
+add_subdirectory(regression)
+
 if(WAVEDIR_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

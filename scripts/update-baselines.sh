@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates the regression suite's baselines (tests/regression/baselines/) from this build,
+# recording REASON in each (wavedir check --update), and shows what changed.
+#   bash scripts/update-baselines.sh "REASON" [BUILD_DIR]     (default build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+reason=${1:?usage: update-baselines.sh "REASON" [BUILD_DIR]}
+build=${2:-build}
+W=$build/apps/wavedir/wavedir
+out=$build/regression-update
+bash tests/regression/run_pipeline.sh "$PWD/$W" "$PWD/$out" 2>"$out.log"
+mkdir -p tests/regression/baselines
+for report in "$out"/reports/*.json; do
+  name=$(basename "$report")
+  # The table of what moved (stderr), then the rewrite.
+  echo "== $name" >&2
+  if [ -f "tests/regression/baselines/$name" ]; then
+    $W check --new "$report" --baseline "tests/regression/baselines/$name" --tolerances tests/regression/tolerances.json \
+      --allow-config-change >/dev/null || true
+  fi
+  $W check --new "$report" --baseline "tests/regression/baselines/$name" --update --reason "$reason" >/dev/null
+done
+git --no-pager diff --stat -- tests/regression/baselines/
