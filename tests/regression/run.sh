@@ -26,5 +26,6 @@ missing=0
 for baseline in "$here"/baselines/*.json; do
   [ -f "$out/reports/$(basename "$baseline")" ] || { echo "regression: no report for baseline $(basename "$baseline")" >&2; missing=1; }
 done
+"$validate" "$out"/diff_*.json
 [ "$failed" -eq 0 ] && [ "$missing" -eq 0 ] && echo "regression suite: every report within its baseline's tolerances" >&2
 exit $((failed | missing))
