@@ -130,6 +130,29 @@ TEST_CASE("check: rows missing from a compare report are findings, new rows note
   CHECK(out["results"]["counts"]["new"] == 1);
 }
 
+TEST_CASE("check: sweep rows are matched by their params; a grid point missing is a regression", "[e2e][check]") {
+  TempDir dir;
+  auto sweep = [](const std::vector<std::pair<double, double>>& points) {
+    Json r = envelope("sweep");
+    Json table = Json::array();
+    for (const auto& [lr, score] : points)
+      table.push_back({{"params", {{"train.lr", lr}}},
+                       {"metrics", {{"angular_score_deg", stat(score)}}},
+                       {"timings", {{"train_s", stat(1.0)}}},
+                       {"model", {{"parameters", 50}}}});
+    r["results"] = {{"table", table}};
+    return r;
+  };
+  const auto base = dir.write("base.json", sweep({{0.001, 5.0}, {0.01, 6.0}}).dump());
+  // Reordered and equal: ok.
+  auto r = run_wavedir("check --new " + dir.write("same.json", sweep({{0.01, 6.0}, {0.001, 5.0}}).dump()) +
+                       " --baseline " + base);
+  CHECK(r.exit_code == 0);
+  r = run_wavedir("check --new " + dir.write("fewer.json", sweep({{0.001, 5.0}}).dump()) + " --baseline " + base);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("/results/table/train.lr=0.01") && Catch::Contains("missing"));
+}
+
 TEST_CASE("check: a report of another command or config is exit 2 naming the difference", "[e2e][check]") {
   TempDir dir;
   const auto base = dir.write("base.json", eval_report(10.0).dump());
