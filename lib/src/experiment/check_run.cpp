@@ -1,5 +1,6 @@
 #include "wavedir/experiment/check_run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "wavedir/core/error.hpp"
@@ -24,16 +25,18 @@ Json read_report(const std::string& path) {
 }
 
 std::string CheckRun::summary() const {
-  std::vector<std::string> names;
-  std::size_t regressions = 0, improvements = 0;
+  // The shallowest locations first: /metrics/angular_score_deg before a sector's.
+  std::vector<const Finding*> bad;
+  std::size_t improvements = 0;
   for (const auto& f : comparison.findings) {
-    if (is_regression(f.verdict)) {
-      ++regressions;
-      if (names.size() < 5) names.push_back(f.pointer + " " + verdict_name(f.verdict));
-    } else if (f.verdict == Verdict::Improved) {
-      ++improvements;
-    }
+    if (is_regression(f.verdict)) bad.push_back(&f);
+    else if (f.verdict == Verdict::Improved) ++improvements;
   }
+  const auto depth = [](const Finding* f) { return std::count(f->pointer.begin(), f->pointer.end(), '/'); };
+  std::stable_sort(bad.begin(), bad.end(), [&](const Finding* a, const Finding* b) { return depth(a) < depth(b); });
+  const std::size_t regressions = bad.size();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < bad.size() && i < 5; ++i) names.push_back(bad[i]->pointer + " " + verdict_name(bad[i]->verdict));
   std::string text;
   if (regressions) {
     text = std::to_string(regressions) + " regression(s): ";
