@@ -12,12 +12,9 @@ bash tests/regression/run_pipeline.sh "$PWD/$W" "$PWD/$out" 2>"$out.log"
 mkdir -p tests/regression/baselines
 for report in "$out"/reports/*.json; do
   name=$(basename "$report")
-  # The table of what moved (stderr), then the rewrite.
+  # Prints the table of what moved against the old baseline (stderr), then rewrites it.
   echo "== $name" >&2
-  if [ -f "tests/regression/baselines/$name" ]; then
-    $W check --new "$report" --baseline "tests/regression/baselines/$name" --tolerances tests/regression/tolerances.json \
-      --allow-config-change >/dev/null || true
-  fi
-  $W check --new "$report" --baseline "tests/regression/baselines/$name" --update --reason "$reason" >/dev/null
+  $W check --new "$report" --baseline "tests/regression/baselines/$name" --tolerances tests/regression/tolerances.json \
+    --update --reason "$reason" >/dev/null
 done
 git --no-pager diff --stat -- tests/regression/baselines/
