@@ -243,3 +243,18 @@ TEST_CASE("run_check: refuses other commands, updates atomically with the reason
   o.reason.clear();
   CHECK(run_check(o).exit_code == 0);
 }
+
+TEST_CASE("shapes: a block gone or new, numbers only one side has, signed errors not compared", "[check]") {
+  const Json base = {{"metrics", {{"mae_deg", 1.0}, {"mean_dir_error_deg", -3.0}, {"smoothed", {{"mae_deg", 2.0}}}}}};
+  Json n = base;
+  n["metrics"]["smoothed"] = nullptr;       // the smoothed block is gone
+  n["metrics"]["mean_dir_error_deg"] = 9.0;  // signed: its size is not a direction, so not compared
+  n["metrics"]["median_abs_err_deg"] = 1.0;  // only in the new report
+  const auto r = compare_reports(base, n, Tolerances());
+  CHECK(find(r, "/metrics/smoothed").verdict == Verdict::Missing);
+  CHECK(find(r, "/metrics/median_abs_err_deg").verdict == Verdict::Added);
+  CHECK(find(r, "/metrics/mae_deg").verdict == Verdict::Ok);
+  for (const auto& f : r.findings) CHECK(f.pointer != "/metrics/mean_dir_error_deg");
+  CHECK(r.findings.size() == 3);
+  CHECK(r.ignored == 1);
+}
