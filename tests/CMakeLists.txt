@@ -64,6 +64,8 @@ set_tests_properties(figures.every_subcommand PROPERTIES LABELS figures)
 add_test(NAME slurm.sweep
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_sweep_slurm.sh $<TARGET_FILE:wavedir>)
 set_tests_properties(slurm.sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The regression suite: the small pipeline against committed baselines (docs/regression.md).
+add_subdirectory(regression)
 
 if(WAVEDIR_BUILD_BENCH)
   add_subdirectory(bench)
