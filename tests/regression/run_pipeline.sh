@@ -5,26 +5,29 @@
 # in OUT/reports/<name>.json, the names the committed baselines in tests/regression/baselines/ use.
 #   bash tests/regression/run_pipeline.sh WAVEDIR_BINARY OUT
 set -euo pipefail
-W=$1
+W=$(realpath "$1")
 out=$2
 src=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$out"
 mkdir -p "$out/reports"
-r=$out/reports
-$W simulate --config "$src/configs/sim/pool-small.json" --out "$out/sim" >"$r/simulate.json"
+# Paths relative to OUT from here on: the reports (and so the committed baselines) name files
+# as sim/traj_00.csv, never by a machine's absolute path.
+cd "$out"
+r=reports
+$W simulate --config "$src/configs/sim/pool-small.json" --out sim >"$r/simulate.json"
 inputs=()
-for log in "$out"/sim/traj_*.csv; do
+for log in sim/traj_*.csv; do
   name=$(basename "$log" .csv)
-  $W clean --config "$src/configs/clean/pool.json" --input "$log" --out "$out/$name.clean.csv" >"$r/clean_$name.json"
-  $W segment --config "$src/configs/segment/pool.json" --input "$out/$name.clean.csv" --out "$out/$name.seg.csv" \
+  $W clean --config "$src/configs/clean/pool.json" --input "$log" --out "$name.clean.csv" >"$r/clean_$name.json"
+  $W segment --config "$src/configs/segment/pool.json" --input "$name.clean.csv" --out "$name.seg.csv" \
     >"$r/segment_$name.json"
-  inputs+=(--input "$out/$name.seg.csv")
+  inputs+=(--input "$name.seg.csv")
 done
-$W window --config "$src/configs/window/body-trajectory.json" "${inputs[@]}" --out "$out/windows" >"$r/window.json"
+$W window --config "$src/configs/window/body-trajectory.json" "${inputs[@]}" --out windows >"$r/window.json"
 # A few epochs: enough that the LSTM's loss has moved well away from its start, so a broken
 # optimiser or model shows in the metrics, and short enough for CI.
-$W train --config "$src/configs/train/paper-lstm.json" --set train.epochs=5 --data "$out/windows" \
-  --out "$out/lstm.safetensors" >"$r/train.json"
-$W eval --model "$out/lstm.safetensors" --data "$out/windows/test.safetensors" --out "$out/eval_file.json" >"$r/eval.json"
+$W train --config "$src/configs/train/paper-lstm.json" --set train.epochs=5 --data windows \
+  --out lstm.safetensors >"$r/train.json"
+$W eval --model lstm.safetensors --data windows/test.safetensors --out eval_file.json >"$r/eval.json"
 $W compare --config "$src/configs/compare/paper-table3.json" --set train.epochs=1 --set 'compare.seeds=[0]' \
-  --data "$out/windows" --out "$out/compare" >"$r/compare.json"
+  --data windows --out compare >"$r/compare.json"
