@@ -32,23 +32,12 @@ std::string hyper_text(const Json& row) {
 }  // namespace
 
 std::string compare_csv(const Json& table) {
-  const auto columns = metrics::metrics_at(metrics::MetricLevel::Summary);
-  std::string out = "key,label,type,training_free,features,seeds,trials_ok";
-  for (const auto& m : columns) out += "," + m.key + "_mean," + m.key + "_std";
-  out += ",parameters,train_s_mean,windows_per_s_mean\n";
+  std::string out = "key,label,type,training_free,features,seeds,trials_ok" + statistics_csv_header() + "\n";
   for (const auto& row : table) {
     std::vector<Json> cells = {row["key"], row["label"], row["type"], row["training_free"], row["features"],
                                Json(row["seeds"].size()), row["trials_ok"]};
-    for (const auto& m : columns) {
-      cells.push_back(stat_field(row, "metrics", m.key, "mean"));
-      cells.push_back(stat_field(row, "metrics", m.key, "std"));
-    }
-    cells.push_back(parameters(row));
-    cells.push_back(stat_field(row, "timings", "train_s", "mean"));
-    cells.push_back(stat_field(row, "timings", "windows_per_s", "mean"));
-    std::string line;
-    for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_cell(cells[i]);
-    out += line + "\n";
+    append_statistics_cells(cells, row);
+    out += csv_line(cells);
   }
   return out;
 }

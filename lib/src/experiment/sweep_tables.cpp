@@ -36,27 +36,16 @@ std::vector<metrics::MetricInfo> markdown_metrics() {
 }  // namespace
 
 std::string sweep_csv(const Json& table, const std::vector<std::string>& varied) {
-  const auto columns = metrics::metrics_at(metrics::MetricLevel::Summary);
   std::string out = "id";
   for (const auto& k : varied) out += "," + csv_cell(Json(k));
-  out += ",seeds,trials_ok";
-  for (const auto& m : columns) out += "," + m.key + "_mean," + m.key + "_std";
-  out += ",parameters,train_s_mean,windows_per_s_mean\n";
+  out += ",seeds,trials_ok" + statistics_csv_header() + "\n";
   for (const auto& row : table) {
     std::vector<Json> cells = {row["id"]};
     for (const auto& k : varied) cells.push_back(row["params"].value(k, Json()));
     cells.push_back(Json(row["seeds"].size()));
     cells.push_back(row["trials_ok"]);
-    for (const auto& m : columns) {
-      cells.push_back(stat_field(row, "metrics", m.key, "mean"));
-      cells.push_back(stat_field(row, "metrics", m.key, "std"));
-    }
-    cells.push_back(row["model"].value("parameters", Json()));
-    cells.push_back(stat_field(row, "timings", "train_s", "mean"));
-    cells.push_back(stat_field(row, "timings", "windows_per_s", "mean"));
-    std::string line;
-    for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_cell(cells[i]);
-    out += line + "\n";
+    append_statistics_cells(cells, row);
+    out += csv_line(cells);
   }
   return out;
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "wavedir/metrics/metric_table.hpp"
+
 namespace wavedir::experiment {
 using Json = nlohmann::json;
 
@@ -44,6 +46,28 @@ Json stat_field(const Json& row, const char* block, const std::string& name, con
   const Json& b = row[block];
   if (!b.contains(name) || !b[name].is_object()) return Json();
   return b[name].value(field, Json());
+}
+
+std::string statistics_csv_header() {
+  std::string out;
+  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) out += "," + m.key + "_mean," + m.key + "_std";
+  return out + ",parameters,train_s_mean,windows_per_s_mean";
+}
+
+void append_statistics_cells(std::vector<Json>& cells, const Json& row) {
+  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) {
+    cells.push_back(stat_field(row, "metrics", m.key, "mean"));
+    cells.push_back(stat_field(row, "metrics", m.key, "std"));
+  }
+  cells.push_back(row.contains("model") && row["model"].is_object() ? row["model"].value("parameters", Json()) : Json());
+  cells.push_back(stat_field(row, "timings", "train_s", "mean"));
+  cells.push_back(stat_field(row, "timings", "windows_per_s", "mean"));
+}
+
+std::string csv_line(const std::vector<Json>& cells) {
+  std::string line;
+  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_cell(cells[i]);
+  return line + "\n";
 }
 
 }  // namespace wavedir::experiment

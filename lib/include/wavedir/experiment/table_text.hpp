@@ -1,6 +1,7 @@
 #pragma once
 // Cell text of the CSV and Markdown tables of compare and sweep, shared so both render alike.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,5 +15,12 @@ std::string grouped_text(double x);
 std::string csv_cell(const nlohmann::json& v);
 // row[block][name][field], null when any level is missing.
 nlohmann::json stat_field(const nlohmann::json& row, const char* block, const std::string& name, const char* field);
+
+// The columns every compare and sweep CSV row ends with: each summary metric's mean and std,
+// the parameter count, the mean training time and windows/s. The header part starts with ",".
+std::string statistics_csv_header();
+void append_statistics_cells(std::vector<nlohmann::json>& cells, const nlohmann::json& row);
+// The cells as one CSV line (csv_cell each), with its newline.
+std::string csv_line(const std::vector<nlohmann::json>& cells);
 
 }  // namespace wavedir::experiment
