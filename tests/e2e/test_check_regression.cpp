@@ -115,6 +115,11 @@ TEST_CASE("check: within tolerance exits 0; an improvement is reported, exit 1 w
   r = run_wavedir("check --new " + worse + " --baseline " + base + " --tolerances " + bad);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("/rulez") && Catch::Contains("did you mean 'rules'"));
+  // So is a duplicate rule, which JSON would silently resolve to the last one.
+  const auto dup = dir.write("dup.json", R"({"rules": {"/metrics/**": {"abs": 1.0}, "/metrics/**": {"abs": 9.0}}})");
+  r = run_wavedir("check --new " + worse + " --baseline " + base + " --tolerances " + dup);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("dup.json: /rules/~1metrics~1**: duplicate key"));
 }
 
 TEST_CASE("check: rows missing from a compare report are findings, new rows notes", "[e2e][check]") {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/core/sha256.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
@@ -12,12 +13,11 @@ namespace wavedir::experiment {
 using Json = nlohmann::json;
 
 Json read_report(const std::string& path) {
-  const std::string text = io::read_file(path);
   Json doc;
   try {
-    doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw DataError(path + ": not valid JSON (" + e.what() + ")");
+    doc = parse_json_text(io::read_file(path), path);
+  } catch (const JsonTextError& e) {
+    throw DataError(e.what());  // a damaged report is bad data (exit 1), not a usage error
   }
   if (!doc.is_object() || !doc.contains("command") || !doc.contains("schema_version"))
     throw DataError(path + ": not a wavedir report (no \"command\" and \"schema_version\")");

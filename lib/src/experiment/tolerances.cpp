@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/core/suggest.hpp"
-#include "wavedir/io/atomic_file.hpp"
 
 namespace wavedir::experiment {
 
@@ -148,14 +148,8 @@ Tolerances Tolerances::parse(const Json& doc, const std::string& source) {
 }
 
 Tolerances Tolerances::load(const std::string& path) {
-  const std::string text = io::read_file(path);
-  Json doc;
-  try {
-    doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw DataError(path + ": not valid JSON (" + e.what() + ")");
-  }
-  return parse(doc, path);
+  // A tolerances file is configuration: syntax errors and duplicate keys are exit 2, like its keys.
+  return parse(parse_json_file(path), path);
 }
 
 std::optional<Tolerance> Tolerances::lookup(const std::string& pointer, QuantityKind kind) const {
