@@ -8,10 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pool_small.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
+using wavedir::test::pool_small_segments;
 using wavedir::test::run_wavedir;
 using wavedir::test::source_path;
 using wavedir::test::TempDir;
@@ -20,17 +22,7 @@ namespace {
 
 // simulate pool-small -> clean -> segment -> window (the paper's n = 10 preset).
 std::string pool_small_windows(const TempDir& dir) {
-  REQUIRE(run_wavedir("simulate --config " + source_path("configs/sim/pool-small.json") + " --out " + dir.file("sim")).exit_code == 0);
-  std::string inputs;
-  for (const std::string name : {"traj_00", "traj_01", "traj_02"}) {
-    REQUIRE(run_wavedir("clean --config " + source_path("configs/clean/pool.json") + " --input " +
-                        dir.file("sim/" + name + ".csv") + " --out " + dir.file(name + ".c.csv"))
-                .exit_code == 0);
-    REQUIRE(run_wavedir("segment --config " + source_path("configs/segment/pool.json") + " --input " + dir.file(name + ".c.csv") +
-                        " --out " + dir.file(name + ".s.csv"))
-                .exit_code == 0);
-    inputs += " --input " + dir.file(name + ".s.csv");
-  }
+  const std::string inputs = pool_small_segments(dir);
   REQUIRE(run_wavedir("window --config " + source_path("configs/window/paper-n10.json") + inputs + " --out " + dir.file("win"))
               .exit_code == 0);
   return dir.file("win");

@@ -9,32 +9,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pool_small.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
+using wavedir::test::pool_small_segments;
 using wavedir::test::run_wavedir;
 using wavedir::test::source_path;
 using wavedir::test::TempDir;
 
 namespace {
-
-// simulate pool-small -> clean -> segment: the --input arguments of the three segmented logs.
-std::string pool_small_segments(const TempDir& dir) {
-  REQUIRE(run_wavedir("simulate --config " + source_path("configs/sim/pool-small.json") + " --out " + dir.file("sim")).exit_code == 0);
-  std::string inputs;
-  for (const std::string name : {"traj_00", "traj_01", "traj_02"}) {
-    REQUIRE(run_wavedir("clean --config " + source_path("configs/clean/pool.json") + " --input " +
-                        dir.file("sim/" + name + ".csv") + " --out " + dir.file(name + ".c.csv"))
-                .exit_code == 0);
-    REQUIRE(run_wavedir("segment --config " + source_path("configs/segment/pool.json") + " --input " + dir.file(name + ".c.csv") +
-                        " --out " + dir.file(name + ".s.csv"))
-                .exit_code == 0);
-    inputs += " --input " + dir.file(name + ".s.csv");
-  }
-  return inputs;
-}
 
 std::string smoke(const std::string& inputs) { return "sweep --config " + source_path("configs/sweep/smoke.json") + inputs; }
 
