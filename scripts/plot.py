@@ -47,10 +47,10 @@ def pyplot():
     return plt
 
 
-def save(fig, out_dir, name, svg):
+def save(fig, out_dir, name, svg, dpi=None):
     os.makedirs(out_dir, exist_ok=True)
     path = os.path.join(out_dir, name + (".svg" if svg else ".png"))
-    fig.savefig(path)
+    fig.savefig(path, dpi=dpi)
     pyplot().close(fig)
     print(f"plot.py: wrote {path}", file=sys.stderr)
     return path
@@ -424,19 +424,10 @@ def plot_sea(args):
     a CSV concatenates), "lw", "alpha"}], "constants": [{"label", "deg"}]};
     each CSV's rows with an empty `dir` cell (a flagged spectral window) are left out. Writes
     DIR/sea.png (or .svg)."""
-    import csv
-
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    with open(args.study) as f:
-        manifest = json.load(f)
+    plt = pyplot()
+    manifest = load_json(args.study)
     base = os.path.dirname(os.path.abspath(args.study))
     truth = manifest["truth_deg"]
-
-    def unwrap_near_truth(d):  # plotted within +-180 of the truth, so 355 and 5 stay together
-        return truth + ((np.asarray(d) - truth + 180.0) % 360.0 - 180.0)
 
     fig, ax = plt.subplots(figsize=(11, 4.5))
     for line in manifest.get("lines", []):
@@ -458,15 +449,16 @@ def plot_sea(args):
             continue
         t = np.asarray(times)
         order = np.argsort(t)
-        t, d = t[order], unwrap_near_truth(np.asarray(dirs)[order])
+        t, d = t[order], around(np.asarray(dirs)[order], truth)
         if line.get("points"):
             ax.plot(t / 60.0, d, "o", ms=3, label=line["label"])
         else:
-            d = np.where(np.abs(np.diff(d, prepend=d[0])) > 90.0, np.nan, d)  # no vertical strokes across a wrap
-            ax.plot(t / 60.0, d, lw=line.get("lw", 0.8), alpha=line.get("alpha", 1.0), label=line["label"])
+            # Noisy series: no stroke for any jump beyond 90 degrees, wrap or not.
+            ax.plot(*break_jumps(t / 60.0, d, limit=90.0), lw=line.get("lw", 0.8), alpha=line.get("alpha", 1.0),
+                    label=line["label"])
     for constant in manifest.get("constants", []):
-        ax.axhline(unwrap_near_truth(constant["deg"]), ls=":", lw=1.2, color="grey")
-        ax.annotate(constant["label"], (0.005, unwrap_near_truth(constant["deg"])), xycoords=("axes fraction", "data"),
+        ax.axhline(float(around(constant["deg"], truth)), ls=":", lw=1.2, color="grey")
+        ax.annotate(constant["label"], (0.005, float(around(constant["deg"], truth))), xycoords=("axes fraction", "data"),
                     fontsize=8, va="bottom", color="grey")
     ax.axhline(truth, color="k", lw=1.5, label=f"truth {truth:g} deg")
     ax.set_xlabel("time (min)")
@@ -475,11 +467,7 @@ def plot_sea(args):
     ax.legend(fontsize=8, loc="lower right", ncol=2)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    os.makedirs(args.out, exist_ok=True)
-    path = os.path.join(args.out, "sea." + ("svg" if args.svg else "png"))
-    fig.savefig(path, dpi=130)
-    print(f"plot.py: wrote {path}", file=sys.stderr)
-    return [path]
+    return [save(fig, args.out, "sea", args.svg, dpi=130)]
 
 
 # ---- sweep ----------------------------------------------------------------------------------
@@ -490,12 +478,8 @@ def plot_sweep(args):
     of a `wavedir sweep` table (each row's mean over its seeds; one box per value, spread by the
     other hyperparameters). Writes DIR/sweep_by_<key>.png (or .svg) and prints the Markdown table
     of each box's median, quartiles and row count."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    with open(args.sweep) as f:
-        report = json.load(f)
+    plt = pyplot()
+    report = load_json(args.sweep)
     if report.get("command") != "sweep":
         raise SystemExit(f"plot.py sweep: {args.sweep} is not the report of `wavedir sweep`")
     key = args.by
@@ -521,10 +505,7 @@ def plot_sweep(args):
         ax.set_title(f"{title} by {label}")
         ax.grid(alpha=0.3, axis="y")
     fig.tight_layout()
-    os.makedirs(args.out, exist_ok=True)
-    path = os.path.join(args.out, f"sweep_by_{key.split('.')[-1]}." + ("svg" if args.svg else "png"))
-    fig.savefig(path)
-    print(f"plot.py: wrote {path}", file=sys.stderr)
+    path = save(fig, args.out, f"sweep_by_{key.split('.')[-1]}", args.svg)
     print(f"| {label} | rows | MAPE median (%) | MAPE quartiles | angular score median (deg) | angular score quartiles |")
     print("|---|---:|---:|---|---:|---|")
     for v in order:
