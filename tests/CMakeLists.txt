@@ -59,6 +59,11 @@ add_test(NAME figures.every_subcommand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_figures.sh $<TARGET_FILE:wavedir> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/figures_work)
 set_tests_properties(figures.every_subcommand PROPERTIES LABELS figures)
+# scripts/sweep_observations.py against a hand-built Table II whose answers are known.
+add_test(NAME scripts.sweep_observations
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sweep_observations.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_observations_work)
+set_tests_properties(scripts.sweep_observations PROPERTIES LABELS fast)
 # The sweep's Slurm scripts against a real one-node cluster (scripts/slurm/local-cluster.sh):
 # label slurm, skipped (77) with a message where slurm-wlm and munge cannot be installed.
 add_test(NAME slurm.sweep
