@@ -7,7 +7,8 @@ The paper (section "Hyperparameters tuning") reads its Table II as: n = 10 and n
 n = 20; 20 hidden units best; one layer not worse than five; lr 0.001 ahead of 0.0001 except at
 100 hidden units. Each is tested here with paired comparisons: two rows of the table that differ
 only in the key under test, the other three keys equal, so the other hyperparameters cancel.
-Prints a Markdown table (observation, the evidence, holds or not) and, per key, the median of
+Prints a Markdown table (observation, the evidence, holds: yes, no, or tied when H 20 shares
+the most wins) and, per key, the median of
 the metric over the rows with each value. Lower is better for every metric the sweep reports.
 Needs only Python's standard library.
 """
@@ -96,8 +97,10 @@ def main():
 
     counts, groups = best_counts(rows, HIDDEN)
     spread = ", ".join(f"H {h}: {c}" for h, c in sorted(counts.items()))
+    top = max(counts.values())
+    leaders = [h for h, c in counts.items() if c == top]
     lines.append(("20 hidden units best", f"lowest {m} among H 10/20/100 in {groups} groups: {spread}",
-                  counts.get(20, 0) == max(counts.values())))
+                  "tied" if 20 in leaders and len(leaders) > 1 else 20 in leaders))
 
     w1, t1 = wins(pairs(rows, LAYERS, 1, 5))
     not_worse = sum(1 for x, y in pairs(rows, LAYERS, 1, 5) if x <= y)
@@ -117,7 +120,8 @@ def main():
     print("| paper's observation | evidence | holds |")
     print("|---|---|---|")
     for text, evidence, holds in lines:
-        print(f"| {text} | {evidence} | {'yes' if holds else 'no'} |")
+        verdict = holds if isinstance(holds, str) else ("yes" if holds else "no")
+        print(f"| {text} | {evidence} | {verdict} |")
     print()
     for key in KEYS:
         med = ", ".join(f"{v}: {x:.3g}" for v, x in medians(rows, key).items())
