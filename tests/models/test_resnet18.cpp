@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "../nn/gradcheck.hpp"
+#include "adam_drift.hpp"
 #include "temp_dir.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/models/checkpoint.hpp"
@@ -114,11 +115,13 @@ void check_against_torch(double rel, double abs) {
   const auto& cfg = fx.at("adam");
   const double lr = cfg.at("lr"), b1 = cfg.at("betas")[0], b2 = cfg.at("betas")[1], eps = cfg.at("eps");
   std::vector<double> mom(std::size_t(m->num_params()), 0.0), var(mom.size(), 0.0);
+  test::AdamDriftBound drift(mom.size(), lr, b1, b2, eps, rel, abs);
   const int steps = cfg.at("steps");
   for (int t = 1; t <= steps; ++t) {
     m->zero_grad();
     nn::mse_backward(dout.data(), m->forward(x.data(), B), y.data(), 2 * B);
     m->backward(dout.data());
+    drift.step(m->grads());
     const double c1 = 1 - std::pow(b1, t), c2 = std::sqrt(1 - std::pow(b2, t));
     for (Index i = 0; i < m->num_params(); ++i) {
       const double g = double(m->grads()[i]);
@@ -127,8 +130,21 @@ void check_against_torch(double rel, double abs) {
       m->params()[i] = T(double(m->params()[i]) - (lr / c1) * mom[std::size_t(i)] / (std::sqrt(var[std::size_t(i)]) / c2 + eps));
     }
   }
-  for (const auto& e : m->parameter_table())
-    check_close(m->params() + e.offset, cfg.at("params").at(e.name), rel, abs, "after Adam " + e.name);
+  // Each parameter within its own tolerance plus how far Adam can carry the gradients' (adam_drift.hpp).
+  for (const auto& e : m->parameter_table()) {
+    INFO("after Adam " << e.name);
+    const std::vector<double> expected = cfg.at("params").at(e.name);
+    REQUIRE(Index(expected.size()) == e.size);
+    std::string miss;
+    for (Index i = 0; i < e.size && miss.empty(); ++i) {
+      const double got = double(m->params()[e.offset + i]), b = expected[std::size_t(i)];
+      const double tol = rel * std::abs(b) + abs + drift[std::size_t(e.offset + i)];
+      if (!(std::abs(got - b) <= tol))
+        miss = "index " + std::to_string(i) + ": wavedir " + std::to_string(got) + ", torch " + std::to_string(b) + ", tolerance " + std::to_string(tol);
+    }
+    INFO(miss);
+    CHECK(miss.empty());
+  }
   check_buffers(*m, cfg.at("buffers"), rel, abs, "buffers after the Adam steps");
   m->set_training(false);
   check_close(m->forward(x.data(), B), cfg.at("eval_output"), rel, abs, "eval output after the Adam steps");

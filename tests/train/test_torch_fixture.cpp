@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "../models/adam_drift.hpp"
 #include "run_command.hpp"
 #include "wavedir/models/lstm_model.hpp"
 #include "wavedir/nn/loss.hpp"
@@ -63,15 +64,24 @@ void compare_with_torch(double rel, double abs) {
 
   const nlohmann::json& adam = fx.at("adam");
   train::Adam<T> opt(m.num_params(), train::AdamConfig{adam.at("lr").get<double>(), 0.9, 0.999, 1e-8, 0.0});
+  test::AdamDriftBound drift(std::size_t(m.num_params()), adam.at("lr").get<double>(), 0.9, 0.999, 1e-8, rel, abs);
   for (int s = 0; s < adam.at("steps").get<int>(); ++s) {
     nn::mse_backward(dout.data(), m.forward(x.data(), B), y.data(), 2 * B);
     m.zero_grad();
     m.backward(dout.data());
+    drift.step(m.grads());
     opt.step(m.params(), m.grads());
   }
-  for (const auto& e : m.parameter_table())
-    close(("after Adam: " + e.name).c_str(), m.params() + e.offset,
-          values(adam.at("params").at(e.name)), rel, abs);
+  // Within the parameter's own tolerance plus how far Adam can carry the gradients' (adam_drift.hpp).
+  for (const auto& e : m.parameter_table()) {
+    const std::vector<double> b = values(adam.at("params").at(e.name));
+    INFO("after Adam: " << e.name);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const double got = double(m.params()[e.offset + Index(i)]), tol = rel * std::abs(b[i]) + abs + drift[std::size_t(e.offset) + i];
+      INFO("component " << i << ": wavedir " << got << ", torch " << b[i] << ", tolerance " << tol);
+      CHECK(std::abs(got - b[i]) <= tol);
+    }
+  }
 }
 
 }  // namespace
