@@ -92,9 +92,11 @@ TEST_CASE("Ctrl-C stops wavedir compare with 130 and keeps the finished trials",
   const std::string out = dir.file("cmp");
   const std::string args = "compare" + kTwoModels + " --set compare.seeds=[0,1,2,3,4,5,6,7,8,9] --set train.epochs=20 --data " +
                            win + " --out " + out;
-  // Start it, wait for the first finished trial, then send SIGINT.
+  // Start it, wait for the first finished trial (however long a slower build takes: up to 10
+  // minutes, or until the process ends on its own), then send SIGINT.
   const std::string script = std::string(WAVEDIR_BINARY) + " " + args + " >/dev/null 2>&1 & pid=$!; " +
-                             "for i in $(seq 1 600); do [ -e " + out + "/trials/lstm-seed0.json ] && break; sleep 0.01; done; " +
+                             "for i in $(seq 1 60000); do [ -e " + out + "/trials/lstm-seed0.json ] && break; " +
+                             "kill -0 $pid 2>/dev/null || break; sleep 0.01; done; " +
                              "kill -INT $pid; wait $pid; echo $? > " + dir.file("rc");
   REQUIRE(std::system(("bash -c '" + [&] {
                          std::string quoted;

@@ -45,11 +45,13 @@ void check_same_table(const Json& a, const Json& b) {
   }
 }
 
-// Runs `args` in the background, sends `signal` once the first trial file exists, returns the
+// Runs `args` in the background, sends `signal` once the first trial file exists (however long
+// a slower build takes: up to 10 minutes, or until the process ends on its own), returns the
 // exit status.
 int interrupt_after_first_trial(const std::string& args, const std::string& out, const std::string& signal, const TempDir& dir) {
   const std::string script = std::string(WAVEDIR_BINARY) + " " + args + " >/dev/null 2>&1 & pid=$!; " +
-                             "for i in $(seq 1 3000); do ls " + out + "/trials/*.json >/dev/null 2>&1 && break; sleep 0.01; done; " +
+                             "for i in $(seq 1 60000); do ls " + out + "/trials/*.json >/dev/null 2>&1 && break; " +
+                             "kill -0 $pid 2>/dev/null || break; sleep 0.01; done; " +
                              "{ kill -" + signal + " $pid; wait $pid; echo $? > " + dir.file("rc") + "; } 2>/dev/null";
   std::string quoted;
   for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
