@@ -139,6 +139,15 @@ TEST_CASE("safetensors rejects truncated and inconsistent files, naming file and
         "w.safetensors: tensor 'a': 'data_offsets' must be an array [begin, end]");
 }
 
+// Found by tests/fuzz/fuzz_safetensors.cpp: nlohmann throws out_of_range, not parse_error, for a
+// number beyond a double, which escaped as an "internal error" (tests/bad-inputs/safetensors-number-overflow).
+TEST_CASE("safetensors refuses a header number beyond a double as bad JSON, naming the file", "[io][safetensors]") {
+  CHECK_THAT(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[1e400],"data_offsets":[0,0]}})", "")),
+             Catch::StartsWith("w.safetensors: header is not valid JSON") && Catch::Contains("1e400"));
+  CHECK_THAT(parse_error(assemble(R"({"__metadata__":{"n":"10"},"x":-1e999})", "")),
+             Catch::StartsWith("w.safetensors: header is not valid JSON") && Catch::Contains("-1e999"));
+}
+
 TEST_CASE("safetensors load names an unreadable path; a failed save leaves no file", "[io][safetensors]") {
   TempDir dir;
   CHECK_THROWS_WITH(SafetensorsFile::load(dir.file("none.safetensors")), Catch::StartsWith(dir.file("none.safetensors") + ": cannot open"));

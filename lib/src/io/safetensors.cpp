@@ -281,7 +281,8 @@ SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::stri
   nlohmann::json header;
   try {
     header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_length));
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
+    // parse_error, and out_of_range for a number beyond a double (1e400).
     parser.fail(std::string("header is not valid JSON: ") + error.what());
   }
   if (!header.is_object()) parser.fail("header is not a JSON object");
