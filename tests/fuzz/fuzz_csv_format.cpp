@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include "fuzz_support.hpp"
@@ -48,7 +49,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return wavedir::fuzz::run_one([&] {
     auto log = wavedir::io::open_log(input, format->second);
     std::vector<double> row;
-    for (int i = 0; i < kMaxRows && log->next(row); ++i)
+    double last_time = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < kMaxRows && log->next(row); ++i) {
       if (row.size() != log->columns().size()) std::abort();
+      // A uniform grid's times strictly increase (a grid that stands still never ends).
+      if (format->second.time_base == wavedir::io::TimeBase::Uniform && !(row[0] > last_time)) std::abort();
+      last_time = row[0];
+    }
   });
 }

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 
 #include "fuzz_support.hpp"
 #include "wavedir/io/format.hpp"
@@ -46,7 +47,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     auto log = wavedir::io::open_log(format.sources.size() == 1 ? fixtures + "/" + format.sources[0].file : fixtures, format);
     std::vector<double> row;
-    for (int i = 0; i < kMaxRows && log->next(row); ++i)
+    double last_time = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < kMaxRows && log->next(row); ++i) {
       if (row.size() != log->columns().size()) std::abort();
+      // A uniform grid's times strictly increase (a grid that stands still never ends).
+      if (format.time_base == wavedir::io::TimeBase::Uniform && !(row[0] > last_time)) std::abort();
+      last_time = row[0];
+    }
   });
 }

@@ -87,6 +87,8 @@ TEST_CASE("bad format files are ConfigErrors naming the file and the JSON pointe
   CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "time": {"scale": 0}, "columns": []}]})") == "/sources/0/time/scale: must be positive");
   CHECK(config_error_of(dir, R"({"format_version": 2, "sources": [)" + kSource + "]}") ==
         "/format_version: format version 2 is not supported (this wavedir reads version 1)");
+  CHECK(config_error_of(dir, R"({"format_version": 4294967297, "sources": [)" + kSource + "]}") ==
+        "/format_version: format version 4294967297 is not supported (this wavedir reads version 1)");
   CHECK(config_error_of(dir, R"({"sources": [{"file": "a"}]})") == "/sources/0/columns: a source must map at least one column");
   CHECK(config_error_of(dir, R"({"rate_hz": 40, "rate_hz": 50, "sources": [)" + kSource + "]}") ==
         "/rate_hz: duplicate key 'rate_hz' (JSON would keep only the last value)");

@@ -218,6 +218,26 @@ TEST_CASE("a wrapping microsecond clock is unwrapped", "[io][log]") {
   CHECK(rows[2][0] - rows[1][0] == Approx(0.001));
 }
 
+TEST_CASE("a uniform grid whose rate is too high for the log's times is refused, not repeated forever", "[io][log]") {
+  TempDir dir;
+  // At t = 1e9 s a double resolves 1.2e-7 s: 1e300 Hz would give t, t, t, ... without end.
+  const auto log = dir.write("a.csv", "time,x\n1e9,1\n1000000001,2\n");
+  const auto format_path = dir.write("f.json", R"({"rate_hz": 1e300, "time_base": "uniform",
+    "sources": [{"file": "a.csv", "columns": [{"source": "x", "canonical": "accel_x"}]}]})");
+  const auto reader = wavedir::io::open_log(log, format_path);
+  std::vector<double> row;
+  REQUIRE(reader->next(row));
+  CHECK(row[0] == 1e9);
+  CHECK_THROWS_WITH(reader->next(row), Catch::StartsWith(format_path + ": /rate_hz: ") && Catch::Contains("does not advance past 1000000000"));
+  // A rate the times resolve advances as usual.
+  const auto ok_path = dir.write("ok.json", R"({"rate_hz": 2, "time_base": "uniform",
+    "sources": [{"file": "a.csv", "columns": [{"source": "x", "canonical": "accel_x"}]}]})");
+  const auto rows = read_rows(*wavedir::io::open_log(log, ok_path));
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[1][0] == 1e9 + 0.5);
+  CHECK(rows[1][1] == 1.5);
+}
+
 TEST_CASE("bad data in a format's source names the source file, line and column", "[io][log]") {
   TempDir dir;
   const auto format_path = dir.write("f.json", R"({"sources": [{"file": "a.csv", "skip_lines": 1,

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "source_stream.hpp"
 #include "wavedir/core/angles.hpp"
@@ -194,6 +196,15 @@ class FormatLogReader : public LogReader {
     if (!std::isfinite(grid_start_)) return false;
     // t = start + k / rate, not accumulated, so a long log does not drift off its grid.
     const double t = grid_start_ + static_cast<double>(grid_index_) / format_.rate_hz;
+    // A rate so high that 1/rate_hz is below the resolution of the log's times would repeat
+    // one grid time forever (a hang with endless identical rows): refuse it.
+    if (grid_index_ > 0 && !(t > last_grid_time_)) {
+      std::ostringstream message;
+      message << std::setprecision(12) << "/rate_hz: " << format_.rate_hz
+              << " Hz is too high for this log's times: the uniform grid does not advance past " << last_grid_time_ << " s";
+      throw DataError(located(format_.path, 0, 0, message.str()));
+    }
+    last_grid_time_ = t;
     ++grid_index_;
     row[0] = t;
     if (sample_secondaries(t, row, 0) != Coverage::Covered) return false;
@@ -218,7 +229,7 @@ class FormatLogReader : public LogReader {
   std::unique_ptr<CanonicalSlots> slots_;
   Sample primary_sample_;
   std::int64_t line_ = 0;
-  double grid_start_ = 0.0;
+  double grid_start_ = 0.0, last_grid_time_ = 0.0;
   std::int64_t grid_index_ = 0;
 };
 
