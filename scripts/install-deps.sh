@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Installs every build and test dependency of wavedir from Debian's packages.
 # Does nothing when they are all present. Run as root (or with sudo available).
+#   --fuzz  also clang with libFuzzer and the sanitizer runtimes, and llvm-symbolizer for
+#           readable reports (scripts/fuzz.sh; .ci/run passes it).
 set -euo pipefail
 
 packages=(build-essential cmake ninja-build ccache git libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
           catch2 libbenchmark-dev python3 python3-numpy python3-matplotlib jq)
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev llvm-14); fi
 
 missing=()
 for p in "${packages[@]}"; do

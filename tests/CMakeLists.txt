@@ -47,6 +47,16 @@ if(TARGET test_e2e)
   add_dependencies(test_e2e wavedir)
 endif()
 
+# What the fast label runs, to build alone (the sanitizer build of .ci/run): every test
+# executable and the CLI, not the benchmarks or the regression tools.
+add_custom_target(wavedir_fast_tests)
+foreach(area core io metrics data sim nn models train spectral experiment e2e)
+  if(TARGET test_${area})
+    add_dependencies(wavedir_fast_tests test_${area})
+  endif()
+endforeach()
+add_dependencies(wavedir_fast_tests wavedir)
+
 # The layering of docs/design.md §10: no area includes or links an area it may not
 # (the allowed table is in tests/architecture/layering.cmake). Needs no build.
 add_test(NAME architecture.layering
