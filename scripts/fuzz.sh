@@ -21,10 +21,14 @@ if [ -z "$CXX_FUZZ" ]; then
 fi
 
 # -O1 -g1: fast enough to fuzz, line numbers in the sanitizers' reports. Only the fuzz targets
-# and the library areas they link are built (no tests, apps or benchmarks).
-cmake -S "$src" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="$CXX_FUZZ" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DWAVEDIR_FUZZ=ON -DWAVEDIR_BUILD_TESTS=OFF \
-  -DWAVEDIR_BUILD_BENCH=OFF >/dev/null
+# and the library areas they link are built (no tests, apps or benchmarks). A FUZZ_BUILD_DIR
+# configured with WAVEDIR_FUZZ=ON already (.ci/run's sanitizer build, which also builds the
+# tests) is used as it is.
+if ! grep -q '^WAVEDIR_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
+  cmake -S "$src" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER="$CXX_FUZZ" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DWAVEDIR_FUZZ=ON -DWAVEDIR_BUILD_TESTS=OFF \
+    -DWAVEDIR_BUILD_BENCH=OFF >/dev/null
+fi
 cmake --build "$build" -j"${FUZZ_JOBS:-$(nproc)}" --target fuzz_make_seeds "${targets[@]}"
 
 # Seeds: the repository's own small files, plus the derived binary ones of make_seeds.

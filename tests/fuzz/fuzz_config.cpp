@@ -1,12 +1,23 @@
-// libFuzzer target: config parsing with --set (params::resolve over every section wavedir
-// knows, as `wavedir check` and every command resolve their config). The input is a config
-// file's text, then a line "%%%%", then one --set assignment per line ("window.n=20").
+// libFuzzer target: config parsing with --set, as every command does it: params::resolve over
+// every section wavedir knows (defaults < config file < --set), then each resolved section
+// turned into its typed config (clean_config_from_json, ...), where a value that validation
+// let through must not break the conversion. The input is a config file's text, then a line
+// "%%%%", then one --set assignment per line ("window.n=20").
 #include <cstddef>
 #include <cstdint>
 
 #include "fuzz_support.hpp"
 #include "wavedir/core/params.hpp"
+#include "wavedir/data/clean.hpp"
+#include "wavedir/data/segment.hpp"
+#include "wavedir/data/window.hpp"
+#include "wavedir/experiment/compare_params.hpp"
 #include "wavedir/experiment/sections.hpp"
+#include "wavedir/experiment/sweep_params.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/sim/sim_params.hpp"
+#include "wavedir/spectral/spectral_params.hpp"
+#include "wavedir/train/train_params.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const auto sections = wavedir::experiment::all_sections();
@@ -22,6 +33,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rest = eol == std::string_view::npos ? std::string_view() : rest.substr(eol + 1);
     }
   }
-  // An empty config part stands for no --config at all.
-  return wavedir::fuzz::run_one([&] { (void)wavedir::params::resolve(sections, parts[0].empty() ? "" : path, sets); });
+  return wavedir::fuzz::run_one([&] {
+    // An empty config part stands for no --config at all.
+    const auto config = wavedir::params::resolve(sections, parts[0].empty() ? "" : path, sets);
+    (void)wavedir::sim::sim_config_from_json(config.at("simulate"));
+    (void)wavedir::data::clean_config_from_json(config.at("clean"));
+    (void)wavedir::data::segment_config_from_json(config.at("segment"));
+    (void)wavedir::data::window_config_from_json(config.at("window"));
+    (void)wavedir::train::train_config_from_json(config.at("train"));
+    (void)wavedir::metrics::eval_config_from_json(config.at("eval"));
+    (void)wavedir::experiment::compare_config_from_json(config.at("compare"), config.at("train"));
+    (void)wavedir::experiment::sweep_config_from_json(config.at("sweep"), sections);
+    (void)wavedir::spectral::spectral_config_from_json(config.at("spectral"));
+  });
 }
