@@ -9,6 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <sys/stat.h>
+
 #include "wavedir/core/suggest.hpp"
 #include "wavedir/core/error.hpp"
 
@@ -44,7 +46,7 @@ struct CsvReader::Impl {
   std::string path;
   CsvOptions options;
   std::FILE* file = nullptr;
-  std::vector<char> buffer = std::vector<char>(kChunkBytes);
+  std::vector<char> buffer;  // sized by the constructor
   std::size_t begin = 0, end = 0;  // the unread bytes are buffer[begin, end)
   bool at_eof = false;
   std::int64_t line_number = 0;  // physical line of the last line handed out
@@ -163,6 +165,11 @@ CsvReader::CsvReader(const std::string& path, CsvOptions options) : impl_(std::m
   impl_->options = options;
   impl_->file = std::fopen(path.c_str(), "rb");
   if (impl_->file == nullptr) throw DataError(located(path, 0, 0, std::string("cannot open: ") + std::strerror(errno)));
+  // A small regular file gets a buffer of its size (plus one byte, so that the read that
+  // finds the end does not grow it), not a whole chunk; refill() grows it for longer lines.
+  struct stat info {};
+  const bool small = fstat(fileno(impl_->file), &info) == 0 && S_ISREG(info.st_mode) && static_cast<std::uint64_t>(info.st_size) < kChunkBytes;
+  impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : kChunkBytes);
   impl_->fields.reserve(64);
   impl_->read_header();
 }
