@@ -139,7 +139,7 @@ TEST_CASE("safetensors rejects truncated and inconsistent files, naming file and
         "w.safetensors: tensor 'a': 'data_offsets' must be an array [begin, end]");
 }
 
-// Found by tests/fuzz/fuzz_safetensors.cpp: nlohmann throws out_of_range, not parse_error, for a
+// Found while writing tests/fuzz/fuzz_safetensors.cpp: nlohmann throws out_of_range, not parse_error, for a
 // number beyond a double, which escaped as an "internal error" (tests/bad-inputs/safetensors-number-overflow).
 TEST_CASE("safetensors refuses a header number beyond a double as bad JSON, naming the file", "[io][safetensors]") {
   CHECK_THAT(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[1e400],"data_offsets":[0,0]}})", "")),
