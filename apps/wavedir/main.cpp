@@ -61,11 +61,18 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::cerr << "wavedir: error: " << e.what() << "\n";
     return 2;
-  } catch (const Error& e) {
-    for (auto* sub : app.get_subcommands()) command = sub->get_name();
-    std::cerr << "wavedir " << command << ": error: " << e.what() << "\n";
-    return e.exit_code();
   } catch (const std::exception& e) {
+    for (auto* sub : app.get_subcommands()) command = sub->get_name();
+    // After SIGINT or SIGTERM, a failure is the signal's doing (a system call it cut short
+    // fails as a read or write error): the command was interrupted.
+    if (interrupt_requested()) {
+      std::cerr << "wavedir " << command << ": error: interrupted\n";
+      return Interrupted().exit_code();
+    }
+    if (const auto* error = dynamic_cast<const Error*>(&e)) {
+      std::cerr << "wavedir " << command << ": error: " << e.what() << "\n";
+      return error->exit_code();
+    }
     std::cerr << "wavedir: internal error: " << e.what() << "\n";
     return 1;
   }

@@ -1,10 +1,15 @@
 #include "wavedir/core/json_text.hpp"
 
-#include <fstream>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <iterator>
 #include <set>
-#include <sstream>
 #include <vector>
+
+#include "wavedir/core/interrupt.hpp"
 
 namespace wavedir {
 namespace {
@@ -105,12 +110,21 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 }
 
 nlohmann::json parse_json_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": read error");
-  return parse_json_text(text.str(), path);
+  // read(2), not an ifstream (which retries a read that a signal interrupted): a config given
+  // as a FIFO must not make Ctrl-C wait for a writer.
+  struct File {
+    int fd;
+    ~File() {
+      if (fd >= 0) ::close(fd);
+    }
+  } file{open_interruptible(path.c_str(), O_RDONLY)};
+  if (file.fd < 0) throw ConfigError(path + ": cannot open the file");
+  std::string text;
+  char chunk[1 << 16];
+  ssize_t got = 0;
+  while ((got = read_interruptible(file.fd, chunk, sizeof chunk)) > 0) text.append(chunk, static_cast<std::size_t>(got));
+  if (got < 0) throw ConfigError(path + ": read error: " + std::strerror(errno));
+  return parse_json_text(text, path);
 }
 
 }  // namespace wavedir

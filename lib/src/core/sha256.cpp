@@ -7,7 +7,11 @@
 #include <memory>
 #include <vector>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
 
 namespace wavedir {
 namespace {
@@ -139,13 +143,23 @@ std::string sha256_hex(std::string_view bytes) {
 }
 
 std::string sha256_file_hex(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw DataError(path + ": cannot open for hashing: " + std::strerror(errno));
+  struct File {
+    int fd;
+    ~File() {
+      if (fd >= 0) ::close(fd);
+    }
+  } file{open_interruptible(path.c_str(), O_RDONLY)};
+  if (file.fd < 0) throw DataError(path + ": cannot open for hashing: " + std::strerror(errno));
   Sha256 h;
   std::vector<char> chunk(1 << 16);
-  std::size_t got;
-  while ((got = std::fread(chunk.data(), 1, chunk.size(), file.get())) > 0) h.update(chunk.data(), got);
-  if (std::ferror(file.get())) throw DataError(path + ": read error while hashing");
+  for (;;) {
+    // Checked per chunk: hashing a large log takes seconds, and reads of a regular file are
+    // never interrupted by the signal itself.
+    const ssize_t got = read_interruptible(file.fd, chunk.data(), chunk.size());
+    if (got < 0) throw DataError(path + ": read error while hashing: " + std::strerror(errno));
+    if (got == 0) break;
+    h.update(chunk.data(), static_cast<std::size_t>(got));
+  }
   return h.finish_hex();
 }
 

@@ -1,6 +1,7 @@
 #include "wavedir/io/csv.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,8 +10,12 @@
 #include <limits>
 #include <stdexcept>
 
-#include "wavedir/core/suggest.hpp"
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
+#include "wavedir/core/suggest.hpp"
 
 namespace wavedir::io {
 namespace {
@@ -43,7 +48,7 @@ std::string shortened(std::string_view text) {
 struct CsvReader::Impl {
   std::string path;
   CsvOptions options;
-  std::FILE* file = nullptr;
+  int fd = -1;
   std::vector<char> buffer = std::vector<char>(kChunkBytes);
   std::size_t begin = 0, end = 0;  // the unread bytes are buffer[begin, end)
   bool at_eof = false;
@@ -54,7 +59,7 @@ struct CsvReader::Impl {
   std::string_view current_line;         // the row handed out by next(), also a view
 
   ~Impl() {
-    if (file != nullptr) std::fclose(file);
+    if (fd >= 0) ::close(fd);
   }
 
   // Keeps the partial last line, growing the buffer only for a line longer than it.
@@ -64,12 +69,11 @@ struct CsvReader::Impl {
     begin = 0;
     end = unread;
     if (end == buffer.size()) buffer.resize(buffer.size() * 2);
-    const std::size_t got = std::fread(buffer.data() + end, 1, buffer.size() - end, file);
-    if (got == 0) {
-      if (std::ferror(file)) throw DataError(located(path, line_number + 1, 0, "read error"));
-      at_eof = true;
-    }
-    end += got;
+    // read(2), not fread: a FIFO or pipe that waits for data must still see Ctrl-C.
+    const ssize_t got = read_interruptible(fd, buffer.data() + end, buffer.size() - end);
+    if (got < 0) throw DataError(located(path, line_number + 1, 0, std::string("read error: ") + std::strerror(errno)));
+    if (got == 0) at_eof = true;
+    end += static_cast<std::size_t>(got);
   }
 
   // The next physical line without its "\n" or "\r\n"; false at the end of the file.
@@ -161,8 +165,8 @@ struct CsvReader::Impl {
 CsvReader::CsvReader(const std::string& path, CsvOptions options) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
   impl_->options = options;
-  impl_->file = std::fopen(path.c_str(), "rb");
-  if (impl_->file == nullptr) throw DataError(located(path, 0, 0, std::string("cannot open: ") + std::strerror(errno)));
+  impl_->fd = open_interruptible(path.c_str(), O_RDONLY);
+  if (impl_->fd < 0) throw DataError(located(path, 0, 0, std::string("cannot open: ") + std::strerror(errno)));
   impl_->fields.reserve(64);
   impl_->read_header();
 }

@@ -44,7 +44,7 @@ StreamCsvReader::StreamCsvReader(const std::string& path) : path_(path == "-" ? 
   if (path == "-") {
     fd_ = 0;
   } else {
-    fd_ = ::open(path.c_str(), O_RDONLY);
+    fd_ = open_interruptible(path.c_str(), O_RDONLY);
     if (fd_ < 0) throw DataError(path + ": cannot open: " + std::strerror(errno));
     own_fd_ = true;
   }
@@ -91,12 +91,8 @@ bool StreamCsvReader::next_line(std::string& line) {
       end_ = available;
     }
     if (end_ == buf_.size()) buf_.resize(2 * buf_.size());
-    const ssize_t got = ::read(fd_, buf_.data() + end_, buf_.size() - end_);
+    const ssize_t got = read_interruptible(fd_, buf_.data() + end_, buf_.size() - end_);  // Ctrl-C while waiting for a line
     if (got < 0) {
-      if (errno == EINTR) {
-        throw_if_interrupted();  // Ctrl-C while waiting for a line
-        continue;
-      }
       throw DataError(path_ + ":" + std::to_string(line_ + 1) + ": read error: " + std::strerror(errno));
     }
     if (got == 0) eof_ = true;
