@@ -163,7 +163,8 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
     io::CsvReader pass1(input);
     const Columns c = find_columns(pass1);
     TransectFinder finder(config);
-    while (pass1.next()) {
+    for (std::int64_t index = 0; pass1.next(); ++index) {
+      if ((index & 0x3fff) == 0) throw_if_interrupted();
       check_all_numeric(pass1);
       finder.add(pass1.number(c.time), pass1.number(c.yaw), std::hypot(pass1.number(c.vn), pass1.number(c.ve)),
                  c.piece >= 0 ? pass1.number(c.piece) : 0.0);
@@ -188,7 +189,7 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
   std::int64_t index = -1;
   while (reader.next()) {
     ++index;
-    if ((index & 0xffff) == 0) throw_if_interrupted();
+    if ((index & 0x3fff) == 0) throw_if_interrupted();
     const double t = reader.number(c.time);
     int id = -1;
     if (result.mode == "manual") {
@@ -230,6 +231,7 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
   }
   result.rows_in = index + 1;
   for (auto& tr : result.transects) tr.mean_heading_deg = wrap360(rad_to_deg(headings[static_cast<std::size_t>(tr.id)].mean()));
+  throw_if_interrupted();  // the last chance before the output exists
   writer.commit();
   return result;
 }

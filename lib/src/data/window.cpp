@@ -94,6 +94,7 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
   std::vector<double> north_vel, east_vel;
   log.features.assign(features.size(), {});
   while (reader.next()) {
+    if ((log.time.size() & 0x3fff) == 0) throw_if_interrupted();
     if (has_fix) {
       log.lat.push_back(reader.number(c_lat));
       log.lon.push_back(reader.number(c_lon));

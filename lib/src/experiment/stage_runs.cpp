@@ -38,14 +38,14 @@ StageResult run_simulate_command(const nlohmann::json& config, const std::string
                                  const sim::ProgressCallback& progress) {
   io::Report report("simulate");
   const auto sim_config = sim::sim_config_from_json(config.at("simulate"));
-  const auto result = sim::simulate(sim_config, progress);
-  sim::write_simulation(result, out_dir, config["simulate"]);
+  // Rows are streamed to their files as they are made: memory does not grow with the logs.
+  const auto result = sim::write_simulation(sim_config, out_dir, progress, config["simulate"]);
   report.set_config(config);
   report.set_seed(config["simulate"]["seed"].get<std::uint64_t>());
   if (config["simulate"].contains("threads")) report.set_threads(config["simulate"]["threads"].get<int>());
   nlohmann::json files = nlohmann::json::array();
   for (const auto& t : result.trajectories)
-    files.push_back({{"file", t.name + ".csv"}, {"rows", t.log.rows()}, {"duration_s", t.duration_s},
+    files.push_back({{"file", t.name + ".csv"}, {"rows", t.rows}, {"duration_s", t.duration_s},
                      {"faults", t.faults.size()}});
   report.results() = {{"trajectories", files}, {"rows", result.total_rows()}, {"truth", out_dir + "/truth.json"}};
   return finished(std::move(report), out_dir + "/report.json");
@@ -57,9 +57,12 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   check_not_an_input(output, {input});
   io::Report report("clean");
   const auto start = std::chrono::steady_clock::now();
+  // Hashed before the output is committed (the hash checks for Ctrl-C): an interrupt at any
+  // point before the commit leaves no output.
+  const auto input_index = report.add_input(input);
   const auto result = data::clean_log(input, format_path, output, clean);
   report.set_config(config);
-  report.add_input(input, result.rows_in);
+  report.set_input_rows(input_index, result.rows_in);
   report.metrics() = result.to_json();
   report.timings()["rows_per_s"] = static_cast<double>(result.rows_in) / std::max(1e-9, seconds_since(start));
   return finished(std::move(report), report_path);
@@ -70,10 +73,13 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
   const auto seg = data::segment_config_from_json(config.at("segment"));
   check_not_an_input(output, {input});
   io::Report report("segment");
+  // Hashed before the output is committed, as in clean.
+  const auto input_index = report.add_input(input);
+  const auto transects_index = transects_path.empty() ? 0 : report.add_input(transects_path);
   const auto result = data::segment_log(input, transects_path, output, seg);
   report.set_config(config);
-  report.add_input(input, result.rows_in);
-  if (!transects_path.empty()) report.add_input(transects_path, static_cast<std::int64_t>(result.transects.size()));
+  report.set_input_rows(input_index, result.rows_in);
+  if (!transects_path.empty()) report.set_input_rows(transects_index, static_cast<std::int64_t>(result.transects.size()));
   report.metrics() = result.to_json();
   return finished(std::move(report), report_path);
 }

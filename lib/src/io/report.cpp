@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/sha256.hpp"
@@ -41,6 +42,13 @@ Report::Report(std::string command)
 void Report::set_config(const Json& resolved_config) { config_ = sanitized(resolved_config); }
 
 std::size_t Report::add_input(const std::string& path, std::optional<std::int64_t> rows) {
+  // A FIFO or a device streams: hashing it would read what the command must read (or wait for
+  // a writer that is gone), so, like standard input, it has no hash.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && (std::filesystem::is_fifo(status) || std::filesystem::is_character_file(status) ||
+              std::filesystem::is_socket(status)))
+    return add_input_hashed(path, "", rows);
   return add_input_hashed(path, sha256_file_hex(path), rows);
 }
 

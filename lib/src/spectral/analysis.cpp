@@ -6,6 +6,7 @@
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
 #include "wavedir/spectral/doppler.hpp"
 
 namespace wavedir::spectral {
@@ -63,6 +64,7 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
     const Piece& p = record.pieces[in.piece];
     longest = std::max(longest, in.end - in.begin);
     for (long s : segment_starts(in.begin, in.end, n)) {
+      throw_if_interrupted();  // one check per segment: a long record has thousands
       welch.add(p.z.data() + s, p.north.data() + s, p.east.data() + s);
       if (record.mode == Mode::Vessel) {
         for (long i = s; i < s + n; ++i) {

@@ -5,6 +5,7 @@
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
 #include "wavedir/io/log_reader.hpp"
 
 namespace wavedir::spectral {
@@ -153,7 +154,10 @@ Record load_record(const std::string& input, const std::string& format_path, con
   auto reader = io::open_log(input, format_path);
   std::vector<std::vector<double>> rows;
   std::vector<double> row;
-  while (reader->next(row)) rows.push_back(row);
+  while (reader->next(row)) {
+    if ((rows.size() & 0x3fff) == 0) throw_if_interrupted();
+    rows.push_back(row);
+  }
   return build_record(reader->columns(), rows, config, reader->path());
 }
 

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
 
 namespace wavedir::train {
 
@@ -16,6 +17,7 @@ std::vector<float> predict(models::Model<float>& model, const data::WindowSet& s
   std::vector<float> out(std::size_t(set.count * 2));
   batch = std::max<nn::Index>(1, batch);
   for (nn::Index i = 0; i < set.count; i += batch) {
+    throw_if_interrupted();
     const nn::Index b = std::min(batch, nn::Index(set.count) - i);
     // Windows are contiguous in the set: a batch is a plain pointer into X.
     const float* y = model.forward(set.window(i), b);
