@@ -8,6 +8,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
+#include "wavedir/data/pending_rows.hpp"
 #include "wavedir/data/robust.hpp"
 #include "wavedir/data/row_ring.hpp"
 #include "wavedir/data/schema.hpp"
@@ -42,12 +43,14 @@ int index_of(const std::vector<std::string>& cols, const std::string& name) {
 }
 
 // The streaming pipeline. Rows that pass the per-row checks enter a ring; a row is judged once
-// the ring holds its look-ahead (spike neighbours, half the speed window); judged slow rows wait
-// in a run until the run is long enough to be stationary or ends.
+// the ring holds its look-ahead (spike neighbours, half the speed window). Judged slow rows are
+// written ahead into held-back rows (PendingRows: bounded memory, however long the run) until
+// the run is long enough to be stationary (the held rows are forgotten and the output state
+// goes back to the run's start) or ends (they go to the output).
 class Cleaner {
  public:
   Cleaner(io::LogReader& reader, const std::string& output, const CleanConfig& config)
-      : reader_(reader), config_(config), in_cols_(reader.columns()) {
+      : reader_(reader), config_(config), in_cols_(reader.columns()), pending_(output) {
     const auto required = {"time", "roll", "pitch", "yaw", "north_vel", "east_vel"};
     for (const char* name : required) {
       if (index_of(in_cols_, name) < 0)
@@ -101,7 +104,7 @@ class Cleaner {
     // The span of the input's finite times: a log written backwards still has a positive length.
     double first_t = std::numeric_limits<double>::quiet_NaN(), last_t = first_t;
     while (reader_.next(row)) {
-      if ((result_.rows_in & 0xffff) == 0) throw_if_interrupted();
+      if ((result_.rows_in & 0x3fff) == 0) throw_if_interrupted();
       ++result_.rows_in;
       const double t = row[t_col_];
       if (std::isfinite(t)) {
@@ -128,15 +131,17 @@ class Cleaner {
     judge_ready(true);
     finish_run();
     if (!std::isnan(first_t)) result_.duration_in_s = last_t - first_t;
-    if (written_ > 0) result_.duration_out_s += piece_end_t_ - piece_start_t_;
-    result_.rows_out = written_;
-    result_.pieces = pieces_;
+    result_.duration_out_s = out_.duration_s;
+    if (out_.written > 0) result_.duration_out_s += out_.piece_end_t - out_.piece_start_t;
+    result_.rows_out = out_.written;
+    result_.pieces = out_.pieces;
     if (!result_.time_order_lines.empty()) {
       std::string lines;
       for (auto l : result_.time_order_lines) lines += (lines.empty() ? "" : ", ") + std::to_string(l);
       spdlog::warn("{}: {} rows whose time does not advance were dropped (first at lines {})", reader_.path(),
                    result_.dropped["time_order"], lines);
     }
+    throw_if_interrupted();  // the last chance before the output exists
     writer_->commit();
     return result_;
   }
@@ -220,23 +225,34 @@ class Cleaner {
       emit(seq);
       return;
     }
-    if (run_start_ < 0) run_start_ = seq;
+    if (run_start_ < 0) {
+      run_start_ = seq;
+      run_start_t_ = t;
+      before_run_ = out_;
+    }
     if (run_stationary_) {
       discard(seq);
-    } else if (t - time_of(run_start_) >= config_.stationary_min_duration_s) {
+      return;
+    }
+    emit(seq);  // held back: the run may still turn out stationary
+    if (t - run_start_t_ >= config_.stationary_min_duration_s) {
       run_stationary_ = true;
-      for (std::int64_t s = run_start_; s <= seq; ++s) discard(s);
+      // The run's rows are dropped: spikes among them were counted when emitted, the others
+      // count as stationary; the output continues as if they had never been emitted.
+      result_.dropped["stationary"] += out_.written - before_run_.written;
+      out_ = before_run_;
+      pending_.clear();
     }
   }
 
   // Ends the current slow run: rows of a short run are kept, a stationary run was already dropped.
   void finish_run() {
-    if (run_start_ >= 0 && !run_stationary_) {
-      for (std::int64_t s = run_start_; s < next_judge_; ++s) emit(s);
-    }
+    if (run_start_ >= 0 && !run_stationary_) pending_.flush_to(*writer_);
     run_start_ = -1;
     run_stationary_ = false;
   }
+
+  bool holding() const { return run_start_ >= 0 && !run_stationary_; }
 
   void discard(std::int64_t seq) { drop(ring_->at(seq)[in_cols_.size() + kSpike] != 0.0 ? "spike" : "stationary"); }
 
@@ -247,20 +263,20 @@ class Cleaner {
       return;
     }
     const double t = row[t_col_];
-    if (written_ == 0 || t - last_written_t_ > config_.gap_s) {
-      if (written_ > 0) result_.duration_out_s += piece_end_t_ - piece_start_t_;
-      ++pieces_;
-      piece_start_t_ = t;
+    if (out_.written == 0 || t - out_.last_written_t > config_.gap_s) {
+      if (out_.written > 0) out_.duration_s += out_.piece_end_t - out_.piece_start_t;
+      ++out_.pieces;
+      out_.piece_start_t = t;
     }
-    piece_end_t_ = t;
+    out_.piece_end_t = t;
     // A quaternion whose dot product with the previous written row's is negative is negated
     // (q and -q are one rotation): sources that force w >= 0 make x, y, z jump at yaw 180 deg.
     bool flip = false;
     if (has_quat_) {
       double dot = 0.0;
-      for (int j = 0; j < 4; ++j) dot += row[quat_cols_[j]] * prev_quat_[j];
-      flip = written_ > 0 && dot < 0.0;
-      for (int j = 0; j < 4; ++j) prev_quat_[j] = flip ? -row[quat_cols_[j]] : row[quat_cols_[j]];
+      for (int j = 0; j < 4; ++j) dot += row[quat_cols_[j]] * out_.prev_quat[j];
+      flip = out_.written > 0 && dot < 0.0;
+      for (int j = 0; j < 4; ++j) out_.prev_quat[j] = flip ? -row[quat_cols_[j]] : row[quat_cols_[j]];
     }
     const bool as_text = verbatim_ && !flip;
     std::size_t k = 0;
@@ -276,20 +292,24 @@ class Cleaner {
       out_row_[k++] = std::sin(a);
       out_row_[k++] = std::cos(a);
     }
-    out_row_[k++] = pieces_ - 1;
-    if (as_text) {
+    out_row_[k++] = out_.pieces - 1;
+    if (holding() && as_text) {
+      pending_.add(ring_->text(seq), out_row_.data() + derived, k - derived);
+    } else if (holding()) {
+      pending_.add({}, out_row_.data(), k);
+    } else if (as_text) {
       writer_->row_after_text(ring_->text(seq), out_row_.data() + derived, k - derived);
     } else {
       writer_->row(out_row_.data(), k);
     }
-    last_written_t_ = t;
-    ++written_;
+    out_.last_written_t = t;
+    ++out_.written;
   }
 
   // Pops rows that no window (spike neighbours, speed average, current run) needs any more.
   void release_old() {
-    std::int64_t keep_from = std::min(next_judge_ - config_.spike_half_window, avg_lo_);
-    if (run_start_ >= 0 && !run_stationary_) keep_from = std::min(keep_from, run_start_);
+    // (A slow run's rows are not kept: they were emitted into pending_ when judged.)
+    const std::int64_t keep_from = std::min(next_judge_ - config_.spike_half_window, avg_lo_);
     while (!ring_->empty() && ring_->front_seq() < keep_from) ring_->pop_front();
   }
 
@@ -301,7 +321,6 @@ class Cleaner {
   int t_col_, roll_col_, pitch_col_, yaw_col_, vn_col_, ve_col_;
   int quat_cols_[4] = {-1, -1, -1, -1};
   bool has_quat_ = false;
-  double prev_quat_[4] = {1.0, 0.0, 0.0, 0.0};
   std::size_t width_ = 0;
   bool verbatim_ = false;  // rows carry their source text, written unchanged
   std::unique_ptr<RowRing> ring_;
@@ -313,10 +332,19 @@ class Cleaner {
   std::int64_t next_judge_ = 0, avg_lo_ = 0, avg_hi_ = 0;
   double vn_sum_ = 0.0, ve_sum_ = 0.0;
   std::int64_t run_start_ = -1;
+  double run_start_t_ = 0.0;
   bool run_stationary_ = false;
-  std::int64_t written_ = 0;
-  int pieces_ = 0;
-  double last_written_t_ = 0.0, piece_start_t_ = 0.0, piece_end_t_ = 0.0;
+  // What the output has seen so far: restored to its value at a run's start when the run
+  // turns out stationary.
+  struct Output {
+    std::int64_t written = 0;
+    int pieces = 0;
+    double last_written_t = 0.0, piece_start_t = 0.0, piece_end_t = 0.0;
+    double duration_s = 0.0;  // of the pieces finished so far
+    double prev_quat[4] = {1.0, 0.0, 0.0, 0.0};
+  };
+  Output out_, before_run_;
+  PendingRows pending_;
 };
 
 }  // namespace

@@ -69,7 +69,8 @@ const params::Section& clean_section() {
           {"stationary.window_s", Type::Number, 3.0, 0.0, 600.0, {},
            "centred averaging window of the speed, s (orbital velocity makes the instantaneous speed oscillate)", {}},
           {"stationary.min_duration_s", Type::Number, 5.0, 0.0, {}, {},
-           "a slow period is dropped (reason stationary) only when it lasts at least this long, s", {}},
+           "a slow period is dropped (reason stationary) only when it lasts at least this long, s. Its rows wait for "
+           "the decision in at most 4 MiB of memory, the rest in a temporary file beside the output", {}},
           {"gap_s", Type::Number, 0.5, 0.0, {}, {}, "a time step larger than this, s, starts a new piece", {}},
       }};
   return s;
