@@ -128,3 +128,29 @@ TEST_CASE("determinism: same seed byte-identical (any thread count), another see
   write_simulation(c, d.path.string());
   for (const char* f : {"traj_00.csv", "traj_01.csv", "traj_02.csv"}) CHECK(bytes(a.path / f) != bytes(d.path / f));
 }
+
+TEST_CASE("the streamed simulation writes the held one's files byte for byte, faults and lost rows included",
+          "[sim][simulate]") {
+  SimConfig c = pool_small();
+  // Many faults of every kind and lost rows, so that the plan made before the motion is tested.
+  c.sensors.drop_probability = 0.01;
+  c.faults.dropouts_per_min = 3.0;
+  c.faults.spikes_per_min = 4.0;
+  c.faults.nan_cells_per_min = 4.0;
+  TempDir held, streamed;
+  const SimResult res = simulate(c);
+  write_simulation(res, held.path.string());
+  const SimResult streamed_res = write_simulation(c, streamed.path.string());
+  for (std::size_t i = 0; i < res.trajectories.size(); ++i) {
+    CHECK(streamed_res.trajectories[i].log.cells.empty());  // not held
+    CHECK(streamed_res.trajectories[i].rows == res.trajectories[i].log.rows());
+  }
+  std::size_t logger_gaps = 0;
+  const auto truth = nlohmann::json::parse(bytes(held.path / "truth.json"));
+  for (const auto& f : truth["faults"]) logger_gaps += f["kind"] == "dropout";
+  CHECK(logger_gaps > 10);
+  for (const char* f : {"traj_00.csv", "traj_01.csv", "traj_02.csv", "truth.json"}) {
+    INFO(f);
+    CHECK(bytes(held.path / f) == bytes(streamed.path / f));
+  }
+}

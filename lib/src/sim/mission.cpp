@@ -52,26 +52,59 @@ double heave_filter_input(const VehicleState& s, const VehicleRates& r, double l
 
 }  // namespace
 
+MissionTimeline mission_timeline(const SimConfig& cfg, const TrajectorySpec& spec) {
+  MissionTimeline m;
+  const double dt = 1.0 / cfg.rate_hz;
+  m.t_on = cfg.faults.stationary_start_s;
+  m.t_stop = m.t_on + spec.duration_s;
+  // The stop command is followed by braking (the hull still moves: no fault), then the rest
+  // that clean must remove.
+  m.t_rest = m.t_stop + (cfg.faults.stationary_end_s > 0.0 ? cfg.faults.braking_s : 0.0);
+  m.t_total = m.t_rest + cfg.faults.stationary_end_s;
+  m.rows = static_cast<std::size_t>(std::llround(m.t_total * cfg.rate_hz));
+  if (cfg.faults.stationary_start_s > 0.0) m.stationary.push_back({0.0, m.t_on - 0.5 * dt});
+  if (cfg.faults.stationary_end_s > 0.0) m.stationary.push_back({m.t_rest, m.t_total});
+  return m;
+}
+
+LogTiming log_timing(const SimConfig& cfg, const TrajectorySpec& spec, Rng noise_rng) {
+  // run_mission's second draw from noise_rng seeds the logging stream (the first, the heave filter's).
+  noise_rng.next_u64();
+  const SensorParams sp = cfg.sensors.scaled(cfg.noise_scale);
+  return LogTiming(Rng(noise_rng.next_u64()), mission_timeline(cfg, spec).rows, cfg.rate_hz, sp.drop_probability,
+                   sp.time_jitter_s);
+}
+
 MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, const WaveField& waves,
                           double wave_time_offset_s, Rng noise_rng, const std::function<void(std::size_t)>& progress) {
+  const LogTiming timing = log_timing(cfg, spec, noise_rng);
+  LogTable log;
+  log.columns = log_columns();
+  log.cells.reserve(timing.kept() * log.columns.size());
+  const std::size_t width = log.columns.size();
+  MissionOutput out = run_mission(cfg, spec, waves, wave_time_offset_s, noise_rng, timing,
+                                  [&log, width](const double* row) { log.cells.insert(log.cells.end(), row, row + width); },
+                                  progress);
+  out.log = std::move(log);
+  return out;
+}
+
+MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, const WaveField& waves,
+                          double wave_time_offset_s, Rng noise_rng, const LogTiming& timing, const RowSink& sink,
+                          const std::function<void(std::size_t)>& progress) {
   MissionOutput out;
   const double dt = 1.0 / cfg.rate_hz;
   // The vehicle moves on a fixed grid of step h whatever the log rate; rows are sampled from
   // it (exactly on grid points for rates whose step is a multiple of h), so every rate logs
   // the same motion.
   const double h = cfg.integrator_step_s;
-  const double t_on = cfg.faults.stationary_start_s;
-  const double t_stop = t_on + spec.duration_s;
-  // The stop command is followed by braking (the hull still moves: no fault), then the rest
-  // that clean must remove.
-  const double t_rest = t_stop + (cfg.faults.stationary_end_s > 0.0 ? cfg.faults.braking_s : 0.0);
-  const double t_total = t_rest + cfg.faults.stationary_end_s;
-  const std::size_t rows = static_cast<std::size_t>(std::llround(t_total * cfg.rate_hz));
+  const MissionTimeline timeline = mission_timeline(cfg, spec);
+  const double t_on = timeline.t_on, t_stop = timeline.t_stop;
+  const std::size_t rows = timeline.rows;
   out.mission_start_s = t_on;
   out.mission_end_s = t_stop;
-  out.rest_start_s = t_rest;
-  if (cfg.faults.stationary_start_s > 0.0) out.stationary.push_back({0.0, t_on - 0.5 * dt});
-  if (cfg.faults.stationary_end_s > 0.0) out.stationary.push_back({t_rest, t_total});
+  out.rest_start_s = timeline.t_rest;
+  out.stationary = timeline.stationary;
 
   LosGuidance guidance(spec.kind == RouteKind::Transects ? transect_waypoints(spec.transects)
                                                          : flower_waypoints(spec.flower),
@@ -81,7 +114,8 @@ MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, cons
   // Sensor errors: three streams of their own (per-row errors, the heave filter's input noise
   // on the grid, logging), none shared with the motion.
   const SensorParams sp = cfg.sensors.scaled(cfg.noise_scale);
-  Rng heave_rng(noise_rng.next_u64()), timing_rng(noise_rng.next_u64());
+  Rng heave_rng(noise_rng.next_u64());
+  noise_rng.next_u64();  // seeds the logging stream: `timing`
   SensorModel sensors(sp, cfg.rate_hz, noise_rng);
   HeavePeriodEstimator heave_period(cfg.heave_window_s, cfg.heave_hysteresis_m, cfg.heave_initial_s);
   const bool filter_on = sp.heave_cutoff_period_s > 0.0;
@@ -108,7 +142,6 @@ MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, cons
 
   const auto& cols = log_columns();
   out.log.columns = cols;
-  out.log.cells.reserve(rows * cols.size());
   std::vector<double> row(cols.size());
   const double wave_dir_deg = wrap360(cfg.wave_dir_deg);
   Eigen::Vector4d prev_q(1.0, 0.0, 0.0, 0.0);
@@ -128,19 +161,17 @@ MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, cons
     have_q = true;
     const auto [lat, lon] = offset_to_lat_lon(cfg.lat_deg, cfg.lon_deg, m.north, m.east);
     const double period = heave_period.update(ts, m.heave);
-    // Logging: a row may be lost, and its timestamp jitters (bounded to 0.2 of a step, so that a
-    // step stays under 1.5 steps and a lost row is a visible gap; the first row keeps t = 0).
-    // (never the first or last row: a loss there leaves no gap in the file)
-    const bool dropped = timing_rng.uniform() < sp.drop_probability && k > 0 && k + 1 < rows;
-    const double jitter =
-        k > 0 ? std::clamp(sp.time_jitter_s * timing_rng.normal(), -0.2 * dt, 0.2 * dt) : 0.0 * timing_rng.normal();
-    if (dropped) {
+    // Logging (LogTiming): a row may be lost, and its timestamp jitters (bounded to 0.2 of a
+    // step, so that a step stays under 1.5 steps and a lost row is a visible gap; the first row
+    // keeps t = 0).
+    const LogTiming::Row logged = timing.row(k);
+    if (logged.dropped) {
       out.dropped_times.push_back(ts);
       return;
     }
 
     double* p = row.data();
-    *p++ = ts + jitter;
+    *p++ = logged.time;
     for (int j = 0; j < 3; ++j) *p++ = m.accel[j];
     for (int j = 0; j < 3; ++j) *p++ = m.gyro[j];
     for (int j = 0; j < 3; ++j) *p++ = m.mag[j];
@@ -156,7 +187,7 @@ MissionOutput run_mission(const SimConfig& cfg, const TrajectorySpec& spec, cons
     *p++ = lat;
     *p++ = lon;
     *p++ = wave_dir_deg;
-    out.log.cells.insert(out.log.cells.end(), row.begin(), row.end());
+    sink(row.data());
   };
 
   double hold_heading = s.yaw, prev_speed = 0.0, speed_sum = 0.0;

@@ -25,7 +25,7 @@ const std::vector<std::string>& log_columns() {
 
 std::size_t SimResult::total_rows() const {
   std::size_t n = 0;
-  for (const auto& t : trajectories) n += t.log.rows();
+  for (const auto& t : trajectories) n += t.rows;
   return n;
 }
 
@@ -35,24 +35,36 @@ namespace {
 // does not change the draws of the others.
 enum Stream : std::uint64_t { kSeaStream = 1, kPhaseStream = 100, kNoiseStream = 10000, kFaultStream = 20000 };
 
-std::string traj_name(std::size_t i) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "traj_%02zu", i);
-  return buf;
-}
-
 // The rows the logger lost are dropouts of their own: one record per gap (merged into an
 // injected dropout's record when they fall in its gap), so that truth.json names every gap.
-void record_logger_drops(const LogTable& log, const std::vector<double>& dropped, std::vector<FaultRecord>& faults) {
-  const std::size_t rows = log.rows();
-  for (const double td : dropped) {
-    // First written row after the lost one.
-    std::size_t lo = 0, hi = rows;
-    while (lo < hi) {
-      const std::size_t mid = (lo + hi) / 2;
-      if (log.at(mid, 0) <= td) lo = mid + 1; else hi = mid;
+// The first written row after a lost row k is the first logged row made after it (times
+// ascend: a row's jitter is within 0.2 of a step), mapped past the planned cuts.
+void record_logger_drops(const LogTiming& timing, const FaultPlan& plan, std::vector<FaultRecord>& faults) {
+  std::size_t written_rows = timing.kept();
+  for (const auto& [first, last] : plan.cuts) written_rows -= last - first + 1;
+  // Row r of the written file is logged row made(r); logged row m is written row written(m),
+  // or the first after its cut.
+  auto made = [&plan](std::size_t r) {
+    for (const auto& [first, last] : plan.cuts) {
+      if (r < first) break;
+      r += last - first + 1;
     }
-    if (lo == 0 || lo == rows) continue;  // lost before the first or after the last row: no gap in the file
+    return r;
+  };
+  auto written = [&plan](std::size_t m) {
+    std::size_t cut = 0;
+    for (const auto& [first, last] : plan.cuts) {
+      if (m < first) break;
+      if (m <= last) return first - cut;
+      cut += last - first + 1;
+    }
+    return m - cut;
+  };
+  const auto& lost = timing.dropped();
+  for (std::size_t i = 0; i < lost.size(); ++i) {
+    const std::size_t next_logged = lost[i] + 1 - (i + 1);  // logged rows made before lost[i] + 1
+    const std::size_t lo = next_logged >= timing.kept() ? written_rows : written(next_logged);
+    if (lo == 0 || lo >= written_rows) continue;  // lost before the first or after the last row: no gap in the file
     const auto row = static_cast<std::int64_t>(lo);
     auto it = std::find_if(faults.begin(), faults.end(), [&](const FaultRecord& f) { return f.kind == "dropout" && f.row == row; });
     if (it != faults.end()) {
@@ -62,16 +74,16 @@ void record_logger_drops(const LogTable& log, const std::vector<double>& dropped
     FaultRecord f;
     f.kind = "dropout";
     f.row = row;
-    f.time = log.at(lo, 0);
-    f.time_end = log.at(lo - 1, 0);
+    f.time = timing.kept_time(made(lo));
+    f.time_end = timing.kept_time(made(lo - 1));
     f.missing_rows = 1;
     faults.push_back(f);
   }
 }
 
-}  // namespace
-
-SimResult simulate(const SimConfig& cfg, const ProgressCallback& progress) {
+// simulate() when sink_for is empty (the logs are held), else simulate_streaming().
+SimResult run_simulation(const SimConfig& cfg, const ProgressCallback& progress,
+                         const std::function<RowSink(std::size_t)>& sink_for) {
   SimResult res;
   res.config = cfg;
   const std::size_t n = cfg.trajectories.size();
@@ -104,7 +116,7 @@ SimResult simulate(const SimConfig& cfg, const ProgressCallback& progress) {
   auto run_one = [&](std::size_t i) {
     const TrajectorySpec& spec = cfg.trajectories[i];
     TrajectoryResult& tr = res.trajectories[i];
-    tr.name = traj_name(i);
+    tr.name = trajectory_name(i);
     WaveField regular;
     const WaveField* waves = &res.sea;
     if (!cfg.irregular) {
@@ -117,19 +129,41 @@ SimResult simulate(const SimConfig& cfg, const ProgressCallback& progress) {
     } else {
       tr.wave_time_offset_s = offsets[i];
     }
-    MissionOutput m = run_mission(cfg, spec, *waves, tr.wave_time_offset_s, Rng::derived(cfg.seed, kNoiseStream + i),
-                                  report);
-    tr.rows_before_faults = m.log.rows() + m.dropped_times.size();
+    // The faults are placed from the logger's timing before the motion is flown; each row is
+    // then written with its faults as it is made (held in tr.log when there is no sink).
+    const Rng noise_rng = Rng::derived(cfg.seed, kNoiseStream + i);
+    const LogTiming timing = log_timing(cfg, spec, noise_rng);
+    Rng fault_rng = Rng::derived(cfg.seed, kFaultStream + i);
+    const FaultPlan plan = plan_faults(
+        timing.kept(), [&timing](std::size_t r) { return timing.kept_time(r); }, log_columns(), cfg.faults,
+        cfg.rate_hz, mission_timeline(cfg, spec).stationary, fault_rng);
+    FaultApplier faults(plan);
+    const std::size_t width = log_columns().size();
+    tr.log.columns = log_columns();
+    RowSink out;
+    if (sink_for) {
+      out = sink_for(i);
+    } else {
+      tr.log.cells.reserve(timing.kept() * width);
+      out = [&tr, width](const double* row) { tr.log.cells.insert(tr.log.cells.end(), row, row + width); };
+    }
+    std::vector<double> faulty(width);
+    const MissionOutput m = run_mission(cfg, spec, *waves, tr.wave_time_offset_s, noise_rng, timing,
+                                        [&](const double* row) {
+                                          std::copy(row, row + width, faulty.begin());
+                                          if (faults.apply(faulty.data())) out(faulty.data());
+                                        },
+                                        report);
+    tr.rows = faults.written();
+    tr.rows_before_faults = timing.rows();
     tr.duration_s = tr.rows_before_faults / cfg.rate_hz;
     tr.mission_start_s = m.mission_start_s;
     tr.mission_end_s = m.mission_end_s;
     tr.rest_start_s = m.rest_start_s;
     tr.mean_speed_mps = m.mean_speed_mps;
     tr.legs = m.legs;
-    Rng fault_rng = Rng::derived(cfg.seed, kFaultStream + i);
-    tr.faults = inject_faults(m.log, cfg.faults, cfg.rate_hz, m.stationary, fault_rng);
-    record_logger_drops(m.log, m.dropped_times, tr.faults);
-    tr.log = std::move(m.log);
+    tr.faults = plan.records;
+    record_logger_drops(timing, plan, tr.faults);
   };
 
   unsigned threads = cfg.threads > 0 ? static_cast<unsigned>(cfg.threads) : std::thread::hardware_concurrency();
@@ -157,6 +191,21 @@ SimResult simulate(const SimConfig& cfg, const ProgressCallback& progress) {
   }
   if (error) std::rethrow_exception(error);
   return res;
+}
+
+}  // namespace
+
+std::string trajectory_name(std::size_t i) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "traj_%02zu", i);
+  return buf;
+}
+
+SimResult simulate(const SimConfig& cfg, const ProgressCallback& progress) { return run_simulation(cfg, progress, {}); }
+
+SimResult simulate_streaming(const SimConfig& cfg, const std::function<RowSink(std::size_t)>& sink_for,
+                             const ProgressCallback& progress) {
+  return run_simulation(cfg, progress, sink_for);
 }
 
 }  // namespace wavedir::sim

@@ -129,7 +129,7 @@ Json truth_json(const SimResult& res, const Json& resolved_config) {
       legs.push_back({{"leg", l.leg}, {"heading_deg", l.heading_deg}, {"t_start", l.t_start}, {"t_end", l.t_end},
                       {"rel_deg", rad_to_deg(wrap_pi(deg_to_rad(l.heading_deg - c.wave_dir_deg)))}});
     Json tj = {{"file", file},
-               {"rows", r.log.rows()},
+               {"rows", r.rows},
                {"rows_before_faults", r.rows_before_faults},
                {"duration_s", r.duration_s},
                {"mission_duration_s", s.duration_s},

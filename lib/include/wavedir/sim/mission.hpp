@@ -11,6 +11,7 @@
 
 #include "wavedir/core/rng.hpp"
 #include "wavedir/sim/faults.hpp"
+#include "wavedir/sim/log_timing.hpp"
 #include "wavedir/sim/sim_config.hpp"
 #include "wavedir/sim/waves.hpp"
 
@@ -23,8 +24,20 @@ struct LegRecord {
   double t_start = 0.0, t_end = 0.0;
 };
 
+// The phases of a trajectory, from the config alone.
+struct MissionTimeline {
+  double t_on = 0.0, t_stop = 0.0, t_rest = 0.0, t_total = 0.0;  // motors on, stop command, at rest, end
+  std::size_t rows = 0;                                        // rows the vehicle produces
+  std::vector<std::pair<double, double>> stationary;           // time ranges of the stationary periods
+};
+MissionTimeline mission_timeline(const SimConfig& config, const TrajectorySpec& spec);
+
+// The logger's losses and jitter of the trajectory that run_mission(config, spec, ...,
+// noise_rng) flies: drawn from the logging stream it derives from noise_rng.
+LogTiming log_timing(const SimConfig& config, const TrajectorySpec& spec, Rng noise_rng);
+
 struct MissionOutput {
-  LogTable log;  // canonical columns (log_columns()), no faults yet
+  LogTable log;  // canonical columns (log_columns()), no faults yet; rows only without a sink
   std::vector<std::pair<double, double>> stationary;  // time ranges of the stationary periods
   std::vector<LegRecord> legs;  // in the order flown
   double mission_start_s = 0.0, mission_end_s = 0.0;
@@ -37,6 +50,13 @@ struct MissionOutput {
 // noise_rng drives the sensor noise only. `progress(rows)` is called every few thousand rows.
 MissionOutput run_mission(const SimConfig& config, const TrajectorySpec& spec, const WaveField& waves,
                           double wave_time_offset_s, Rng noise_rng,
+                          const std::function<void(std::size_t)>& progress = {});
+
+// The same, streaming: each logged row goes to `sink` (log_columns() order) as it is made, and
+// MissionOutput::log holds the columns only. `timing` is log_timing(config, spec, noise_rng).
+using RowSink = std::function<void(const double* row)>;
+MissionOutput run_mission(const SimConfig& config, const TrajectorySpec& spec, const WaveField& waves,
+                          double wave_time_offset_s, Rng noise_rng, const LogTiming& timing, const RowSink& sink,
                           const std::function<void(std::size_t)>& progress = {});
 
 // Latitude and longitude (deg) of a (north, east) offset in m from (lat0, lon0), on the

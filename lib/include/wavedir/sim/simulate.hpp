@@ -25,7 +25,8 @@ const std::vector<std::string>& log_columns();
 
 struct TrajectoryResult {
   std::string name;             // "traj_00": the log is traj_00.csv
-  LogTable log;                 // after fault injection
+  LogTable log;                 // after fault injection; columns only when the rows were streamed
+  std::size_t rows = 0;         // rows of the log (written or held)
   std::vector<FaultRecord> faults;
   std::vector<LegRecord> legs;
   double wave_height_m = 0.0, wave_period_s = 0.0;  // the regular wave of this run (regular scenario)
@@ -48,6 +49,17 @@ struct SimResult {
 // thread count). Throws Interrupted when Ctrl-C was pressed.
 SimResult simulate(const SimConfig& config, const ProgressCallback& progress = {});
 
+// "traj_NN", the name of trajectory i (its log is NAME.csv).
+std::string trajectory_name(std::size_t i);
+
+// simulate() without holding the logs: each row of trajectory i goes to sink_for(i) as it is
+// made, faults applied (the faults are placed first, from the logger's timing alone), and
+// TrajectoryResult::log holds the columns only. The rows are those of simulate(), bit for bit.
+// Memory: a few words per fault and per lost row, none per row. A sink is called from one
+// thread at a time (trajectory i's always from the same one).
+SimResult simulate_streaming(const SimConfig& config, const std::function<RowSink(std::size_t)>& sink_for,
+                             const ProgressCallback& progress = {});
+
 // DIR/truth.json: seed, rate, wave parameters and mean direction (the irregular sea's
 // components too), vehicle, sensor and fault parameters, per trajectory the file, rows,
 // durations, route and legs flown with their headings, and every injected fault.
@@ -58,8 +70,10 @@ nlohmann::json truth_json(const SimResult& result, const nlohmann::json& resolve
 // created when missing; DataError when it cannot be).
 void write_simulation(const SimResult& result, const std::string& out_dir,
                       const nlohmann::json& resolved_config = nullptr);
-// simulate() then write_simulation().
-void write_simulation(const SimConfig& config, const std::string& out_dir, const ProgressCallback& progress = {},
-                      const nlohmann::json& resolved_config = nullptr);
+// The same files as write_simulation(simulate(config)), the rows streamed to them as they are
+// made (simulate_streaming): memory does not grow with the trajectories' length. Returns the
+// result (logs not held).
+SimResult write_simulation(const SimConfig& config, const std::string& out_dir, const ProgressCallback& progress = {},
+                           const nlohmann::json& resolved_config = nullptr);
 
 }  // namespace wavedir::sim
