@@ -4,13 +4,24 @@ include(Catch)
 add_library(wavedir_catch_main OBJECT catch_main.cpp)
 target_link_libraries(wavedir_catch_main PUBLIC Catch2::Catch2)
 
+# The CLI the e2e tests run. In a cross build (cmake/toolchain-aarch64.cmake) the tests run
+# under CMAKE_CROSSCOMPILING_EMULATOR, and so must the CLI they start: a script that runs it there.
+set(wavedir_test_binary "$<TARGET_FILE:wavedir>")
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" emulator)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/wavedir-emulated
+       CONTENT "#!/bin/sh\nexec '${emulator}' '$<TARGET_FILE:wavedir>' \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(wavedir_test_binary "${CMAKE_CURRENT_BINARY_DIR}/wavedir-emulated")
+endif()
+
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(wavedir_test_support STATIC ${support_sources})
 target_include_directories(wavedir_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(wavedir_test_support PUBLIC wavedir_core Catch2::Catch2 PRIVATE wavedir_warnings)
 target_compile_definitions(wavedir_test_support PUBLIC
   WAVEDIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  WAVEDIR_BINARY="$<TARGET_FILE:wavedir>")
+  WAVEDIR_BINARY="${wavedir_test_binary}")
 
 # tests/<area>/test_*.cpp become one executable test_<area>, linked to wavedir_<area>.
 # Test cases tagged [slow] get the ctest label "slow", all others "fast":
