@@ -10,6 +10,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/rng.hpp"
+#include "wavedir/data/position.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/io/csv.hpp"
 
@@ -22,10 +23,7 @@ std::int64_t windows_in_run(std::int64_t rows, int n, int stride) {
 
 namespace {
 
-constexpr double kEarthRadiusM = 6371008.8;  // mean radius; positions only draw the track
-
-// north_m, east_m of every row relative to the log's first fix (a local flat earth: metres of
-// error over a few kilometres, which a track figure cannot show).
+// north_m, east_m of every row relative to the log's first fix (offset_from_fix).
 void positions_from_fix(LogColumns& log) {
   const std::size_t rows = log.lat.size();
   log.north_m.assign(rows, std::nan(""));
@@ -33,10 +31,10 @@ void positions_from_fix(LogColumns& log) {
   std::size_t first = 0;
   while (first < rows && !(std::isfinite(log.lat[first]) && std::isfinite(log.lon[first]))) ++first;
   if (first == rows) return;
-  const double lat0 = log.lat[first], lon0 = log.lon[first], cos_lat0 = std::cos(deg_to_rad(lat0));
   for (std::size_t i = 0; i < rows; ++i) {
-    log.north_m[i] = kEarthRadiusM * deg_to_rad(log.lat[i] - lat0);
-    log.east_m[i] = kEarthRadiusM * cos_lat0 * deg_to_rad(wrap180(log.lon[i] - lon0));
+    const auto p = offset_from_fix(log.lat[first], log.lon[first], log.lat[i], log.lon[i]);
+    log.north_m[i] = p.north_m;
+    log.east_m[i] = p.east_m;
   }
 }
 

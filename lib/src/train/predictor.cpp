@@ -7,6 +7,7 @@
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/data/position.hpp"
 #include "wavedir/data/robust.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/models/lstm_model.hpp"
@@ -107,6 +108,8 @@ struct Predictor::Impl {
   int alt = -1;  // index of the `alt` feature (window-demeaned), or -1
   std::vector<FeatureSource> sources;
   int t_col = -1, yaw_col = -1, roll_col = -1, pitch_col = -1, vn_col = -1, ve_col = -1, truth_col = -1;
+  int lat_col = -1, lon_col = -1;  // both or neither
+  std::vector<std::string> position_columns;
   int quat_cols[4] = {-1, -1, -1, -1};
   bool has_quat = false;
   struct Bound {
@@ -132,6 +135,12 @@ struct Predictor::Impl {
   bool stationary = false;
   double prev_quat[4] = {1.0, 0.0, 0.0, 0.0};
   bool have_quat = false;
+
+  // Position of the last accepted row (it survives resets: the track goes on).
+  bool have_position = false;
+  double lat0 = 0.0, lon0 = 0.0;                      // the first accepted row's fix
+  double pos_t = 0.0, pos_vn = 0.0, pos_ve = 0.0;     // the last accepted row's time and velocity
+  double pos_north = 0.0, pos_east = 0.0, pos_lat = kNaN, pos_lon = kNaN;
 
   // The window ring: the last n accepted rows (slot = seq % n).
   std::int64_t count = 0;  // rows in the current window run
@@ -249,6 +258,10 @@ struct Predictor::Impl {
     vn_col = need("north_vel");
     ve_col = need("east_vel");
     truth_col = index_of(columns, "wave_dir_deg");
+    lat_col = index_of(columns, "lat");
+    lon_col = index_of(columns, "lon");
+    if (lat_col < 0 || lon_col < 0) lat_col = lon_col = -1;
+    position_columns = lat_col >= 0 ? std::vector<std::string>{"lat", "lon"} : std::vector<std::string>{"north_m", "east_m"};
     const char* quat[] = {"w_quat", "x_quat", "y_quat", "z_quat"};
     has_quat = true;
     for (int j = 0; j < 4; ++j) {
@@ -403,8 +416,34 @@ struct Predictor::Impl {
 
   std::size_t slot(std::int64_t i) const { return static_cast<std::size_t>(i % n); }
 
+  // The accepted row's position: its fix and the offset from the first one, or the velocity's
+  // trapezoid integral from the previous accepted row.
+  void track(const double* row, double t) {
+    const double vn = row[vn_col], ve = row[ve_col];
+    if (lat_col >= 0) {
+      pos_lat = row[lat_col];
+      pos_lon = row[lon_col];
+      if (!have_position) {
+        lat0 = pos_lat;
+        lon0 = pos_lon;
+      }
+      const auto p = data::offset_from_fix(lat0, lon0, pos_lat, pos_lon);
+      pos_north = p.north_m;
+      pos_east = p.east_m;
+    } else if (have_position) {
+      const double dt = t - pos_t;
+      pos_north += 0.5 * (pos_vn + vn) * dt;
+      pos_east += 0.5 * (pos_ve + ve) * dt;
+    }
+    have_position = true;
+    pos_t = t;
+    pos_vn = vn;
+    pos_ve = ve;
+  }
+
   void accept(const double* row, double t) {
     quiet = false;
+    track(row, t);
     // Quaternion continuity, as clean: q and -q are one rotation.
     double q[4] = {0, 0, 0, 0};
     if (has_quat) {
@@ -477,6 +516,10 @@ struct Predictor::Impl {
     est.time = r_time[target];
     est.yaw = r_yaw[target];
     est.wave_dir_true = r_truth[target];
+    est.lat = pos_lat;  // the target row is the row just accepted
+    est.lon = pos_lon;
+    est.north_m = pos_north;
+    est.east_m = pos_east;
     est.cos_pred = out[0];
     est.sin_pred = out[1];
     est.wave_dir_pred_deg = absolute_direction_deg(est.yaw, std::atan2(est.sin_pred, est.cos_pred));
@@ -562,6 +605,7 @@ void Predictor::push_unreadable(const std::string& why) {
 void Predictor::set_reset_handler(std::function<void(const ResetEvent&)> handler) { impl_->handler = std::move(handler); }
 const std::map<std::string, std::int64_t>& Predictor::dropped() const { return impl_->dropped; }
 std::int64_t Predictor::resets() const { return impl_->resets; }
+const std::vector<std::string>& Predictor::position_columns() const { return impl_->position_columns; }
 int Predictor::n() const { return impl_->n; }
 double Predictor::rate_hz() const { return impl_->rate; }
 double Predictor::max_step_s() const { return impl_->max_step; }

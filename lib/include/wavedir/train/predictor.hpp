@@ -11,6 +11,7 @@
 // arrives, and reused by the n-1 windows it is an input row of.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -54,6 +55,13 @@ struct Estimate {
   // Index of the run of consecutive steady estimates this one belongs to (it moves on after a
   // reset or an unsteady estimate); the smoothing restarts with every run.
   std::int64_t run = -1;
+  // Position of row t, for the track figure (never an input of the model). lat, lon (deg) as
+  // logged when the input has both columns, else NaN. north_m, east_m (m) from the stream's
+  // first accepted row: the offset of the fix (data::offset_from_fix) when the input has one,
+  // else dead-reckoned from north_vel and east_vel by the trapezoid rule over the accepted
+  // rows, a straight line across dropped rows and gaps (as the window stage does).
+  double lat = std::numeric_limits<double>::quiet_NaN(), lon = std::numeric_limits<double>::quiet_NaN();
+  double north_m = 0.0, east_m = 0.0;
 };
 
 class Predictor {
@@ -84,6 +92,9 @@ class Predictor {
   const std::map<std::string, std::int64_t>& dropped() const;
   std::int64_t resets() const;  // reset events reported
 
+  // The position columns of the output, as metrics::prediction_position_columns() names them:
+  // {"lat", "lon"} when the input has both columns, else {"north_m", "east_m"}.
+  const std::vector<std::string>& position_columns() const;
   int n() const;
   double rate_hz() const;
   // The longest time step a window may span (min of window.gap_factor / rate_hz and clean.gap_s).
