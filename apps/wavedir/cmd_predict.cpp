@@ -1,5 +1,8 @@
 // predict: the on-board estimate, streamed row by row (docs/predict.md).
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -46,18 +49,18 @@ void add_predict_command(CLI::App& app) {
         throw DataError("standard output: write failed");
       }
     };
-    std::string header;
-    for (const auto& c : experiment::stream_prediction_columns()) header += (header.empty() ? "" : ",") + c;
-    bool header_written = false;
-    experiment::PredictionLine line;
-    const auto stats = experiment::stream_predictions(o->model, o->input, o->format, pc, [&](const train::Estimate& e) {
-      if (!header_written) {
-        write(header + "\n");
-        header_written = true;
-      }
-      write(line.format(e));
-    });
-    if (!header_written) write(header + "\n");
+    // The header as soon as the input's columns are known (they decide the position columns).
+    std::vector<std::string> columns;
+    std::unique_ptr<experiment::PredictionLine> line;
+    const auto start = [&](const std::vector<std::string>& position_columns) {
+      columns = experiment::stream_prediction_columns(position_columns);
+      std::string header;
+      for (const auto& c : columns) header += (header.empty() ? "" : ",") + c;
+      write(header + "\n");
+      line = std::make_unique<experiment::PredictionLine>(position_columns);
+    };
+    const auto stats = experiment::stream_predictions(
+        o->model, o->input, o->format, pc, [&](const train::Estimate& e) { write(line->format(e)); }, start);
     if (file) file->commit();
     spdlog::info("predict: {} lines, {} estimates ({} steady), {} resets", stats.lines, stats.estimates, stats.steady,
                  stats.resets);
@@ -71,6 +74,7 @@ void add_predict_command(CLI::App& app) {
         report.add_input(o->input, stats.lines);
       }
       report.results() = stats.to_json();
+      report.results()["columns"] = columns;
       report.finish();
       report.write(o->report);
     }

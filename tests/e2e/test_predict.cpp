@@ -109,8 +109,9 @@ TEST_CASE("predict: a line per row after the first window; bad line, gap and res
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto lines = lines_of(r.out);
+  // The predictions columns, the position (no fix in this log: dead-reckoned), then steady.
   auto columns = metrics::prediction_columns();
-  columns.push_back("steady");
+  for (const char* c : {"north_m", "east_m", "steady"}) columns.push_back(c);
   REQUIRE(split(lines.at(0)) == columns);
   // One warning each, and nothing else restarted the window.
   CHECK(count_of(r.err, "window restarted") == 3);
@@ -125,6 +126,7 @@ TEST_CASE("predict: a line per row after the first window; bad line, gap and res
   CHECK(estimates < log.rows - 4 * (kN - 1));
   CHECK(estimates > log.rows - 4 * (kN - 1) - 80);
   // Every line: yaw 0.4 rad, truth 30 deg; the absolute estimate is yaw - rel_pred.
+  int moving = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const auto c = split(lines[i]);
     REQUIRE(c.size() == columns.size());
@@ -132,9 +134,18 @@ TEST_CASE("predict: a line per row after the first window; bad line, gap and res
     CHECK(std::stod(c[2]) == Approx(rad_to_deg(wrap_pi(0.4 - deg_to_rad(30.0)))));
     CHECK(std::stod(c[7]) == Approx(wrap360(std::stod(c[1]) - std::stod(c[3]))).margin(1e-9));
     CHECK(std::stod(c[6]) == Approx(std::hypot(std::stod(c[4]), std::stod(c[5]))));
-    CHECK((c[9] == "1" || c[9] == "0"));
-    CHECK((c[8].empty() == (c[9] == "0")));
+    CHECK((c[11] == "1" || c[11] == "0"));
+    CHECK((c[8].empty() == (c[11] == "0")));
+    // Until the rest (52.1 s) the vehicle ran at 1 m/s on heading 0.4 rad from t = 0, and the
+    // track goes straight across the garbled line and the gap: (t cos 0.4, t sin 0.4).
+    const double t = std::stod(c[0]);
+    if (t < 52.0) {
+      ++moving;
+      CHECK(std::stod(c[9]) == Approx(t * std::cos(0.4)).margin(1e-9));
+      CHECK(std::stod(c[10]) == Approx(t * std::sin(0.4)).margin(1e-9));
+    }
   }
+  CHECK(moving > 400);
   // Standard input (a pipe) gives the same lines.
   const std::string piped_out = dir.file("piped.csv");
   const std::string cmd = "cat '" + input + "' | '" WAVEDIR_BINARY "' --log-level error predict --model '" + model + "' > '" +
@@ -215,6 +226,12 @@ TEST_CASE("predict and eval --causal give the same numbers on a log", "[e2e][pre
   REQUIRE(e.exit_code == 0);
   const auto streamed = lines_of(test::read_text(dir.file("pred.csv")));
   const auto scored = lines_of(test::read_text(dir.file("eval.csv")));
+  // eval's columns are predict's without `steady`, the dead-reckoned position included.
+  auto columns = split(streamed.at(0));
+  REQUIRE(columns.back() == "steady");
+  columns.pop_back();
+  REQUIRE(split(scored.at(0)) == columns);
+  REQUIRE(columns.size() == 11);
   // eval scores the steady lines of predict's output, in order, with the same values.
   std::vector<std::vector<std::string>> steady;
   for (std::size_t i = 1; i < streamed.size(); ++i) {
@@ -227,7 +244,7 @@ TEST_CASE("predict and eval --causal give the same numbers on a log", "[e2e][pre
   double sum_sq = 0.0;
   for (std::size_t i = 0; i < steady.size(); ++i) {
     const auto c = split(scored[i + 1]);
-    for (std::size_t k = 0; k < 9; ++k) CHECK(std::stod(c[k]) == Approx(std::stod(steady[i][k])).margin(1e-9));
+    for (std::size_t k = 0; k < columns.size(); ++k) CHECK(std::stod(c[k]) == Approx(std::stod(steady[i][k])).margin(1e-9));
     const double err = wrap_pi(deg_to_rad(std::stod(steady[i][3]) - std::stod(steady[i][2])));
     sum_sq += err * err;
   }
@@ -237,6 +254,39 @@ TEST_CASE("predict and eval --causal give the same numbers on a log", "[e2e][pre
   CHECK(j["results"]["windows"].get<std::size_t>() == steady.size());
   CHECK(j["metrics"]["angular_score_deg"].get<double>() ==
         Approx(rad_to_deg(std::sqrt(sum_sq / static_cast<double>(steady.size())))).epsilon(1e-9));
+}
+
+TEST_CASE("predict: a log with a fix gives its lat, lon; the report names the columns", "[e2e][predict]") {
+  TempDir dir;
+  const auto model = model_file(dir);
+  std::string text = test::stream_csv_header();
+  text.insert(text.size() - 1, ",lat,lon");
+  for (int i = 0; i < 2 * kN; ++i) {
+    auto row = test::stream_log_row(i * kDt, 0.4, 1.0);
+    row.push_back(-33.5 + 1e-5 * i);
+    row.push_back(151.25 + 2e-5 * i);
+    text += test::stream_csv_line(row);
+  }
+  const auto r = run_wavedir("predict --model " + model + " --input " + dir.write("fix.csv", text) + " --report " +
+                             dir.file("r.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto lines = lines_of(r.out);
+  REQUIRE(lines.size() == static_cast<std::size_t>(kN + 2));  // header + rows n-1 ... 2n-1
+  auto columns = metrics::prediction_columns();
+  for (const char* c : {"lat", "lon", "steady"}) columns.push_back(c);
+  REQUIRE(split(lines[0]) == columns);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const auto c = split(lines[k]);
+    const double i = static_cast<double>(kN - 2 + k);  // the target row's index
+    CHECK(std::stod(c[0]) == Approx(i * kDt));
+    CHECK(std::stod(c[9]) == Approx(-33.5 + 1e-5 * i).epsilon(1e-12));
+    CHECK(std::stod(c[10]) == Approx(151.25 + 2e-5 * i).epsilon(1e-12));
+  }
+  std::ifstream report(dir.file("r.json"));
+  const auto j = nlohmann::json::parse(report);
+  CHECK(j["results"]["columns"].get<std::vector<std::string>>() == columns);
+  CHECK(j["results"]["estimates"].get<int>() == kN + 1);
 }
 
 TEST_CASE("predict: usage and data errors", "[e2e][predict]") {

@@ -35,6 +35,12 @@ run() {  # run SUBCOMMAND ARGS... -- FIGURE...
   "$PY" scripts/plot.py "${args[@]}" --out "$work/figures" 2>>"$work/plot.log" >/dev/null
   for f in "$@"; do expect+=("$work/figures/$f.png"); done
 }
+# predict's output is a predictions CSV too (position columns included): the eval figures of a
+# raw log streamed through the same model, in their own folder.
+$W predict --model "$work/lstm.safetensors" --input datasets/pool-small/traj_00.csv --out "$work/predict.csv" \
+  >/dev/null 2>&1
+"$PY" scripts/plot.py eval "$work/predict.csv" --out "$work/figures/predict" 2>>"$work/plot.log" >/dev/null
+for f in eval_direction eval_scatter eval_track; do expect+=("$work/figures/predict/$f.png"); done
 run train "$work/train.json" -- train_loss
 run eval "$work/predictions.csv" --report "$work/eval.json" -- eval_direction eval_scatter eval_sectors eval_track
 run compare "$work/compare/compare.json" -- compare

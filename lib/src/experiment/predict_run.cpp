@@ -25,7 +25,8 @@ nlohmann::json StreamStats::to_json() const {
 }
 
 StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
-                               const train::PredictorConfig& config, const EstimateSink& sink) {
+                               const train::PredictorConfig& config, const EstimateSink& sink,
+                               const ColumnsSink& start) {
   auto checkpoint = models::load_checkpoint(model_path);
   StreamStats stats;
   const std::string name = input == "-" ? "<stdin>" : input;
@@ -45,6 +46,7 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
     io::StreamCsvReader reader(input);
     train::Predictor predictor(std::move(checkpoint), reader.header(), model_path, config);
     predictor.set_reset_handler(warn);
+    if (start) start(predictor.position_columns());
     for (;;) {
       const auto status = reader.next(row);
       if (status == io::StreamCsvReader::Status::End) break;
@@ -60,6 +62,7 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
     auto reader = io::open_log(input, format_path);
     train::Predictor predictor(std::move(checkpoint), reader->columns(), model_path, config);
     predictor.set_reset_handler(warn);
+    if (start) start(predictor.position_columns());
     while (reader->next(row)) {
       if ((++stats.lines & 0xfff) == 0) throw_if_interrupted();
       emit(predictor.push(row.data()));
@@ -69,13 +72,20 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
   return stats;
 }
 
-std::vector<std::string> stream_prediction_columns() {
+std::vector<std::string> stream_prediction_columns(const std::vector<std::string>& position_columns) {
   auto columns = metrics::prediction_columns();
+  columns.insert(columns.end(), position_columns.begin(), position_columns.end());
   columns.push_back("steady");
   return columns;
 }
 
-PredictionLine::PredictionLine() {
+PredictionLine::PredictionLine(const std::vector<std::string>& position_columns) {
+  fix_ = position_columns == std::vector<std::string>{"lat", "lon"};
+  if (!fix_ && position_columns != std::vector<std::string>{"north_m", "east_m"})
+    throw ConfigError("predictions: position columns are lat, lon or north_m, east_m");
+  // metrics::prediction_row writes the pair that is filled.
+  (fix_ ? samples_.lat : samples_.north_m).resize(1);
+  (fix_ ? samples_.lon : samples_.east_m).resize(1);
   samples_.cos_pred.resize(1);
   samples_.sin_pred.resize(1);
   samples_.cos_true.resize(1);
@@ -96,6 +106,13 @@ const std::string& PredictionLine::format(const train::Estimate& e) {
   samples_.time[0] = e.time;
   evaluation_.wave_dir_pred_deg[0] = e.wave_dir_pred_deg;
   evaluation_.wave_dir_smooth_deg[0] = e.wave_dir_smooth_deg;
+  if (fix_) {
+    samples_.lat[0] = e.lat;
+    samples_.lon[0] = e.lon;
+  } else {
+    samples_.north_m[0] = e.north_m;
+    samples_.east_m[0] = e.east_m;
+  }
   const auto values = metrics::prediction_row(samples_, evaluation_, 0);
   text_.clear();
   for (double v : values) {
@@ -114,6 +131,7 @@ EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::st
   EvalRun run;
   auto& s = run.samples;
   std::int64_t estimates = 0, run_base = 0;
+  std::vector<double> lat, lon, north_m, east_m;  // of every sample; one pair is kept at the end
   nlohmann::json streams = nlohmann::json::array();
   for (std::size_t k = 0; k < logs.size(); ++k) {
     std::int64_t max_run = -1;
@@ -134,6 +152,10 @@ EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::st
       s.time.push_back(e.time);
       s.transect.push_back(static_cast<std::int32_t>(run_base + e.run));
       s.trajectory.push_back(static_cast<std::int32_t>(k));
+      lat.push_back(e.lat);
+      lon.push_back(e.lon);
+      north_m.push_back(e.north_m);
+      east_m.push_back(e.east_m);
       max_run = std::max(max_run, e.run);
     });
     run_base += max_run + 1;
@@ -142,6 +164,14 @@ EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::st
     streams.push_back(stats.to_json());
   }
   if (s.size() == 0) throw DataError(logs[0] + ": no steady estimate to evaluate");
+  // A log with a fix has one on every accepted row (a non-finite value drops the row).
+  if (std::all_of(lat.begin(), lat.end(), [](double v) { return std::isfinite(v); })) {
+    s.lat = std::move(lat);
+    s.lon = std::move(lon);
+  } else {
+    s.north_m = std::move(north_m);
+    s.east_m = std::move(east_m);
+  }
   // Runs are the transects, and within one the predictor allows no gap: the smoothing restarts
   // at run changes only, exactly where predict's does.
   metrics::EvalConfig ec = config;

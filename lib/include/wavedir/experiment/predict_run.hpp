@@ -1,7 +1,7 @@
 #pragma once
 // `wavedir predict` and `eval --causal` as library functions: a log streamed row by row through
-// train::Predictor (docs/predict.md), and the predictions CSV of docs/design.md §5 with the
-// `steady` column after the columns of metrics::prediction_columns().
+// train::Predictor (docs/predict.md), and the predictions CSV of docs/design.md §5 (the columns
+// of metrics::prediction_columns(), the position columns) with the `steady` column last.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -28,33 +28,41 @@ struct StreamStats {
 };
 
 using EstimateSink = std::function<void(const train::Estimate&)>;
+using ColumnsSink = std::function<void(const std::vector<std::string>& position_columns)>;
 
 // Streams `input` (canonical CSV, "-" for standard input; or an export read through
 // `format_path`, whose reader stops at a bad row with a DataError) through a Predictor built
 // from the checkpoint at `model_path`; `sink` gets each estimate as its row arrives, and every
-// reset is logged as one warning. A garbled line never stops the stream.
+// reset is logged as one warning. A garbled line never stops the stream. `start`, when given,
+// is called once with the Predictor's position_columns() as soon as the input's header is
+// read, before any estimate.
 StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
-                               const train::PredictorConfig& config, const EstimateSink& sink);
+                               const train::PredictorConfig& config, const EstimateSink& sink,
+                               const ColumnsSink& start = {});
 
-// The predictions header: metrics::prediction_columns() then "steady".
-std::vector<std::string> stream_prediction_columns();
+// The predictions header: metrics::prediction_columns(), `position_columns` (lat, lon or
+// north_m, east_m: train::Predictor::position_columns()), then "steady".
+std::vector<std::string> stream_prediction_columns(const std::vector<std::string>& position_columns);
 // One estimate as a CSV line (with "\n") in those columns, through metrics::prediction_row;
 // values that do not exist (rel_true_deg without truth, wave_dir_smooth_deg when not steady)
 // are empty cells. Reuses its buffers.
 class PredictionLine {
  public:
-  PredictionLine();
+  // ConfigError unless `position_columns` is {"lat", "lon"} or {"north_m", "east_m"}.
+  explicit PredictionLine(const std::vector<std::string>& position_columns);
   const std::string& format(const train::Estimate& estimate);
 
  private:
   metrics::EvalSamples samples_;
   metrics::Evaluation evaluation_;
+  bool fix_ = false;  // lat, lon rather than north_m, east_m
   std::string text_;
 };
 
 // `eval --causal`: each log streamed as predict streams it (causal cleaning, no segmentation);
 // the steady estimates are scored, each run of consecutive steady estimates counting as a
-// transect (the smoothing restarts with it). Truth: the log's wave_dir_deg, else
+// transect (the smoothing restarts with it). Positions as the window stage keeps them: lat, lon
+// when every log has a fix, else north_m, east_m (each log's from its first accepted row). Truth: the log's wave_dir_deg, else
 // config.reference_dir_deg (ConfigError when neither). DataError when nothing is steady.
 EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
                         const metrics::EvalConfig& config);
