@@ -15,7 +15,9 @@
 
 #include <Eigen/Core>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../support/stream_fixture.hpp"
@@ -86,7 +88,7 @@ void predict_csv(benchmark::State& state, bool format) {
   constexpr int kLines = 200000;
   const auto path = csv_file(kLines);
   auto p = make_predictor();
-  experiment::PredictionLine line;
+  experiment::PredictionLine line(p.position_columns());
   auto reader = std::make_unique<io::StreamCsvReader>(path);
   std::vector<double> row;
   std::int64_t estimates = 0;
@@ -154,10 +156,33 @@ void BM_ForwardSingle(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_PredictRow)->MinTime(1.0);
-BENCHMARK(BM_PredictRowCsv)->MinTime(1.0);
-BENCHMARK(BM_PredictRowCsvOut)->MinTime(1.0);
-BENCHMARK(BM_ModelRow)->MinTime(1.0);
-BENCHMARK(BM_ForwardSingle)->MinTime(1.0);
-
-BENCHMARK_MAIN();
+// WAVEDIR_BENCH_ITERATIONS=N runs each benchmark exactly N times instead of for 1 s: two runs
+// with different N under an instruction counter give the instructions per row by difference,
+// the setup cancelling out (scripts/cross-aarch64.sh; Debian's Google Benchmark 1.7 has no
+// --benchmark_min_time=Nx).
+int main(int argc, char** argv) {
+  const char* fixed = std::getenv("WAVEDIR_BENCH_ITERATIONS");
+  const long long iterations = fixed ? std::atoll(fixed) : 0;
+  if (fixed && iterations <= 0) {
+    std::fprintf(stderr, "bench_predict: WAVEDIR_BENCH_ITERATIONS=%s is not a positive count\n", fixed);
+    return 2;
+  }
+  const std::pair<const char*, void (*)(benchmark::State&)> all[] = {{"BM_PredictRow", BM_PredictRow},
+                                                                      {"BM_PredictRowCsv", BM_PredictRowCsv},
+                                                                      {"BM_PredictRowCsvOut", BM_PredictRowCsvOut},
+                                                                      {"BM_ModelRow", BM_ModelRow},
+                                                                      {"BM_ForwardSingle", BM_ForwardSingle}};
+  for (const auto& [name, fn] : all) {
+    auto* b = benchmark::RegisterBenchmark(name, fn);
+    if (iterations > 0) {
+      b->Iterations(iterations);
+    } else {
+      b->MinTime(1.0);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
