@@ -163,9 +163,12 @@ Checkpoint checkpoint_from_file(const io::SafetensorsFile& file) {
       std::memcpy(ck.model->buffers() + e.offset, values.data(), sizeof(float) * values.size());
     }
   }
-  // A tensor the model does not know means the file is not what its metadata claims.
+  // A tensor the model does not know means the file is not what its metadata claims; only a
+  // training state (train/train_state.hpp) carries more, under "resume/".
+  const bool train_state = file.metadata.count("resume_format") != 0;
   for (const auto& [name, tensor] : file.tensors) {
     (void)tensor;
+    if (train_state && name.rfind("resume/", 0) == 0) continue;
     const auto& t = ck.model->parameter_table();
     const auto& bt = ck.model->buffer_table();
     if (std::none_of(t.begin(), t.end(), [&](const ParamEntry& e) { return e.name == name; }) &&

@@ -1,6 +1,9 @@
 #include "wavedir/train/adam.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "wavedir/core/error.hpp"
 
 namespace wavedir::train {
 
@@ -27,6 +30,15 @@ void Adam<T>::step(T* params, const T* grads) {
     v[i] = b2 * v[i] + one_b2 * g * g;
     params[i] -= step_size * m[i] / (std::sqrt(v[i]) * inv_bc2_sqrt + eps);
   }
+}
+
+template <typename T>
+void Adam<T>::restore(long long steps, const std::vector<T>& m, const std::vector<T>& v) {
+  if (m.size() != m_.size() || v.size() != v_.size() || steps < 0)
+    throw DataError("Adam state of " + std::to_string(m.size()) + " values for " + std::to_string(m_.size()) + " parameters");
+  t_ = steps;
+  std::copy(m.begin(), m.end(), m_.begin());
+  std::copy(v.begin(), v.end(), v_.begin());
 }
 
 template class Adam<float>;

@@ -107,7 +107,7 @@ double Trainer::evaluate(const data::WindowSet& set, const std::vector<std::int6
 }
 
 TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet* val_set,
-                         const TrainCallbacks& callbacks) {
+                         const TrainCallbacks& callbacks, const ResumeHooks& hooks) {
   const auto t_start = Clock::now();
   Eigen::setNbThreads(config_.threads);
   check_fits(model_, train_set, "training");
@@ -143,11 +143,58 @@ TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet
   const Index B = config_.batch_size, N = Index(train_idx.size());
   const std::int64_t batches = (N + B - 1) / B;
 
-  for (int epoch = 1; epoch <= config_.epochs; ++epoch) {
+  // Continuing a stopped training: its epoch, batch, shuffle and early-stopping state.
+  int first_epoch = 1;
+  std::int64_t first_batch = 0;
+  double resumed_sum = 0.0, seconds_before = 0.0;
+  if (const TrainState* st = hooks.from) {
+    if (std::int64_t(st->order.size()) != N || st->batches_done < 0 || st->batches_done > batches || st->epoch < 1)
+      throw DataError("training state: " + std::to_string(st->order.size()) + " training windows at batch " +
+                      std::to_string(st->batches_done) + ", the data has " + std::to_string(N));
+    // The shuffle generator and order as they were: the same shuffles of the same start order.
+    for (int e = 1; e <= st->epoch; ++e) shuffle_rng.shuffle(train_idx);
+    if (train_idx != st->order)
+      throw DataError("training state: its shuffle order does not regenerate from train.seed and the data");
+    adam_.restore(st->adam_steps, st->adam_m, st->adam_v);
+    result.history = st->history;
+    result.best_epoch = st->best_epoch;
+    result.best_val_loss = st->best_val_loss;
+    since_best = st->since_best;
+    best.assign(st->best_params.begin(), st->best_params.end());
+    best_buffers.assign(st->best_buffers.begin(), st->best_buffers.end());
+    best_counters = st->best_counters;
+    first_epoch = st->epoch;
+    first_batch = st->batches_done;
+    resumed_sum = st->epoch_loss_sum;
+    seconds_before = st->seconds;
+  }
+  // The state after `done` batches of `epoch`, for hooks.on_stop.
+  const auto snapshot = [&](int epoch, std::int64_t done, double sum) {
+    TrainState st;
+    st.epoch = epoch;
+    st.batches_done = done;
+    st.epoch_loss_sum = sum;
+    st.order = train_idx;
+    st.adam_steps = adam_.steps();
+    st.adam_m.assign(adam_.first_moment().begin(), adam_.first_moment().end());
+    st.adam_v.assign(adam_.second_moment().begin(), adam_.second_moment().end());
+    st.history = result.history;
+    st.best_epoch = result.best_epoch;
+    st.best_val_loss = result.best_val_loss;
+    st.since_best = since_best;
+    st.best_params.assign(best.begin(), best.end());
+    st.best_buffers.assign(best_buffers.begin(), best_buffers.end());
+    st.best_counters = best_counters;
+    st.seconds = seconds_before + seconds_since(t_start);
+    return st;
+  };
+
+  for (int epoch = first_epoch; epoch <= config_.epochs; ++epoch) {
     const auto t_epoch = Clock::now();
-    shuffle_rng.shuffle(train_idx);
-    double sum = 0.0;
-    for (std::int64_t k = 0; k < batches; ++k) {
+    const bool resumed_epoch = hooks.from && epoch == first_epoch;
+    if (!resumed_epoch) shuffle_rng.shuffle(train_idx);  // a resumed epoch keeps its saved order
+    double sum = resumed_epoch ? resumed_sum : 0.0;
+    for (std::int64_t k = resumed_epoch ? first_batch : 0; k < batches; ++k) {
       const Index i = Index(k) * B, b = std::min(B, N - i);
       gather(train_set, train_idx.data() + i, b);
       const double loss = step(x_.data(), y_.data(), b);
@@ -161,7 +208,10 @@ TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet
       }
       sum += loss * double(b);
       if (callbacks.on_batch) callbacks.on_batch(epoch, k + 1, batches);
-      throw_if_interrupted();
+      if (interrupt_requested() || (hooks.stop_after_step > 0 && adam_.steps() == hooks.stop_after_step)) {
+        if (hooks.on_stop) hooks.on_stop(snapshot(epoch, k + 1, sum));
+        throw Interrupted();
+      }
     }
     EpochStats st;
     st.epoch = epoch;
@@ -194,7 +244,7 @@ TrainResult Trainer::fit(const data::WindowSet& train_set, const data::WindowSet
     std::copy(best_buffers.begin(), best_buffers.end(), model_.buffers());
     std::copy(best_counters.begin(), best_counters.end(), model_.counters());
   }
-  result.seconds = seconds_since(t_start);
+  result.seconds = seconds_before + seconds_since(t_start);
   return result;
 }
 

@@ -32,6 +32,9 @@ class Adam {
   // Moment buffers, for tests and for saving optimizer state.
   const nn::AlignedVector<T>& first_moment() const { return m_; }
   const nn::AlignedVector<T>& second_moment() const { return v_; }
+  // Continues a stopped training: step count and both moments as saved (num_params values
+  // each; Error otherwise).
+  void restore(long long steps, const std::vector<T>& m, const std::vector<T>& v);
 
  private:
   AdamConfig config_;

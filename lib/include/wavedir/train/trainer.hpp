@@ -43,6 +43,37 @@ struct TrainResult {
   double seconds = 0.0;
 };
 
+// Where a stopped training stands, beside the model's parameters and buffers (which the model
+// holds): enough for fit() to continue to the same final parameters, bit for bit, as a training
+// that never stopped (same binary, config and data). train_state.hpp saves it.
+struct TrainState {
+  int epoch = 1;                        // the epoch being trained (1-based)
+  std::int64_t batches_done = 0;        // of that epoch's batches, all finished (0..batches)
+  double epoch_loss_sum = 0.0;          // sum of loss x batch size over those batches
+  // That epoch's shuffled training window indices. fit() regenerates them (the seeded shuffle
+  // of every epoch up to this one) and refuses a state whose order does not regenerate.
+  std::vector<std::int64_t> order;
+  long long adam_steps = 0;
+  std::vector<float> adam_m, adam_v;
+  std::vector<EpochStats> history;      // the finished epochs
+  int best_epoch = 0;                   // early stopping's best-so-far
+  std::optional<double> best_val_loss;
+  int since_best = 0;
+  std::vector<float> best_params, best_buffers;  // with patience > 0, after a validated epoch
+  std::vector<std::int64_t> best_counters;
+  double seconds = 0.0;                 // training time before the stop
+};
+
+// How fit() may stop and continue (all optional).
+struct ResumeHooks {
+  const TrainState* from = nullptr;  // continue this state (the model already holds its parameters)
+  // On Ctrl-C (SIGINT or SIGTERM), after the current batch: the state then, before Interrupted
+  // propagates. The model holds the parameters of that state.
+  std::function<void(const TrainState&)> on_stop;
+  // For tests: behave as Ctrl-C after this optimizer step of the whole training (0: never).
+  long long stop_after_step = 0;
+};
+
 class Trainer {
  public:
   // The model keeps its current parameters as the starting point (make_model initializes them).
@@ -52,9 +83,11 @@ class Trainer {
   // `train_set`. With patience > 0 the model ends with the parameters of the best validation
   // epoch. Throws DataError for a set that does not fit the model, and for a NaN or infinite
   // loss: the model then holds the last parameters that gave a finite loss. Polls Ctrl-C
-  // between steps (wavedir::Interrupted; the model holds the parameters of the last step).
+  // between steps (wavedir::Interrupted; the model holds the parameters of the last step, and
+  // hooks.on_stop got the state to continue from). With hooks.from it continues that state:
+  // DataError when the state does not fit the data (another number of training windows).
   TrainResult fit(const data::WindowSet& train_set, const data::WindowSet* val_set = nullptr,
-                  const TrainCallbacks& callbacks = {});
+                  const TrainCallbacks& callbacks = {}, const ResumeHooks& hooks = {});
 
   // One optimizer step on a gathered batch: x [B, steps, F], y [B, 2], in training mode. Returns
   // the loss; on a non-finite loss nothing is updated (the buffers neither). B <= batch_size: no
