@@ -26,6 +26,9 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--out,-o", o->outputs.checkpoint, "checkpoint to write (.safetensors)")->required();
   cmd->add_option("--report", o->outputs.report, "also write the report JSON here");
   cmd->add_option("--epochs-log", o->outputs.epochs_log, "write one JSON line per epoch here");
+  cmd->add_flag("--resume", o->outputs.resume,
+                "continue the interrupted training saved in OUT.resume (same config, data and build), to the same "
+                "checkpoint as an uninterrupted run");
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
     ProgressBar bar("train", "batches");

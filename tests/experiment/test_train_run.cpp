@@ -39,12 +39,14 @@ data::WindowSet poisoned_set() {
 }
 }  // namespace
 
-TEST_CASE("a non-finite loss keeps the last good parameters in an incomplete checkpoint", "[train_run]") {
+TEST_CASE("a non-finite loss keeps the last good parameters beside the checkpoint, never at it", "[train_run]") {
   test::TempDir dir;
   const nlohmann::json config = {{"train", {{"model", {{"type", "lstm"}, {"hidden", 4}, {"layers", 1}}}, {"epochs", 3}}}};
-  const auto path = dir.file("m.safetensors");
+  const auto path = dir.file("m.safetensors.resume");
+  experiment::TrainResume resume;
+  resume.path = path;
   try {
-    experiment::run_train(config, poisoned_set(), {}, path);
+    experiment::run_train(config, poisoned_set(), {}, resume);
     FAIL("expected a DataError");
   } catch (const DataError& e) {
     const auto ckpt = models::load_checkpoint(path);
@@ -53,7 +55,13 @@ TEST_CASE("a non-finite loss keeps the last good parameters in an incomplete che
     // The saved parameters are finite: the NaN step was not applied.
     const auto* p = ckpt.model->params();
     for (nn::Index i = 0; i < ckpt.model->num_params(); ++i) REQUIRE(std::isfinite(p[i]));
+    // Nothing to continue: a resume refuses it, saying why.
+    resume.resume = true;
+    resume.required = true;
+    CHECK_THROWS_WITH(experiment::run_train(config, poisoned_set(), {}, resume),
+                      Catch::Contains(path) && Catch::Contains("no training to continue"));
   }
+  CHECK_FALSE(test::file_exists(dir.file("m.safetensors")));
 }
 
 TEST_CASE("eval refuses a checkpoint or windows of another feature definition, saying why", "[train_run][eval]") {

@@ -108,7 +108,7 @@ TrialOutcome run_compare_trial(const TrialSpec& spec, const CompareModel& model,
   Json trial_config = {{"train", spec.sections["train"]}};
   for (const char* s : {"clean", "segment"})
     if (config.contains(s)) trial_config[s] = config[s];
-  TrialOutcome out = train_and_score(trial_config, d.train, d.test, eval_config, epoch_done);
+  TrialOutcome out = train_and_score(trial_config, d.train, d.test, eval_config, epoch_done, trial_resume(spec, trial_config));
   out.extra["key"] = model.key;
   out.extra["label"] = model.label;
   out.extra["type"] = model.model.at("type");

@@ -4,6 +4,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/sha256.hpp"
+#include "wavedir/io/report.hpp"
 #include "wavedir/experiment/eval_run.hpp"
 #include "wavedir/experiment/train_run.hpp"
 #include "wavedir/metrics/metrics.hpp"
@@ -37,14 +38,25 @@ Json model_hyperparameters(const Json& model_config) {
   return h;
 }
 
+TrainResume trial_resume(const TrialSpec& spec, const Json& trial_config) {
+  TrainResume r;
+  r.path = spec.state_path;
+  r.resume = !spec.state_path.empty();
+  r.required = false;
+  r.config_sha256 = sha256_hex(io::canonical_dump(trial_config));
+  r.data_sha256 = spec.data_hash;
+  return r;
+}
+
 TrialOutcome train_and_score(const Json& trial_config, const data::WindowSet& train, const data::WindowSet& test,
-                             const metrics::EvalConfig& eval_config, const std::function<void()>& epoch_done) {
+                             const metrics::EvalConfig& eval_config, const std::function<void()>& epoch_done,
+                             const TrainResume& resume) {
   TrialOutcome out;
   out.extra = {{"test_windows", test.count}};
   try {
     train::TrainCallbacks train_callbacks;
     train_callbacks.on_epoch = [&](const train::EpochStats&) { epoch_done(); };
-    auto run = run_train(trial_config, train, train_callbacks);
+    auto run = run_train(trial_config, train, train_callbacks, resume);
     const auto evaluation = metrics::evaluate(predict_samples(*run.model, test), eval_config);
     out.metrics = evaluation.metrics;
     out.timings = run.timings;

@@ -334,7 +334,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
         for (const char* s : {"clean", "segment"})
           if (config.contains(s)) trial_config[s] = config[s];
         return train_and_score(trial_config, set.train, set.test, metrics::eval_config_from_json(spec.sections["eval"]),
-                               epoch_done);
+                               epoch_done, trial_resume(spec, trial_config));
       },
       engine_callbacks);
   (void)eval_config;  // validated before any work

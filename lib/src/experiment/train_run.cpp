@@ -1,16 +1,21 @@
 #include "wavedir/experiment/train_run.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/sha256.hpp"
+#include "wavedir/core/version.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/models/checkpoint.hpp"
 #include "wavedir/train/train_params.hpp"
+#include "wavedir/train/train_state.hpp"
 
 namespace wavedir::experiment {
 
@@ -32,10 +37,50 @@ models::Metadata as_metadata(const nlohmann::json& meta) {
   return out;
 }
 
+long long test_stop_after_step() {
+  const char* v = std::getenv(kTestStopAfterStepEnv);
+  if (!v || !*v) return 0;
+  char* end = nullptr;
+  const long long k = std::strtoll(v, &end, 10);
+  if (*end != '\0' || k < 1) throw ConfigError(std::string(kTestStopAfterStepEnv) + "=" + v + ": expected an integer >= 1");
+  return k;
+}
+
+// The state at resume.path when it may be continued; else nullopt after a warning (a trial), or
+// an error naming the file (train --resume).
+std::optional<train::LoadedTrainState> usable_state(const TrainResume& resume, const train::StateIdentity& identity) {
+  std::error_code ec;
+  if (!std::filesystem::exists(resume.path, ec)) {
+    if (resume.required)
+      throw ConfigError(resume.path + ": no training state to resume (it is written when a training is interrupted; "
+                        "run without --resume to start)");
+    return std::nullopt;
+  }
+  const auto refuse = [&](const std::string& why) -> std::optional<train::LoadedTrainState> {
+    if (resume.required) throw ConfigError(resume.path + ": cannot resume: " + why);
+    spdlog::warn("{}: not resumed ({}); training from the start", resume.path, why);
+    return std::nullopt;
+  };
+  train::LoadedTrainState loaded;
+  try {
+    loaded = train::load_train_state(resume.path);
+  } catch (const DataError& e) {
+    if (resume.required) throw;
+    return refuse(e.what());
+  }
+  if (const auto why = train::identity_mismatch(loaded.identity, identity); !why.empty()) return refuse(why);
+  if (!loaded.state) {
+    const auto it = loaded.checkpoint.metadata.find("incomplete");
+    return refuse("it holds no training to continue, only the last good parameters (" +
+                  (it == loaded.checkpoint.metadata.end() ? std::string("stopped") : it->second) + ")");
+  }
+  return loaded;
+}
+
 }  // namespace
 
 TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set, const train::TrainCallbacks& callbacks,
-                   const std::string& save_on_stop) {
+                   const TrainResume& resume) {
   const auto train_config = train::train_config_from_json(config.at("train"));
   TrainRun run;
   const auto dirs = training_directions(train_set);
@@ -56,19 +101,49 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
       {"training_mean_wave_dir_deg", nlohmann::json(wrap360(rad_to_deg(dirs.mean_wave_dir))).dump()},
       {"windows_info", train_set.info.dump()},
   };
-  run.model = models::make_model<float>(train::model_config(train_config, train_set.features, train_set.steps),
-                                        train_config.seed);
+  const train::StateIdentity identity{resume.config_sha256, resume.data_sha256, version_line()};
+  std::optional<train::TrainState> from;
+  if (resume.resume && !resume.path.empty()) {
+    if (auto loaded = usable_state(resume, identity)) {
+      run.model = std::move(loaded->checkpoint.model);
+      from = std::move(loaded->state);
+      spdlog::info("resuming {} at epoch {}, batch {}", resume.path, from->epoch, from->batches_done + 1);
+      run.resumed_from = nlohmann::json{{"epoch", from->epoch}, {"batches_done", from->batches_done}};
+    }
+  }
+  if (!run.model)
+    run.model = models::make_model<float>(train::model_config(train_config, train_set.features, train_set.steps),
+                                          train_config.seed);
   train::Trainer trainer(*run.model, train_config);
+  train::ResumeHooks hooks;
+  hooks.from = from ? &*from : nullptr;
+  hooks.stop_after_step = test_stop_after_step();
+  const auto meta = as_metadata(run.checkpoint_meta);
+  if (!resume.path.empty())
+    hooks.on_stop = [&](const train::TrainState& st) {
+      auto m = meta;
+      m["incomplete"] = "interrupted after epoch " + std::to_string(st.epoch) + ", batch " +
+                        std::to_string(st.batches_done) + " (continue with --resume)";
+      train::save_train_state(resume.path, *run.model, m, identity, &st);
+      spdlog::warn("interrupted: the training state is saved in {}", resume.path);
+    };
+  bool stepped = false;  // a DataError before the first step (data that does not fit) saves nothing
+  train::TrainCallbacks wrapped = callbacks;
+  wrapped.on_batch = [&](int epoch, std::int64_t done, std::int64_t per_epoch) {
+    stepped = true;
+    if (callbacks.on_batch) callbacks.on_batch(epoch, done, per_epoch);
+  };
+  spdlog::info("training {} on {} windows for {} epochs", run.model->type(), train_set.count, train_config.epochs);
   try {
-    run.result = trainer.fit(train_set, nullptr, callbacks);
-  } catch (const Error& e) {
-    // A non-finite loss or Ctrl-C: the model holds the last parameters that gave a finite loss.
-    // Keep them, marked incomplete, so hours of training are not lost; then fail as usual.
-    if (!save_on_stop.empty()) {
-      auto meta = as_metadata(run.checkpoint_meta);
-      meta["incomplete"] = e.what();
-      models::save_checkpoint(*run.model, save_on_stop, meta);
-      spdlog::warn("training stopped ({}); the last good parameters are saved in {}", e.what(), save_on_stop);
+    run.result = trainer.fit(train_set, nullptr, wrapped, hooks);
+  } catch (const DataError& e) {
+    // A non-finite loss: the model holds the last parameters that gave a finite loss. Keep them,
+    // marked incomplete, so hours of training are not lost (never at the checkpoint path).
+    if (!resume.path.empty() && stepped) {
+      auto m = meta;
+      m["incomplete"] = e.what();
+      train::save_train_state(resume.path, *run.model, m, identity, nullptr);
+      spdlog::warn("training stopped ({}); the last good parameters are saved in {}", e.what(), resume.path);
     }
     throw;
   }
@@ -98,19 +173,28 @@ void save_train_run(const TrainRun& run, const std::string& path) {
   models::save_checkpoint(*run.model, path, as_metadata(run.checkpoint_meta));
 }
 
+std::string resume_path(const std::string& checkpoint) { return checkpoint + ".resume"; }
+
 TrainCommandResult run_train_command(const nlohmann::json& config, const std::string& data, const TrainOutputs& outputs,
                                      const train::TrainCallbacks& callbacks) {
   train::train_config_from_json(config.at("train"));  // every config error before any work
   const std::string path = std::filesystem::is_directory(data) ? data + "/train.safetensors" : data;
   const auto set = data::load_windows(path);
+  TrainResume resume;
+  resume.path = resume_path(outputs.checkpoint);
+  resume.resume = outputs.resume;
+  resume.required = true;
+  resume.config_sha256 = sha256_hex(io::canonical_dump(config));
+  resume.data_sha256 = sha256_file_hex(path);
+  std::error_code ec;
+  if (!outputs.resume && std::filesystem::exists(resume.path, ec))
+    spdlog::warn("{} holds an interrupted training (continue it with --resume); this run starts afresh and replaces it "
+                 "if it is interrupted too",
+                 resume.path);
   TrainCommandResult out;
-  std::string epoch_lines;
-  train::TrainCallbacks wrapped = callbacks;
-  wrapped.on_epoch = [&](const train::EpochStats& e) {
-    epoch_lines += train::epoch_record(e).dump() + "\n";
-    if (callbacks.on_epoch) callbacks.on_epoch(e);
-  };
-  const auto run = run_train(config, set, wrapped, outputs.checkpoint);
+  const auto run = run_train(config, set, callbacks, resume);
+  std::string epoch_lines;  // every epoch, those before a resume included
+  for (const auto& e : run.result.history) epoch_lines += train::epoch_record(e).dump() + "\n";
   save_train_run(run, outputs.checkpoint);
   if (!outputs.epochs_log.empty()) io::write_file_atomic(outputs.epochs_log, epoch_lines);
   auto& report = out.report;
@@ -120,9 +204,12 @@ TrainCommandResult run_train_command(const nlohmann::json& config, const std::st
   report.set_threads(config["train"]["threads"].get<int>());
   report.results() = run.results;
   report.results()["checkpoint"] = outputs.checkpoint;
+  if (!run.resumed_from.is_null()) report.results()["resumed_from"] = run.resumed_from;
   report.timings() = run.timings;
   report.finish();
   if (!outputs.report.empty()) report.write(outputs.report);
+  // The finished checkpoint supersedes the state it continued.
+  if (outputs.resume) std::filesystem::remove(resume.path, ec);
   return out;
 }
 

@@ -180,6 +180,7 @@ TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOp
     t.spec = spec;
     t.hash = trial_hash(spec, options);
     t.path = (fs::path(options.trials_dir) / (spec.id + ".json")).string();
+    t.spec.state_path = (fs::path(options.trials_dir) / (spec.id + ".resume")).string();
     out.trials.push_back(std::move(t));
   }
 
@@ -238,6 +239,8 @@ TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOp
         };
         Json record = trial_record(t.spec, t.hash, run_trial(t.spec, unit_done), options);
         io::write_file_atomic(t.path, record.dump(2) + "\n");
+        std::error_code removed;
+        fs::remove(t.spec.state_path, removed);  // the trial file supersedes its training state
         std::lock_guard<std::mutex> lock(mu);
         work_done += t.spec.work - reported;  // stopped early or failed: the rest of its work
         if (callbacks.on_work && t.spec.work != reported) callbacks.on_work(work_done, work_total);

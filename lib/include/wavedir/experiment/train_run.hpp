@@ -19,6 +19,7 @@ struct TrainRun {
   nlohmann::json checkpoint_meta;  // string values: what save_checkpoint stores
   nlohmann::json results;          // for the report: history, final loss, baselines' inputs
   nlohmann::json timings;          // train_s, windows_per_s (mean over the epochs)
+  nlohmann::json resumed_from;     // null, or {epoch, batches_done} of the state it continued
 };
 
 // Circular mean of the training relative direction (the constant predictor) and of the
@@ -28,27 +29,54 @@ struct TrainingDirections {
 };
 TrainingDirections training_directions(const data::WindowSet& train_set);
 
+// Where a training keeps its resumable state (train/train_state.hpp) and whether it continues
+// one. The identity is what the state must match to be continued: the config's and the data's
+// sha256 (the build is this binary's version line).
+struct TrainResume {
+  std::string path;             // "" = nothing is saved on a stop
+  bool resume = false;          // continue the state at `path`
+  // resume and no usable state at `path` (missing, unreadable, another config, data or build):
+  // true = ConfigError naming the file (`train --resume`); false = a warning and a fresh start
+  // (a compare or sweep trial).
+  bool required = false;
+  std::string config_sha256, data_sha256;
+};
+
+// The environment variable that stops a training as Ctrl-C would after optimizer step K of the
+// whole training (every trial of a compare or sweep), for tests: WAVEDIR_TEST_STOP_AFTER_STEP=K.
+inline constexpr const char* kTestStopAfterStepEnv = "WAVEDIR_TEST_STOP_AFTER_STEP";
+
 // `config` holds the resolved train section and the clean/segment sections that a raw log
-// must go through before the model sees it. When training stops on a non-finite loss or Ctrl-C
-// and `save_on_stop` is not empty, the last good parameters are saved there (metadata
-// "incomplete" = the reason) before the error propagates.
+// must go through before the model sees it. On Ctrl-C (after the current batch) with a
+// resume.path, the resumable state is saved there before Interrupted propagates; on a
+// non-finite loss the last good parameters are saved there (metadata "incomplete" = the
+// reason, no state to continue) before the DataError propagates. With resume.resume the
+// training continues the state at resume.path to the same result as an uninterrupted run.
 TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set,
-                   const train::TrainCallbacks& callbacks = {}, const std::string& save_on_stop = "");
+                   const train::TrainCallbacks& callbacks = {}, const TrainResume& resume = {});
 
 void save_train_run(const TrainRun& run, const std::string& path);
 
-// `wavedir train`: where its outputs go (report and epochs_log optional: "" = not written).
+// `wavedir train`: where its outputs go (report and epochs_log optional: "" = not written), and
+// whether to continue the state at checkpoint + ".resume".
 struct TrainOutputs {
   std::string checkpoint, report, epochs_log;
+  bool resume = false;
 };
 struct TrainCommandResult {
   io::Report report{"train"};  // results: history, checkpoint, ...; timings: train_s, windows_per_s, total_s
   nlohmann::json to_report() const { return report.to_json(); }
 };
-// Loads DIR/train.safetensors (or the file `data`), trains, saves the checkpoint (or the last
-// good parameters, marked incomplete, when training stops), writes one epoch_record line per
-// epoch to outputs.epochs_log and the report to outputs.report, atomically. ConfigError for a
-// bad train section before any work; DataError for windows that cannot be read.
+// The resumable state's path beside a checkpoint: "M.resume" for "M".
+std::string resume_path(const std::string& checkpoint);
+// Loads DIR/train.safetensors (or the file `data`), trains, saves the checkpoint, writes one
+// epoch_record line per epoch to outputs.epochs_log and the report to outputs.report,
+// atomically. The checkpoint is written only by a training that completes: Ctrl-C leaves the
+// resumable state at resume_path(checkpoint) (and Interrupted propagates), a non-finite loss
+// the last good parameters there. With outputs.resume it continues that state (ConfigError
+// naming the file when it is missing or of another config, data or build) and removes it when
+// done. ConfigError for a bad train section before any work; DataError for windows that cannot
+// be read.
 TrainCommandResult run_train_command(const nlohmann::json& config, const std::string& data, const TrainOutputs& outputs,
                                      const train::TrainCallbacks& callbacks = {});
 

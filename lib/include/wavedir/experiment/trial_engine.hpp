@@ -38,6 +38,9 @@ struct TrialSpec {
   // or for data the front end builds, its section and inputs' hashes): a change reruns the trial.
   std::string data;
   std::string data_hash;
+  // Set by the engine, not part of the hash: where an interrupted trial keeps its training state
+  // (DIR/<id>.resume) so that a rerun continues it mid-trial; removed once the trial file is written.
+  std::string state_path;
 };
 
 // The outcome of one trial: the trial file without the engine's fields. `metrics` and
