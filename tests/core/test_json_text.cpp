@@ -62,3 +62,34 @@ TEST_CASE("JSON files: a missing file is a config error naming it", "[core][json
   CHECK_THROWS_WITH(parse_json_file(dir.file("none.json")), Catch::Contains("none.json: cannot open"));
   CHECK(parse_json_file(dir.write("ok.json", "{\"x\": 1}"))["x"] == 1);
 }
+
+TEST_CASE("JSON text: an error carries its pointer and detail apart, for callers that collect problems", "[core][json]") {
+  try {
+    parse_json_text(R"({"m": [0, {"k": 1, "k": 2}]})", "cfg.json");
+    FAIL("expected a JsonTextError");
+  } catch (const JsonTextError& e) {
+    CHECK(e.pointer() == "/m/1/k");
+    CHECK(e.detail() == "duplicate key 'k' (JSON would keep only the last value)");
+  }
+  try {
+    parse_json_text("{\n\"a\": }", "cfg.json");
+    FAIL("expected a JsonTextError");
+  } catch (const JsonTextError& e) {
+    CHECK(e.pointer().empty());
+    CHECK(e.detail() == "line 2, column 6: invalid JSON");
+  }
+}
+
+TEST_CASE("JSON data: files wavedir wrote fail with the same message as a DataError (exit 1)", "[core][json]") {
+  CHECK(parse_json_data(R"({"n": 3})", "m.safetensors")["n"] == 3);
+  try {
+    parse_json_data(R"({"n": 3, "n": 4})", "m.safetensors");
+    FAIL("expected a DataError");
+  } catch (const ConfigError&) {
+    FAIL("a damaged file wavedir wrote is bad data, not a usage error");
+  } catch (const DataError& e) {
+    CHECK(e.exit_code() == 1);
+    CHECK(std::string(e.what()) == "m.safetensors: /n: duplicate key 'n' (JSON would keep only the last value)");
+  }
+  CHECK_THROWS_AS(parse_json_data("[1e400]", "r.json"), DataError);
+}

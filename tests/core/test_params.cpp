@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 #include "wavedir/core/error.hpp"
@@ -51,6 +52,24 @@ TEST_CASE("every config problem is reported at once, with file and pointer", "[p
     CHECK_THAT(msg, Catch::Contains("(did you mean \"block\"?)"));
     CHECK_THAT(msg, Catch::Contains("/windw: unknown section (did you mean /window?)"));
     CHECK_THAT(msg, Catch::Contains("--set window.n: /window/n: expected an integer"));
+  }
+  std::remove(path.c_str());
+}
+
+TEST_CASE("a duplicate key or a number beyond a double does not hide the other problems", "[params]") {
+  // Before, the first of these stopped validation: only one error was printed.
+  const std::string path = "test_params_dup.json";
+  std::ofstream(path) << R"({"window": {"n": 10, "n": 12}})";
+  try {
+    resolve(all(), path, {"window.stride=1e400", "window.split.test_fraction=2", "window.split={\"method\": \"block\", \"method\": \"random\"}"});
+    FAIL("expected a ConfigError");
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    CHECK_THAT(msg, Catch::Contains("test_params_dup.json: /window/n: duplicate key 'n'"));
+    CHECK_THAT(msg, Catch::Contains("--set window.stride: /window/stride: number 1e400 is out of range"));
+    CHECK_THAT(msg, Catch::Contains("--set window.split.test_fraction: /window/split/test_fraction: value 2 is above the maximum 1"));
+    CHECK_THAT(msg, Catch::Contains("--set window.split: /window/split/method: duplicate key 'method'"));
+    CHECK(std::count(msg.begin(), msg.end(), '\n') == 3);  // four problems, one per line
   }
   std::remove(path.c_str());
 }

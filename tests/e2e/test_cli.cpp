@@ -107,7 +107,7 @@ TEST_CASE("a duplicate key or a number beyond a double in a config, --set or tra
   CHECK_THAT(r.err, Catch::Contains("huge.json: /clean/gap_s: number 1e400 is out of range"));
   r = run_wavedir("clean --input " + raw + " --out " + out + " --set clean.gap_s=1e400");
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("--set clean.gap_s: /: number 1e400 is out of range"));
+  CHECK_THAT(r.err, Catch::Contains("--set clean.gap_s: /clean/gap_s: number 1e400 is out of range"));
   CHECK_THAT(r.err, !Catch::Contains("internal error"));
   CHECK_FALSE(wavedir::test::file_exists(out));
   // segment's manual transects file.

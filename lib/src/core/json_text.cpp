@@ -71,10 +71,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
       case Json::parse_event_t::key: {
         auto& f = frames.back();
         f.key = parsed.get<std::string>();
-        if (!f.keys.insert(f.key).second)
-          throw JsonTextError(JsonTextError::Kind::DuplicateKey,
-                              source + ": " + pointer(frames) + ": duplicate key '" + f.key +
-                                  "' (JSON would keep only the last value)");
+        if (!f.keys.insert(f.key).second) {
+          const std::string detail = "duplicate key '" + f.key + "' (JSON would keep only the last value)";
+          throw JsonTextError(JsonTextError::Kind::DuplicateKey, source + ": " + pointer(frames) + ": " + detail, pointer(frames), detail);
+        }
         break;
       }
       case Json::parse_event_t::object_end:
@@ -92,15 +92,16 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     return Json::parse(text, track);
   } catch (const Json::parse_error& e) {
     const auto [line, column] = line_column(text, e.byte);
-    throw JsonTextError(JsonTextError::Kind::Syntax, located(source, line, column, "invalid JSON"));
+    throw JsonTextError(JsonTextError::Kind::Syntax, located(source, line, column, "invalid JSON"), "",
+                                                "line " + std::to_string(line) + ", column " + std::to_string(column) + ": invalid JSON");
   } catch (const Json::out_of_range& e) {
     // nlohmann's only out_of_range while parsing: a number beyond a double (406).
     std::string what = e.what();
     const auto quote = what.find('\'');
     const std::string number =
         quote == std::string::npos ? "a number" : "number " + what.substr(quote + 1, what.rfind('\'') - quote - 1);
-    throw JsonTextError(JsonTextError::Kind::OutOfRange,
-                        source + ": " + pointer(frames) + ": " + number + " is out of range (beyond a double)");
+    const std::string detail = number + " is out of range (beyond a double)";
+    throw JsonTextError(JsonTextError::Kind::OutOfRange, source + ": " + pointer(frames) + ": " + detail, pointer(frames), detail);
   }
 }
 
@@ -111,6 +112,14 @@ nlohmann::json parse_json_file(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(path + ": read error");
   return parse_json_text(text.str(), path);
+}
+
+nlohmann::json parse_json_data(const std::string& text, const std::string& source) {
+  try {
+    return parse_json_text(text, source);
+  } catch (const JsonTextError& e) {
+    throw DataError(e.what());
+  }
 }
 
 }  // namespace wavedir

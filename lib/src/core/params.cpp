@@ -161,7 +161,7 @@ std::string format_problems(const std::vector<Problem>& problems) {
   std::string out;
   for (const auto& p : problems) {
     if (!out.empty()) out += "\n";
-    out += p.source + ": " + p.pointer + ": " + p.message;
+    out += (p.source.empty() ? "" : p.source + ": ") + (p.pointer.empty() ? "" : p.pointer + ": ") + p.message;
   }
   return out;
 }
@@ -237,10 +237,17 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
   std::vector<Problem> problems;
   Json file_config = Json::object();
   if (!config_path.empty()) {
-    // Duplicate keys, numbers beyond a double and syntax errors name the file and the place.
-    file_config = parse_json_file(config_path);
-    auto found = validate(sections, file_config, config_path);
-    problems.insert(problems.end(), found.begin(), found.end());
+    // Duplicate keys, numbers beyond a double and syntax errors name the file and the place;
+    // they are collected with the --set problems, so that one run lists every error.
+    try {
+      file_config = parse_json_file(config_path);
+      auto found = validate(sections, file_config, config_path);
+      problems.insert(problems.end(), found.begin(), found.end());
+    } catch (const JsonTextError& e) {
+      if (e.kind() == JsonTextError::Kind::Syntax) problems.push_back({"", "", e.what()});  // "cfg.json:4:1: invalid JSON"
+      else problems.push_back({config_path, e.pointer(), e.detail()});
+      file_config = Json::object();
+    }
   }
 
   Json set_config = Json::object();
@@ -252,13 +259,20 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
     const std::string& key = o.key;
     const std::string& text = o.text;
     Json value;
+    const auto path = split_dots(key);
     try {
       value = parse_json_text(text, o.source);
     } catch (const JsonTextError& e) {
-      if (e.kind() != JsonTextError::Kind::Syntax) throw;
+      if (e.kind() != JsonTextError::Kind::Syntax) {
+        // The pointer of the key itself, then the place inside the value (a duplicate key in an object).
+        std::string pointer;
+        for (const auto& part : path) pointer += "/" + part;
+        if (e.pointer() != "/") pointer += e.pointer();
+        problems.push_back({o.source, pointer, e.detail()});
+        continue;
+      }
       value = text;  // bare words are strings: --set window.features=body
     }
-    const auto path = split_dots(key);
     Json one = Json::object();
     *nested_slot(one, path) = value;
     auto found = validate(sections, one, o.source);

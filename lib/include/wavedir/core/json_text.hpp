@@ -16,11 +16,17 @@ namespace wavedir {
 class JsonTextError : public ConfigError {
  public:
   enum class Kind { Syntax, DuplicateKey, OutOfRange };
-  JsonTextError(Kind kind, const std::string& message) : ConfigError(message), kind_(kind) {}
+  // `pointer` is where in the text (empty for a syntax error, which has a line:column in
+  // `detail`); `detail` is the message without the source and the pointer.
+  JsonTextError(Kind kind, const std::string& message, std::string pointer = {}, std::string detail = {})
+      : ConfigError(message), kind_(kind), pointer_(std::move(pointer)), detail_(std::move(detail)) {}
   Kind kind() const { return kind_; }
+  const std::string& pointer() const { return pointer_; }
+  const std::string& detail() const { return detail_; }
 
  private:
   Kind kind_;
+  std::string pointer_, detail_;
 };
 
 // Parses `text`; `source` names it in errors (a path, or e.g. "--set train.lr").
@@ -29,5 +35,10 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 // Reads the file at `path` and parses it as above; a file that cannot be read is a ConfigError
 // naming it.
 nlohmann::json parse_json_file(const std::string& path);
+
+// The same checks for JSON that wavedir wrote itself (checkpoint and window-file metadata,
+// safetensors headers, reports, trial files): damage there is bad data, so every failure is a
+// DataError (exit 1) with the same message.
+nlohmann::json parse_json_data(const std::string& text, const std::string& source);
 
 }  // namespace wavedir
