@@ -311,6 +311,41 @@ TEST_CASE("a window file whose 'n' is not a plain integer is refused, naming the
   }
 }
 
+TEST_CASE("a window file with NaN inputs or targets, or duplicate metadata keys, is refused naming the file and the tensor",
+          "[window][bad-input]") {
+  test::TempDir dir;
+  float X[6] = {0, 0, 0, 0, 0, 0};
+  float y[4] = {1, 0, 1, 0};
+  const double t[2] = {0, 1}, yaw[2] = {0, 0};
+  const std::int32_t g[2] = {0, 0};
+  const std::string path = dir.file("w.safetensors");
+  const auto write = [&](const std::string& info) {
+    io::save_safetensors(path,
+                         {{"format", "wavedir.windows"}, {"format_version", "1"}, {"feature_names", R"(["a"])"},
+                          {"n", "4"}, {"rate_hz", "8"}, {"standardization", R"({"mean": [], "std": []})"},
+                          {"info", info}},
+                         {{"X", io::DType::F32, {2, 3, 1}, X},
+                          {"y", io::DType::F32, {2, 2}, y},
+                          {"time", io::DType::F64, {2}, t},
+                          {"yaw", io::DType::F64, {2}, yaw},
+                          {"transect", io::DType::I32, {2}, g},
+                          {"trajectory", io::DType::I32, {2}, g}});
+  };
+  write("{}");
+  CHECK_NOTHROW(load_windows(path));
+  X[4] = std::nanf("");
+  write("{}");
+  // Before: eval failed with "evaluation samples: cos_pred[0] is not finite", train with a NaN loss.
+  CHECK_THROWS_WITH(load_windows(path), path + ": tensor 'X' holds a non-finite value (nan) in window 1 (element 4): the window file is damaged");
+  X[4] = 0;
+  y[1] = INFINITY;
+  write("{}");
+  CHECK_THROWS_WITH(load_windows(path), Catch::StartsWith(path + ": tensor 'y' holds a non-finite value (inf) in window 0"));
+  y[1] = 0;
+  write(R"({"split": "random", "split": "block"})");
+  CHECK_THROWS_WITH(load_windows(path), path + ": metadata 'info': /split: duplicate key 'split' (JSON would keep only the last value)");
+}
+
 TEST_CASE("window refuses a non-finite feature cell, naming file, line and column", "[window][bad-input]") {
   test::TempDir dir;
   const std::string path = dir.file("a.csv");

@@ -137,6 +137,13 @@ TEST_CASE("safetensors rejects truncated and inconsistent files, naming file and
         "w.safetensors: tensor 'a': unknown header field 'extra'");
   CHECK(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[0]}})", "")) ==
         "w.safetensors: tensor 'a': 'data_offsets' must be an array [begin, end]");
+  // The header is strict JSON: a repeated tensor or metadata key kept only its last value before.
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[2]", "[0,8]") + "," + entry("a", "F32", "[2]", "[0,8]") + "}", data)) ==
+        "w.safetensors: header: /a: duplicate key 'a' (JSON would keep only the last value)");
+  CHECK(parse_error(assemble(R"({"__metadata__":{"n":"10","n":"12"}})", "")) ==
+        "w.safetensors: header: /__metadata__/n: duplicate key 'n' (JSON would keep only the last value)");
+  CHECK(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[1e400],"data_offsets":[0,0]}})", "")) ==
+        "w.safetensors: header: /a/shape/0: number 1e400 is out of range (beyond a double)");
 }
 
 TEST_CASE("safetensors load names an unreadable path; a failed save leaves no file", "[io][safetensors]") {

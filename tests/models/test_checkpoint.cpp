@@ -1,7 +1,9 @@
 // Checkpoints: round trip, metadata, and the errors a reader gives for files it cannot use.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 
 #include "temp_dir.hpp"
@@ -96,6 +98,47 @@ TEST_CASE("checkpoint metadata is typed, and a bad value names the file and the 
   file.metadata["rate_hz"] = "40.0";
   file.metadata["feature_names"] = "[1]";
   CHECK_THROWS_WITH(checkpoint_from_file(file), Catch::Contains("'feature_names' must be a JSON list of strings"));
+}
+
+TEST_CASE("checkpoint metadata JSON is strict: duplicate keys and numbers beyond a double name the file and the key",
+          "[models][checkpoint][bad-input]") {
+  auto file = checkpoint_file(*small_model(), {{"n", "5"}, {"feature_names", R"(["a","b","c","d","e","f"])"}});
+  file.source = "m.safetensors";
+  // Before: nlohmann kept the last "hidden" and the checkpoint loaded.
+  file.metadata["model"] = R"({"type":"lstm","features":6,"steps":4,"hidden":5,"layers":2,"hidden":5})";
+  CHECK_THROWS_WITH(checkpoint_from_file(file),
+                    "m.safetensors: checkpoint metadata 'model': /hidden: duplicate key 'hidden' (JSON would keep only the last value)");
+  file.metadata["model"] = small_model()->config().dump();
+  file.metadata["rate_hz"] = "1e400";
+  CHECK_THROWS_WITH(checkpoint_from_file(file), "m.safetensors: checkpoint metadata 'rate_hz': /: number 1e400 is out of range (beyond a double)");
+  file.metadata["rate_hz"] = "40";
+  file.metadata["window_config"] = R"({"split": {"seed": 1, "seed": 2}})";
+  CHECK_THROWS_WITH(checkpoint_from_file(file), Catch::StartsWith("m.safetensors: checkpoint metadata 'window_config': /split/seed: duplicate key"));
+}
+
+TEST_CASE("checkpoint standardization statistics must match its features, naming the checkpoint", "[models][checkpoint][bad-input]") {
+  auto file = checkpoint_file(*small_model(), {{"n", "5"}, {"feature_names", R"(["a","b","c"])"}});
+  file.source = "m.safetensors";
+  file.metadata["standardization"] = R"({"mean":[0,0],"std":[1,1],"mode":"train"})";
+  // Before: "standardization statistics for 2 features, the windows have 3", naming no file.
+  CHECK_THROWS_WITH(checkpoint_from_file(file),
+                    "m.safetensors: checkpoint metadata 'standardization' holds 2 mean values for the 3 features of 'feature_names'");
+  file.metadata["standardization"] = R"({"mean":[0,0,0],"std":"x","mode":"train"})";
+  CHECK_THROWS_WITH(checkpoint_from_file(file), Catch::StartsWith("m.safetensors: checkpoint metadata 'standardization' must be an object whose"));
+  file.metadata["standardization"] = R"({"mean":[0,0,0],"std":[1,1,1],"mode":"train"})";
+  CHECK_NOTHROW(checkpoint_from_file(file));
+  file.metadata["standardization"] = R"({"mode":"per_split"})";  // the data's own statistics: nothing to match
+  CHECK_NOTHROW(checkpoint_from_file(file));
+}
+
+TEST_CASE("a NaN parameter in a checkpoint is refused, naming the file and the tensor", "[models][checkpoint][bad-input]") {
+  auto file = checkpoint_file(*small_model(), {{"n", "5"}});
+  file.source = "m.safetensors";
+  auto& bytes = file.tensors.at("head.weight").bytes;
+  const float nan = std::nanf("");
+  std::memcpy(bytes.data() + 3 * sizeof(float), &nan, sizeof(float));
+  // Before: the load succeeded and eval failed with "evaluation samples: cos_pred[0] is not finite".
+  CHECK_THROWS_WITH(checkpoint_from_file(file), "m.safetensors: tensor 'head.weight' holds a non-finite value (nan) at element 3: the checkpoint is damaged");
 }
 
 TEST_CASE("a checkpoint reader rejects other formats, missing, misshapen and foreign tensors", "[models][checkpoint]") {

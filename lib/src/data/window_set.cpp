@@ -1,8 +1,10 @@
 #include "wavedir/data/window_set.hpp"
 
 #include <charconv>
+#include <cmath>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/io/safetensors.hpp"
 
 namespace wavedir::data {
@@ -17,6 +19,14 @@ struct PositionTensor {
 };
 const PositionTensor kLat{"lat", &WindowSet::lat}, kLon{"lon", &WindowSet::lon},
     kNorth{"north_m", &WindowSet::north_m}, kEast{"east_m", &WindowSet::east_m};
+template <typename T>
+void require_finite(const std::vector<T>& values, const std::string& path, const char* tensor, std::int64_t per_window) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw DataError(path + ": tensor '" + tensor + "' holds a non-finite value (" + std::to_string(values[i]) + ") in window " +
+                      std::to_string(static_cast<std::int64_t>(i) / per_window) + " (element " + std::to_string(i) +
+                      "): the window file is damaged");
+}
 }  // namespace
 
 void save_windows(const WindowSet& set, const std::string& path) {
@@ -57,17 +67,17 @@ WindowSet load_windows(const std::string& path) {
                     kVersion + ")");
   WindowSet s;
   try {
-    s.feature_names = nlohmann::json::parse(f.meta("feature_names")).get<std::vector<std::string>>();
+    s.feature_names = parse_json_data(f.meta("feature_names"), path + ": metadata 'feature_names'").get<std::vector<std::string>>();
     const std::string& n_text = f.meta("n");
     const auto [end, ec] = std::from_chars(n_text.data(), n_text.data() + n_text.size(), s.n);
     // A decimal integer and nothing else: "10abc" or "ten" is a damaged file, not n = 10.
     if (n_text.empty() || ec != std::errc() || end != n_text.data() + n_text.size() || s.n < 2)
       throw DataError(path + ": window metadata 'n' must be an integer >= 2, got \"" + n_text + "\"");
-    s.rate_hz = nlohmann::json::parse(f.meta("rate_hz")).get<double>();
-    const auto st = nlohmann::json::parse(f.meta("standardization"));
+    s.rate_hz = parse_json_data(f.meta("rate_hz"), path + ": metadata 'rate_hz'").get<double>();
+    const auto st = parse_json_data(f.meta("standardization"), path + ": metadata 'standardization'");
     s.feature_mean = st.at("mean").get<std::vector<double>>();
     s.feature_std = st.at("std").get<std::vector<double>>();
-    s.info = nlohmann::json::parse(f.meta("info"));
+    s.info = parse_json_data(f.meta("info"), path + ": metadata 'info'");
   } catch (const nlohmann::json::exception& e) {
     throw DataError(path + ": malformed window metadata (" + std::string(e.what()) + ")");
   }
@@ -84,6 +94,12 @@ WindowSet load_windows(const std::string& path) {
   s.trajectory = f.get_i32("trajectory", {s.count});
   for (const auto* position : {&kLat, &kLon, &kNorth, &kEast})
     if (f.has(position->name)) s.*(position->member) = f.get_f64(position->name, {s.count});
+  // NaN inputs or targets would surface far away ("cos_pred[0] is not finite", a NaN loss);
+  // name the file, the tensor and the window. Positions may be NaN (no GNSS fix).
+  require_finite(s.X, path, "X", s.steps * s.features);
+  require_finite(s.y, path, "y", 2);
+  require_finite(s.time, path, "time", 1);
+  require_finite(s.yaw, path, "yaw", 1);
   if (!s.feature_mean.empty() && (static_cast<std::int64_t>(s.feature_mean.size()) != F ||
                                   static_cast<std::int64_t>(s.feature_std.size()) != F))
     throw DataError(path + ": standardization statistics do not match the " + std::to_string(F) + " features");

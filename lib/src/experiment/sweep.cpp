@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/core/sha256.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/window.hpp"
@@ -368,7 +369,9 @@ SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>
     if (!fs::is_regular_file(path)) throw ConfigError(path + ": missing (not the output of `wavedir sweep`)");
     Json j;
     try {
-      j = Json::parse(io::read_file(path));
+      j = parse_json_data(io::read_file(path), path);  // duplicate keys and 1e400 named with their pointer
+    } catch (const DataError&) {
+      throw;
     } catch (const std::exception& e) {
       throw DataError(path + ": unreadable (" + std::string(e.what()) + ")");
     }

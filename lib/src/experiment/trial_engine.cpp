@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/sha256.hpp"
 #include "wavedir/io/atomic_file.hpp"
@@ -28,7 +29,7 @@ std::optional<Json> read_trial(const std::string& path, const TrialEngineOptions
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
   try {
-    auto j = Json::parse(io::read_file(path));
+    auto j = parse_json_data(io::read_file(path), path);  // a duplicate key is damage too: run it again
     if (j.value("format", "") != options.format || j.value("format_version", 0) != options.format_version)
       return std::nullopt;
     return j;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "safetensors data is little-endian; wavedir copies it as is");
@@ -280,9 +281,12 @@ SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::stri
 
   nlohmann::json header;
   try {
-    header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<std::ptrdiff_t>(header_length));
-  } catch (const nlohmann::json::parse_error& error) {
-    parser.fail(std::string("header is not valid JSON: ") + error.what());
+    // Strict (core/json_text): a repeated tensor name or metadata key, or a number beyond a
+    // double, is refused with its place instead of keeping the last value.
+    header = parse_json_text(bytes.substr(8, static_cast<std::size_t>(header_length)), source + ": header");
+  } catch (const JsonTextError& error) {
+    if (error.kind() == JsonTextError::Kind::Syntax) parser.fail("header is not valid JSON (" + error.detail() + ")");
+    parser.fail("header: " + error.pointer() + ": " + error.detail());
   }
   if (!header.is_object()) parser.fail("header is not a JSON object");
 

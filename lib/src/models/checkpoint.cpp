@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <iterator>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/json_text.hpp"
 
 namespace wavedir::models {
 
@@ -37,11 +39,14 @@ class MetaReader {
     if (text.empty() || ec != std::errc() || ptr != end) fail(key, text, "an integer");
     return value;
   }
+  // Strict JSON (core/json_text): a duplicate key or a number beyond a double is named with its
+  // place inside the value, not silently resolved.
   nlohmann::json json(const std::string& key, const std::string& text) const {
     try {
-      return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception&) {
-      fail(key, text, "valid JSON");
+      return parse_json_text(text, source_);
+    } catch (const JsonTextError& e) {
+      if (e.kind() == JsonTextError::Kind::Syntax) fail(key, text, "valid JSON");
+      throw DataError(source_ + ": checkpoint metadata '" + key + "': " + e.pointer() + ": " + e.detail());
     }
   }
   double number(const std::string& key, const std::string& text) const {
@@ -53,11 +58,32 @@ class MetaReader {
     const std::string shown = text.size() > 60 ? text.substr(0, 60) + "..." : text;
     throw DataError(source_ + ": checkpoint metadata '" + key + "' must be " + expected + ", got \"" + shown + "\"");
   }
+  const std::string& source() const { return source_; }
 
  private:
   const Metadata& raw_;
   const std::string& source_;
 };
+
+// The statistics eval and predict standardize a raw log with: one mean and one std per feature,
+// checked here so that the error names the checkpoint and the key.
+void check_standardization(const CheckpointMeta& m, const MetaReader& r) {
+  const auto found = m.json_sections.find("standardization");
+  if (found == m.json_sections.end()) return;
+  const nlohmann::json& st = found->second;
+  const std::string text = r.required("standardization");
+  if (!st.is_object()) r.fail("standardization", text, "a JSON object {mean, std, mode}");
+  const bool fixed = !st.contains("mode") || (st["mode"].is_string() && st["mode"].get<std::string>() == "train");
+  if (!fixed) return;  // per_split: statistics of the data itself
+  for (const char* part : {"mean", "std"}) {
+    const nlohmann::json* v = st.contains(part) ? &st[part] : nullptr;
+    if (v == nullptr || !v->is_array() || !std::all_of(v->begin(), v->end(), [](const nlohmann::json& x) { return x.is_number(); }))
+      r.fail("standardization", text, "an object whose \"mean\" and \"std\" are lists of numbers");
+    if (m.feature_names && v->size() != m.feature_names->size())
+      throw DataError(r.source() + ": checkpoint metadata 'standardization' holds " + std::to_string(v->size()) + " " + part +
+                      " values for the " + std::to_string(m.feature_names->size()) + " features of 'feature_names'");
+  }
+}
 
 bool reserved(const std::string& key) {
   return key == "format" || key == "format_version" || key == "model_type" || key == "model";
@@ -102,6 +128,7 @@ CheckpointMeta read_checkpoint_meta(const Metadata& raw, const std::string& sour
       m.other[key] = text;
     }
   }
+  check_standardization(m, r);
   return m;
 }
 
@@ -139,6 +166,17 @@ io::SafetensorsFile checkpoint_file(const Model<float>& model, const Metadata& e
   return file;
 }
 
+namespace {
+// A NaN or infinite parameter would only surface as "predictions are not finite" far from the
+// file; name the file, the tensor and the first bad element instead.
+void require_finite(const std::vector<float>& values, const std::string& src, const std::string& tensor) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw DataError(src + ": tensor '" + tensor + "' holds a non-finite value (" + std::to_string(values[i]) + ") at element " +
+                      std::to_string(i) + ": the checkpoint is damaged");
+}
+}  // namespace
+
 Checkpoint checkpoint_from_file(const io::SafetensorsFile& file) {
   const std::string src = where(file);
   Checkpoint ck;
@@ -150,6 +188,7 @@ Checkpoint checkpoint_from_file(const io::SafetensorsFile& file) {
   }
   for (const auto& e : ck.model->parameter_table()) {
     const std::vector<float> values = file.get_f32(e.name, e.shape);
+    require_finite(values, src, e.name);
     std::memcpy(ck.model->params() + e.offset, values.data(), sizeof(float) * values.size());
   }
   for (const auto& e : ck.model->buffer_table()) {
@@ -160,6 +199,7 @@ Checkpoint checkpoint_from_file(const io::SafetensorsFile& file) {
     } else {
       const std::vector<float> values = file.get_f32(e.name, e.shape);
       if (Index(values.size()) != e.size) throw DataError(src + ": tensor '" + e.name + "' has the wrong size");
+      require_finite(values, src, e.name);
       std::memcpy(ck.model->buffers() + e.offset, values.data(), sizeof(float) * values.size());
     }
   }
