@@ -59,6 +59,20 @@ TEST_CASE("the shipped format files load", "[io][format]") {
   CHECK(sbg.sources[0].separator == '\t');
   CHECK(sbg.angle_unit == wavedir::io::AngleUnit::Deg);
   CHECK(sbg.rate_unit == wavedir::io::AngleUnit::Deg);
+  // Every unit of the sbgBasicLogger formats is stated, for the reader to check.
+  for (const char* name : {"sbg-basic-logger.json", "sbg-basic-logger-4.json", "sbg-basic-logger-imushort.json"}) {
+    INFO(name);
+    const auto f = wavedir::io::load_format(dir + name);
+    REQUIRE(f.sources.size() == 6);
+    for (const auto& source : f.sources) {
+      CHECK(source.time_unit == "(us)");
+      for (const auto& column : source.columns) CHECK_FALSE(column.unit.empty());
+    }
+  }
+  CHECK(wavedir::io::load_format(dir + "sbg-basic-logger-4.json").angle_unit == wavedir::io::AngleUnit::Rad);
+  CHECK(wavedir::io::load_format(dir + "sbg-basic-logger-4.json").sources[1].columns[2].unit == "(rad)");
+  CHECK(wavedir::io::load_format(dir + "sbg-basic-logger.json").sources[1].columns[2].unit == "(deg)");
+  CHECK(wavedir::io::load_format(dir + "sbg-basic-logger-imushort.json").sources[0].file == "imuShort.txt");
   const auto canonical = wavedir::io::load_format(dir + "canonical.json");
   CHECK(canonical.sources.at(0).columns.size() == wavedir::io::canonical_log_columns().size() - 1);
 }
@@ -93,6 +107,33 @@ TEST_CASE("bad format files are ConfigErrors naming the file and the JSON pointe
   const auto broken = dir.write("broken.json", R"({"sources": [)");
   CHECK_THROWS_WITH(wavedir::io::load_format(broken), Catch::StartsWith(broken + ":1:14: invalid JSON"));
   CHECK(config_error_of(dir, "[1]") == "/: expected an object");
+}
+
+TEST_CASE("a column's unit needs a units row and must agree with angle_unit and rate_unit", "[io][format][units]") {
+  TempDir dir;
+  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "columns": [{"source": "y", "canonical": "yaw", "unit": "(deg)"}]}]})") ==
+        "/sources/0/columns/0/unit: is checked against the units row: needs \"units_row\": true");
+  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "units_row": true, "time": {"unit": "(us)"}, "quaternion": {"columns": ["a", "b", "c", "d"], "unit": "(au)"}}]})")
+            .empty());
+  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "time": {"unit": "(us)"}, "columns": [{"source": "x", "canonical": "accel_x"}]}]})") ==
+        "/sources/0/time: a time \"unit\" is checked against the units row: needs \"units_row\": true");
+  CHECK(config_error_of(dir, R"({"angle_unit": "deg", "sources": [{"file": "a", "units_row": true, "columns": [{"source": "y", "canonical": "yaw", "unit": "(rad)"}]}]})") ==
+        "/sources/0/columns/0/unit: '(rad)' contradicts \"angle_unit\": \"deg\"");
+  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "units_row": true, "columns": [{"source": "g", "canonical": "gyro_z", "unit": "(deg.s^-1)"}]}]})") ==
+        "/sources/0/columns/0/unit: '(deg.s^-1)' contradicts \"rate_unit\": \"rad/s\"");
+  // A unit wavedir does not classify (here a unit of speed) is still checked against the units row, not against angle_unit.
+  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "units_row": true, "columns": [{"source": "v", "canonical": "north_vel", "unit": "(m.s^-1)"}]}]})")
+            .empty());
+}
+
+TEST_CASE("units compare without spaces and one pair of enclosing brackets", "[io][format][units]") {
+  using wavedir::io::same_unit;
+  CHECK(same_unit("(deg)", "deg"));
+  CHECK(same_unit("[deg]", " (deg) "));
+  CHECK(same_unit("(m.s^-2)", "(m.s^-2)"));
+  CHECK_FALSE(same_unit("(deg)", "(rad)"));
+  CHECK_FALSE(same_unit("(deg.s^-1)", "(deg)"));
+  CHECK_FALSE(same_unit("", "(deg)"));
 }
 
 TEST_CASE("a missing format file is a ConfigError naming it", "[io][format]") {

@@ -205,6 +205,65 @@ TEST_CASE("the sbgBasicLogger format merges the sample export onto a uniform gri
   }
 }
 
+TEST_CASE("an sbgECom 4.0 export (Euler angles in rad) reads as the same log as the 5.x one", "[io][log][sbg][units]") {
+  const std::string formats = kSourceDir + "/configs/formats/";
+  auto five = wavedir::io::load_format(formats + "sbg-basic-logger.json");
+  auto four = wavedir::io::load_format(formats + "sbg-basic-logger-4.json");
+  five.rate_hz = four.rate_hz = 10;
+  const auto reader5 = wavedir::io::open_log(kSourceDir + "/tests/fixtures/sbg", five);
+  const auto reader4 = wavedir::io::open_log(kSourceDir + "/tests/fixtures/sbg-4", four);
+  REQUIRE(reader4->columns() == reader5->columns());
+  const auto rows5 = read_rows(*reader5), rows4 = read_rows(*reader4);
+  REQUIRE(rows4.size() == 5);
+  REQUIRE(rows5.size() == 5);
+  for (std::size_t k = 0; k < rows4.size(); ++k)
+    for (std::size_t c = 0; c < rows4[k].size(); ++c) {
+      INFO("row " << k << " column " << reader4->columns()[c]);
+      CHECK(rows4[k][c] == Approx(rows5[k][c]).margin(1e-8));  // the fixture's radians have 9 decimals
+    }
+  // By hand: 4.0 writes yaw 172 deg as 3.001966313 rad, read as it is (not divided by 57.3);
+  // 5.x writes 172, read as 172 * pi / 180 = 3.0019663134.
+  CHECK(cell(*reader4, rows4[0], "yaw") == Approx(3.001966313).margin(1e-12));
+  CHECK(cell(*reader5, rows5[0], "yaw") == Approx(3.0019663134).margin(1e-10));
+  CHECK(cell(*reader4, rows4[2], "roll") == Approx(0.034906585).margin(1e-12));  // 2 deg at t = 1.2 s
+}
+
+TEST_CASE("a units row that disagrees with the format fails naming the file, the column and both units", "[io][log][sbg][units]") {
+  const std::string formats = kSourceDir + "/configs/formats/";
+  // Before: the 5.x format read a 4.0 export silently, its angles 57.3 times too small.
+  const std::string four = kSourceDir + "/tests/fixtures/sbg-4";
+  try {
+    wavedir::io::open_log(four, formats + "sbg-basic-logger.json");
+    FAIL("expected a DataError");
+  } catch (const DataError& e) {
+    CHECK(e.exit_code() == 1);
+    CHECK_THAT(e.what(), Catch::StartsWith(four + "/euler.txt:2:3: column 'roll' is in '(rad)' by the units row, but the format file " +
+                                           formats + "sbg-basic-logger.json expects '(deg)'"));
+  }
+  CHECK_THROWS_WITH(wavedir::io::open_log(kSourceDir + "/tests/fixtures/sbg", formats + "sbg-basic-logger-4.json"),
+                    Catch::Contains("euler.txt:2:3: column 'roll' is in '(deg)' by the units row") && Catch::Contains("expects '(rad)'"));
+  // Any column, not only angles: accelerations in g where the format says m.s^-2.
+  TempDir dir;
+  const auto log = dir.write("imu.txt", "timestamp\taccelX\n(us)\t(g)\n0\t1\n");
+  const auto format = dir.write("f.json", R"({"defaults": {"separator": "\t", "units_row": true, "time": {"column": "timestamp", "unit": "(us)", "scale": 1e-6}},
+    "sources": [{"file": "imu.txt", "columns": [{"source": "accelX", "canonical": "accel_x", "unit": "(m.s^-2)"}]}]})");
+  CHECK_THROWS_WITH(wavedir::io::open_log(log, format), log + ":2:2: column 'accelX' is in '(g)' by the units row, but the format file " + format +
+                                                            " expects '(m.s^-2)': this export is not the layout that format describes (docs/formats.md lists the shipped formats)");
+  const auto iso = dir.write("iso.txt", "timestamp\taccelX\n(yyyy-mm-ddThh:mm:ss.sssZ)\t(m.s^-2)\n0\t1\n");
+  CHECK_THROWS_WITH(wavedir::io::open_log(iso, format), Catch::Contains("column 'timestamp' is in '(yyyy-mm-ddThh:mm:ss.sssZ)'"));
+}
+
+TEST_CASE("the IMU short format reads imuShort.txt as imuData.txt", "[io][log][sbg]") {
+  const std::string formats = kSourceDir + "/configs/formats/";
+  const auto data = wavedir::io::open_log(kSourceDir + "/tests/fixtures/sbg", formats + "sbg-basic-logger.json");
+  const auto shorts = wavedir::io::open_log(kSourceDir + "/tests/fixtures/sbg-imushort", formats + "sbg-basic-logger-imushort.json");
+  REQUIRE(shorts->columns() == data->columns());
+  const auto a = read_rows(*data), b = read_rows(*shorts);
+  REQUIRE(b.size() == 17);
+  CHECK(a == b);
+  CHECK(shorts->path() == kSourceDir + "/tests/fixtures/sbg-imushort/imuShort.txt");
+}
+
 TEST_CASE("a wrapping microsecond clock is unwrapped", "[io][log]") {
   TempDir dir;
   // 2^32 us = 4294.967296 s: the counter restarts from 0 between the second and third rows.

@@ -121,7 +121,8 @@ void read_source_settings(const Section& section, SourceSpec& spec, const std::s
     section.fail(section.at("header_in_comment"), "needs a \"comment\" character (the one the header row begins with)");
   if (section.has("time")) {
     const Section time(section.value("time"), section.at("time"), file);
-    time.allow_only({"column", "calendar", "scale", "offset", "wrap"});
+    time.allow_only({"column", "calendar", "scale", "offset", "wrap", "unit"});
+    spec.time_unit = time.string("unit", spec.time_unit);
     spec.time_column = time.string("column", spec.time_column);
     if (time.has("column")) spec.calendar_columns.clear();  // a source's column wins over calendar defaults
     if (time.has("calendar")) {
@@ -147,6 +148,25 @@ void check_canonical_name(const Section& section, const std::string& pointer, co
     section.fail(pointer, "'" + name + "' is not a canonical column" + did_you_mean_suffix(name, names));
 }
 
+// The units a format may give an Euler angle or an angular rate, and what they mean.
+enum class UnitKind { Unknown, Rad, Deg };
+UnitKind angle_unit_kind(const std::string& unit, bool rate) {
+  static const std::vector<std::string> rad = {"rad"}, deg = {"deg", "degree", "degrees"};
+  static const std::vector<std::string> rad_s = {"rad/s", "rad.s^-1", "rad s^-1", "rad.s-1"},
+                                        deg_s = {"deg/s", "deg.s^-1", "deg s^-1", "deg.s-1", "dps"};
+  for (const auto& u : rate ? rad_s : rad)
+    if (same_unit(unit, u)) return UnitKind::Rad;
+  for (const auto& u : rate ? deg_s : deg)
+    if (same_unit(unit, u)) return UnitKind::Deg;
+  return UnitKind::Unknown;
+}
+
+// A column's stated unit needs a units row to be checked against.
+void check_unit(const Section& column, const std::string& key, const ColumnMap& map, const SourceSpec& spec) {
+  if (map.unit.empty()) return;
+  if (!spec.units_row) column.fail(column.at(key), "is checked against the units row: needs \"units_row\": true");
+}
+
 SourceSpec read_source(const Json& json, const std::string& pointer, const SourceSpec& defaults, const std::string& file) {
   const Section section(json, pointer, file);
   std::vector<std::string> known = kSourceKeys;
@@ -162,7 +182,7 @@ SourceSpec read_source(const Json& json, const std::string& pointer, const Sourc
     if (!columns.is_array()) section.fail(section.at("columns"), "expected an array of {source, canonical, scale, offset}");
     for (std::size_t i = 0; i < columns.size(); ++i) {
       const Section column(columns[i], section.at("columns") + "/" + std::to_string(i), file);
-      column.allow_only({"source", "canonical", "scale", "offset", "optional"});
+      column.allow_only({"source", "canonical", "scale", "offset", "optional", "unit"});
       ColumnMap map;
       map.source = column.required_string("source");
       map.canonical = column.required_string("canonical");
@@ -170,12 +190,17 @@ SourceSpec read_source(const Json& json, const std::string& pointer, const Sourc
       map.scale = column.number("scale", 1.0);
       map.offset = column.number("offset", 0.0);
       map.optional = column.boolean("optional", false);
+      map.unit = column.string("unit", "");
+      check_unit(column, "unit", map, spec);
       spec.columns.push_back(map);
     }
   }
   if (section.has("quaternion")) {
     const Section quaternion(section.value("quaternion"), section.at("quaternion"), file);
-    quaternion.allow_only({"columns", "order"});
+    quaternion.allow_only({"columns", "order", "unit"});
+    spec.quaternion_unit = quaternion.string("unit", "");
+    if (!spec.quaternion_unit.empty() && !spec.units_row)
+      quaternion.fail(quaternion.at("unit"), "is checked against the units row: needs \"units_row\": true");
     const std::string order = quaternion.choice("order", "wxyz", {"wxyz", "xyzw"});
     spec.quaternion_order = order == "wxyz" ? QuaternionOrder::WXYZ : QuaternionOrder::XYZW;
     const Json& names = quaternion.has("columns") ? quaternion.value("columns") : Json();
@@ -184,6 +209,7 @@ SourceSpec read_source(const Json& json, const std::string& pointer, const Sourc
     for (const auto& name : names) spec.quaternion_columns.push_back(name.get<std::string>());
   }
   if (spec.columns.empty() && spec.quaternion_columns.empty()) section.fail(section.at("columns"), "a source must map at least one column");
+  if (!spec.time_unit.empty() && !spec.units_row) section.fail(section.at("time"), "a time \"unit\" is checked against the units row: needs \"units_row\": true");
   return spec;
 }
 
@@ -204,7 +230,40 @@ void check_unique_outputs(const LogFormat& format, const Section& top) {
   }
 }
 
+// An Euler angle's or a rate's stated unit must agree with angle_unit or rate_unit, which do
+// the conversion: a format saying "(rad)" for yaw but "angle_unit": "deg" contradicts itself.
+void check_angle_units(const LogFormat& format, const Section& top) {
+  for (std::size_t s = 0; s < format.sources.size(); ++s) {
+    const auto& columns = format.sources[s].columns;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto& map = columns[c];
+      const bool euler = map.canonical == "roll" || map.canonical == "pitch" || map.canonical == "yaw";
+      const bool rate = map.canonical == "gyro_x" || map.canonical == "gyro_y" || map.canonical == "gyro_z";
+      if (map.unit.empty() || !(euler || rate)) continue;
+      const UnitKind kind = angle_unit_kind(map.unit, rate);
+      const AngleUnit declared = euler ? format.angle_unit : format.rate_unit;
+      if (kind == UnitKind::Unknown || (kind == UnitKind::Deg) == (declared == AngleUnit::Deg)) continue;
+      const std::string key = euler ? "angle_unit" : "rate_unit";
+      const std::string value = euler ? (declared == AngleUnit::Deg ? "deg" : "rad") : (declared == AngleUnit::Deg ? "deg/s" : "rad/s");
+      top.fail("/sources/" + std::to_string(s) + "/columns/" + std::to_string(c) + "/unit",
+               "'" + map.unit + "' contradicts \"" + key + "\": \"" + value + "\"");
+    }
+  }
+}
+
 }  // namespace
+
+bool same_unit(const std::string& a, const std::string& b) {
+  const auto normal = [](const std::string& text) {
+    std::string out;
+    for (char c : text)
+      if (c != ' ' && c != '\t') out += c;
+    if (out.size() >= 2 && ((out.front() == '(' && out.back() == ')') || (out.front() == '[' && out.back() == ']')))
+      out = out.substr(1, out.size() - 2);
+    return out;
+  };
+  return normal(a) == normal(b);
+}
 
 LogFormat parse_format(const Json& json, const std::string& path) {
   const Section top(json, "", path);
@@ -239,6 +298,7 @@ LogFormat parse_format(const Json& json, const std::string& path) {
   const Json& sources = top.value("sources");
   for (std::size_t i = 0; i < sources.size(); ++i) format.sources.push_back(read_source(sources[i], "/sources/" + std::to_string(i), defaults, path));
   check_unique_outputs(format, top);
+  check_angle_units(format, top);
   return format;
 }
 

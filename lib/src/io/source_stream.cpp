@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
 
 namespace wavedir::io::detail {
 namespace {
@@ -37,6 +38,19 @@ double unit_factor(const std::string& canonical, const LogFormat& format) {
   return 1.0;
 }
 
+// The units row must show what the format file expects: an export of another generation of the
+// same logger (sbgECom 4.0 writes Euler angles in rad, 5.x in deg) would otherwise be read with
+// a wrong factor and no error.
+void check_unit(const CsvReader& reader, int column, const std::string& expected, const LogFormat& format) {
+  if (expected.empty() || reader.units().empty()) return;
+  const std::string& found = reader.units()[static_cast<std::size_t>(column)];
+  if (same_unit(found, expected)) return;
+  throw DataError(located(reader.path(), reader.header_line() + 1, column + 1,
+                          "column '" + reader.header()[static_cast<std::size_t>(column)] + "' is in '" + found +
+                              "' by the units row, but the format file " + format.path + " expects '" + expected +
+                              "': this export is not the layout that format describes (docs/formats.md lists the shipped formats)"));
+}
+
 }  // namespace
 
 SourceStream::SourceStream(const SourceSpec& spec, const std::string& path, const LogFormat& format, bool strictly_increasing)
@@ -45,9 +59,11 @@ SourceStream::SourceStream(const SourceSpec& spec, const std::string& path, cons
       time_column_(spec.calendar_columns.empty() ? reader_.require_column(spec.time_column) : -1),
       strictly_increasing_(strictly_increasing) {
   for (const auto& name : spec.calendar_columns) calendar_.push_back(name.empty() ? -1 : reader_.require_column(name));
+  if (time_column_ >= 0) check_unit(reader_, time_column_, spec.time_unit, format);
   for (const auto& map : spec.columns) {
     const int column = map.optional ? reader_.column_index(map.source) : reader_.require_column(map.source);
     if (column < 0) continue;
+    check_unit(reader_, column, map.unit, format);
     const double factor = unit_factor(map.canonical, format);
     inputs_.push_back({column, map.scale * factor, map.offset * factor});
     outputs_.push_back(map.canonical);
@@ -59,7 +75,9 @@ SourceStream::SourceStream(const SourceSpec& spec, const std::string& path, cons
     const int order[4] = {w, first_vector, first_vector + 1, first_vector + 2};
     const char* names[4] = {"w_quat", "x_quat", "y_quat", "z_quat"};
     for (int i = 0; i < 4; ++i) {
-      inputs_.push_back({reader_.require_column(spec.quaternion_columns[static_cast<std::size_t>(order[i])]), 1.0, 0.0});
+      const int column = reader_.require_column(spec.quaternion_columns[static_cast<std::size_t>(order[i])]);
+      check_unit(reader_, column, spec.quaternion_unit, format);
+      inputs_.push_back({column, 1.0, 0.0});
       outputs_.push_back(names[i]);
     }
   }

@@ -27,6 +27,10 @@ struct ColumnMap {
   double scale = 1.0;     // canonical = source * scale + offset (before unit and frame conversion)
   double offset = 0.0;
   bool optional = false;  // a source without this column yields no such output column
+  // The unit the source's units row must show for this column, e.g. "(deg)"; "" : not checked.
+  // A mismatch (sbgECom 4.0 writes Euler angles in "(rad)", 5.x in "(deg)") is a DataError
+  // naming the file, the column and both units, not a silent factor of 57.3.
+  std::string unit;
 };
 
 struct SourceSpec {
@@ -39,6 +43,7 @@ struct SourceSpec {
   double time_scale = 1.0;   // seconds = (unwrapped raw time) * time_scale + time_offset
   double time_offset = 0.0;
   double time_wrap = 0.0;    // a raw clock that wraps at this value (sbgECom: 2^32 us); 0: none
+  std::string time_unit;     // the units row's cell of the time column ("" : not checked)
   // Time from calendar columns (UTC) instead of time_column: the source columns of year, month,
   // day, hour, minute, second, millisecond ("" where absent: 0); raw time = seconds since
   // 1970-01-01T00:00:00Z. Empty when the time is one column.
@@ -52,7 +57,12 @@ struct SourceSpec {
   // quaternion (if any) is mapped column by column.
   std::vector<std::string> quaternion_columns;
   QuaternionOrder quaternion_order = QuaternionOrder::WXYZ;
+  std::string quaternion_unit;  // the units row's cell of each quaternion column ("" : not checked)
 };
+
+// Units as a units row writes them compare equal when they agree after dropping spaces and
+// one pair of enclosing parentheses or brackets: "(deg)", "[deg]" and "deg" are one unit.
+bool same_unit(const std::string& a, const std::string& b);
 
 // The calendar fields in SourceSpec::calendar_columns order.
 const std::vector<std::string>& calendar_fields();  // year, month, day, hour, minute, second, millisecond
