@@ -135,6 +135,14 @@ TEST_CASE("clean: a quaternion whose dot product with the previous row's is nega
   for (std::size_t i = 1; i < qw.size(); ++i) CHECK(std::hypot(qw[i] - qw[i - 1], qz[i] - qz[i - 1]) < 0.02);
 }
 
+TEST_CASE("clean: a file with a header and no rows is an error naming it, and nothing is written", "[clean][bad-input]") {
+  test::TempDir dir;
+  // Before: exit 0 and an empty cleaned log, which segment and window then failed on.
+  const auto raw = dir.write("raw.csv", "time,roll,pitch,yaw,north_vel,east_vel\n");
+  CHECK_THROWS_WITH(clean_log(raw, "", dir.file("clean.csv"), test_config()), raw + ": no data rows: the file holds only its header");
+  CHECK(dir.entries() == std::vector<std::string>{"raw.csv"});
+}
+
 TEST_CASE("clean: a log written backwards reports the positive span of its times", "[clean][bad-input]") {
   test::TempDir dir;
   const std::string path = dir.file("reversed.csv");

@@ -125,6 +125,9 @@ class Cleaner {
       }
       judge_ready(false);
     }
+    // A header and nothing else is an empty export, not an empty log: say so here rather than
+    // leave segment or window to fail on an empty file later.
+    if (result_.rows_in == 0) throw DataError(located(reader_.path(), 0, 0, "no data rows: the file holds only its header"));
     judge_ready(true);
     finish_run();
     if (!std::isnan(first_t)) result_.duration_in_s = last_t - first_t;

@@ -154,7 +154,12 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
     const std::string clean = (scratch.path / ("clean_" + std::to_string(k) + ".csv")).string();
     const std::string seg = (scratch.path / ("seg_" + std::to_string(k) + ".csv")).string();
     data::clean_log(logs[k], format_path, clean, clean_cfg);
-    data::segment_log(clean, "", seg, seg_cfg);
+    const auto segmented_rows = data::segment_log(clean, "", seg, seg_cfg).rows_out;
+    // Name the log, not the scratch file the windowing would name ("cannot estimate the rate").
+    if (segmented_rows < 2)
+      throw DataError(logs[k] + ": no transect left after cleaning and segmenting it with the checkpoint's configs (" +
+                      std::to_string(segmented_rows) + " rows; segment.min_duration_s = " + std::to_string(seg_cfg.min_duration_s) +
+                      " s): the log is too short or never steady");
     io::CsvReader header(seg);
     all_have_truth = all_have_truth && header.column_index("wave_dir_deg") >= 0;
     segmented.push_back(seg);
