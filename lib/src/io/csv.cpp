@@ -50,7 +50,6 @@ struct CsvReader::Impl {
   std::int64_t line_number = 0;  // physical line of the last line handed out
   std::int64_t header_line = 0;
   std::vector<std::string> header;
-  std::vector<std::string> units;
   std::vector<std::string_view> fields;  // views into `buffer`, valid until the next refill
   std::string_view current_line;         // the row handed out by next(), also a view
 
@@ -154,12 +153,7 @@ struct CsvReader::Impl {
         if (earlier == name) throw DataError(located(path, header_line, static_cast<long long>(i + 1), "duplicate column '" + name + "'"));
       header.push_back(std::move(name));
     }
-    if (options.units_row) {
-      if (!next_line(line)) throw DataError(located(path, header_line + 1, 0, "missing units row after the header"));
-      split(line);
-      units.assign(header.size(), std::string());
-      for (std::size_t i = 0; i < fields.size() && i < header.size(); ++i) units[i] = std::string(trim_spaces(fields[i]));
-    }
+    if (options.units_row && !next_line(line)) throw DataError(located(path, header_line + 1, 0, "missing units row after the header"));
     fields.clear();
   }
 };
@@ -177,8 +171,6 @@ CsvReader::~CsvReader() = default;
 
 const std::string& CsvReader::path() const { return impl_->path; }
 const std::vector<std::string>& CsvReader::header() const { return impl_->header; }
-const std::vector<std::string>& CsvReader::units() const { return impl_->units; }
-std::int64_t CsvReader::header_line() const { return impl_->header_line; }
 
 int CsvReader::column_index(std::string_view name) const {
   const auto& header = impl_->header;

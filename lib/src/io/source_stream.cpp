@@ -1,6 +1,7 @@
 #include "source_stream.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
@@ -40,16 +41,34 @@ double unit_factor(const std::string& canonical, const LogFormat& format) {
 
 // The units row must show what the format file expects: an export of another generation of the
 // same logger (sbgECom 4.0 writes Euler angles in rad, 5.x in deg) would otherwise be read with
-// a wrong factor and no error.
-void check_unit(const CsvReader& reader, int column, const std::string& expected, const LogFormat& format) {
-  if (expected.empty() || reader.units().empty()) return;
-  const std::string& found = reader.units()[static_cast<std::size_t>(column)];
-  if (same_unit(found, expected)) return;
-  throw DataError(located(reader.path(), reader.header_line() + 1, column + 1,
-                          "column '" + reader.header()[static_cast<std::size_t>(column)] + "' is in '" + found +
-                              "' by the units row, but the format file " + format.path + " expects '" + expected +
-                              "': this export is not the layout that format describes (docs/formats.md lists the shipped formats)"));
-}
+// a wrong factor and no error. The row is read by a second reader that takes it as its first
+// data row.
+class UnitsRow {
+ public:
+  UnitsRow(const SourceSpec& spec, const std::string& path, const LogFormat& format) : format_(format) {
+    bool stated = !spec.time_unit.empty() || !spec.quaternion_unit.empty();
+    for (const auto& map : spec.columns) stated = stated || !map.unit.empty();
+    if (!spec.units_row || !stated) return;  // nothing to check: the file is opened once
+    CsvOptions options = csv_options(spec);
+    options.units_row = false;
+    reader_ = std::make_unique<CsvReader>(path, options);
+    if (!reader_->next()) throw DataError(located(path, 0, 0, "missing units row after the header"));
+  }
+
+  void check(int column, const std::string& expected) const {
+    if (expected.empty() || !reader_) return;
+    const std::string found(reader_->field(column));
+    if (same_unit(found, expected)) return;
+    throw DataError(located(reader_->path(), reader_->line(), column + 1,
+                            "column '" + reader_->header()[static_cast<std::size_t>(column)] + "' is in '" + found +
+                                "' by the units row, but the format file " + format_.path + " expects '" + expected +
+                                "': this export is not the layout that format describes (docs/formats.md lists the shipped formats)"));
+  }
+
+ private:
+  const LogFormat& format_;
+  std::unique_ptr<CsvReader> reader_;
+};
 
 }  // namespace
 
@@ -59,11 +78,12 @@ SourceStream::SourceStream(const SourceSpec& spec, const std::string& path, cons
       time_column_(spec.calendar_columns.empty() ? reader_.require_column(spec.time_column) : -1),
       strictly_increasing_(strictly_increasing) {
   for (const auto& name : spec.calendar_columns) calendar_.push_back(name.empty() ? -1 : reader_.require_column(name));
-  if (time_column_ >= 0) check_unit(reader_, time_column_, spec.time_unit, format);
+  const UnitsRow units(spec, path, format);
+  if (time_column_ >= 0) units.check(time_column_, spec.time_unit);
   for (const auto& map : spec.columns) {
     const int column = map.optional ? reader_.column_index(map.source) : reader_.require_column(map.source);
     if (column < 0) continue;
-    check_unit(reader_, column, map.unit, format);
+    units.check(column, map.unit);
     const double factor = unit_factor(map.canonical, format);
     inputs_.push_back({column, map.scale * factor, map.offset * factor});
     outputs_.push_back(map.canonical);
@@ -76,7 +96,7 @@ SourceStream::SourceStream(const SourceSpec& spec, const std::string& path, cons
     const char* names[4] = {"w_quat", "x_quat", "y_quat", "z_quat"};
     for (int i = 0; i < 4; ++i) {
       const int column = reader_.require_column(spec.quaternion_columns[static_cast<std::size_t>(order[i])]);
-      check_unit(reader_, column, spec.quaternion_unit, format);
+      units.check(column, spec.quaternion_unit);
       inputs_.push_back({column, 1.0, 0.0});
       outputs_.push_back(names[i]);
     }

@@ -32,10 +32,6 @@ class CsvReader {
   const std::vector<std::string>& header() const;
   int column_index(std::string_view name) const;    // -1 when absent
   int require_column(std::string_view name) const;  // DataError "file:1: missing column 'x'"
-  // The units row's cells (options.units_row), trimmed of spaces, one per header column
-  // ("" where the row is shorter); empty without a units row.
-  const std::vector<std::string>& units() const;
-  std::int64_t header_line() const;  // file line of the header row (the units row is the next one)
 
   // Advances to the next data row; false at the end of the file. Blank lines are skipped.
   // DataError "file:L: expected K fields, found M" on a wrong field count.
