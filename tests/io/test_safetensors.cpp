@@ -137,15 +137,20 @@ TEST_CASE("safetensors rejects truncated and inconsistent files, naming file and
         "w.safetensors: tensor 'a': unknown header field 'extra'");
   CHECK(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[0]}})", "")) ==
         "w.safetensors: tensor 'a': 'data_offsets' must be an array [begin, end]");
+  // The header is strict JSON: a repeated tensor or metadata key kept only its last value before.
+  CHECK(parse_error(assemble("{" + entry("a", "F32", "[2]", "[0,8]") + "," + entry("a", "F32", "[2]", "[0,8]") + "}", data)) ==
+        "w.safetensors: header: /a: duplicate key 'a' (JSON would keep only the last value)");
+  CHECK(parse_error(assemble(R"({"__metadata__":{"n":"10","n":"12"}})", "")) ==
+        "w.safetensors: header: /__metadata__/n: duplicate key 'n' (JSON would keep only the last value)");
+  CHECK(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[1e400],"data_offsets":[0,0]}})", "")) ==
+        "w.safetensors: header: /a/shape/0: number 1e400 is out of range (beyond a double)");
 }
 
 // Found while writing tests/fuzz/fuzz_safetensors.cpp: nlohmann throws out_of_range, not parse_error, for a
 // number beyond a double, which escaped as an "internal error" (tests/bad-inputs/safetensors-number-overflow).
-TEST_CASE("safetensors refuses a header number beyond a double as bad JSON, naming the file", "[io][safetensors]") {
-  CHECK_THAT(parse_error(assemble(R"({"a":{"dtype":"F32","shape":[1e400],"data_offsets":[0,0]}})", "")),
-             Catch::StartsWith("w.safetensors: header is not valid JSON") && Catch::Contains("1e400"));
-  CHECK_THAT(parse_error(assemble(R"({"__metadata__":{"n":"10"},"x":-1e999})", "")),
-             Catch::StartsWith("w.safetensors: header is not valid JSON") && Catch::Contains("-1e999"));
+TEST_CASE("safetensors refuses a header number beyond a double, naming the file and its place", "[io][safetensors]") {
+  CHECK(parse_error(assemble(R"({"__metadata__":{"n":"10"},"x":-1e999})", "")) ==
+        "w.safetensors: header: /x: number -1e999 is out of range (beyond a double)");
 }
 
 TEST_CASE("safetensors load names an unreadable path; a failed save leaves no file", "[io][safetensors]") {
