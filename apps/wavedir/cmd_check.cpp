@@ -50,10 +50,17 @@ void add_check_command(CLI::App& app) {
     if (!o->regression.new_report.empty()) {
       if (o->params_doc || !o->section.empty() || !o->common.config.empty() || !o->common.sets.empty())
         throw ConfigError("--new compares reports: --config, --set, --params and --params-doc do not go with it");
+      auto plan = file_plan(o->common);
+      plan.input("--new", o->regression.new_report);
+      plan.input("--baseline", o->regression.baseline);
+      plan.input("--tolerances", o->regression.tolerances);
+      plan.output_file("--out", o->out);
+      io::OutputTransaction outputs(plan);  // --out; --update rewrites the baseline on its own, atomically
       const auto run = experiment::run_check(o->regression);
       if (run.compared) std::cerr << run.comparison.table();
       if (run.updated) std::cerr << "baseline " << o->regression.baseline << " updated: " << o->regression.reason << "\n";
       if (!o->out.empty()) run.report.write(o->out);
+      outputs.commit();
       print_result(run.to_report());
       if (run.exit_code != 0) throw Error(run.summary(), run.exit_code);
       return;

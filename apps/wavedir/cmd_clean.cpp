@@ -23,7 +23,15 @@ void add_clean_command(CLI::App& app) {
   cmd->add_option("--report", o->report, "also write the report JSON here");
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
-    print_result(experiment::run_clean_command(config, o->input, o->format, o->out, o->report).to_report());
+    auto plan = file_plan(o->common);
+    plan.input("--input", o->input);
+    plan.input("--format", o->format);
+    plan.output_file("--out", o->out);
+    plan.output_file("--report", o->report);
+    io::OutputTransaction outputs(plan);
+    const auto result = experiment::run_clean_command(config, o->input, o->format, o->out, o->report);
+    outputs.commit();
+    print_result(result.to_report());
   });
 }
 

@@ -28,6 +28,11 @@ void add_compare_command(CLI::App& app) {
   add_param_alias(cmd, o->common, "--jobs,-j", "compare.jobs");
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
+    auto plan = file_plan(o->common);
+    plan.input("--data", o->data + "/train.safetensors");
+    plan.input("--data", o->data + "/test.safetensors");
+    plan.output_folder("--out", o->out);
+    io::OutputTransaction outputs(plan);  // compare.json, .csv, .md (trials/ are kept as they finish)
     // Over the epochs of all trials, so that a long trial moves the bar too; the log says when
     // each trial ends.
     ProgressBar bar("compare", "epochs");
@@ -35,6 +40,7 @@ void add_compare_command(CLI::App& app) {
     callbacks.on_epoch = [&](std::int64_t done, std::int64_t total) { bar.update(done, total); };
     const auto run = experiment::run_compare(o->data, config, o->out, callbacks);
     bar.finish();
+    outputs.commit();
     print_result(run.to_report());
   });
 }

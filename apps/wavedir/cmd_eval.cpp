@@ -31,7 +31,16 @@ void add_eval_command(CLI::App& app) {
   add_param_alias(cmd, o->common, "--smooth", "eval.smooth_s");
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
-    print_result(experiment::run_eval_command(o->model, o->data, o->format, config, o->outputs, o->causal).to_report());
+    auto plan = file_plan(o->common);
+    plan.input("--model", o->model);
+    for (const auto& data : o->data) plan.input("--data", data);
+    plan.input("--format", o->format);
+    plan.output_file("--out", o->outputs.report);
+    plan.output_file("--predictions", o->outputs.predictions);
+    io::OutputTransaction outputs(plan);
+    const auto result = experiment::run_eval_command(o->model, o->data, o->format, config, o->outputs, o->causal);
+    outputs.commit();
+    print_result(result.to_report());
   });
 }
 

@@ -33,8 +33,13 @@ void add_predict_command(CLI::App& app) {
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
     if (!o->format.empty() && o->input == "-") throw ConfigError("--format reads a file: give it with --input");
-    if (!o->out.empty() && (o->out == o->input || o->out == o->model))
-      throw ConfigError("--out " + o->out + " is an input of this command");
+    auto plan = file_plan(o->common);
+    plan.input("--model", o->model);
+    plan.input("--input", o->input);
+    plan.input("--format", o->format);
+    plan.output_file("--out", o->out);
+    plan.output_file("--report", o->report);
+    io::OutputTransaction outputs(plan);  // --out and --report appear together at the end
     train::PredictorConfig pc;
     pc.smooth_s = metrics::eval_config_from_json(config.at("eval")).smooth_s;
     std::unique_ptr<io::AtomicFile> file;
@@ -74,6 +79,7 @@ void add_predict_command(CLI::App& app) {
       report.finish();
       report.write(o->report);
     }
+    outputs.commit();
   });
 }
 

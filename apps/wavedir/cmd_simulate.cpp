@@ -19,12 +19,16 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out,-o", o->out, "output folder")->required();
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
+    auto plan = file_plan(o->common);
+    plan.output_folder("--out", o->out);
+    io::OutputTransaction outputs(plan);  // the logs, truth.json and report.json: all or none
     OutputDir dir(o->out);
     ProgressBar bar("simulate", "rows");
     const auto result = experiment::run_simulate_command(config, o->out, [&](std::size_t done, std::size_t total) {
       bar.update(static_cast<std::int64_t>(done), static_cast<std::int64_t>(total));
     });
     bar.finish();
+    outputs.commit();
     dir.keep();
     print_result(result.to_report());
   });

@@ -23,7 +23,15 @@ void add_spectral_command(CLI::App& app) {
   cmd->add_option("--series", o->series, "per-window CSV to write (needs spectral.window_s)");
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
-    print_result(experiment::run_spectral_command(config, o->input, o->format, {o->out, o->series}).to_report());
+    auto plan = file_plan(o->common);
+    plan.input("--input", o->input);
+    plan.input("--format", o->format);
+    plan.output_file("--out", o->out);
+    plan.output_file("--series", o->series);
+    io::OutputTransaction outputs(plan);
+    const auto result = experiment::run_spectral_command(config, o->input, o->format, {o->out, o->series});
+    outputs.commit();
+    print_result(result.to_report());
   });
 }
 

@@ -39,7 +39,12 @@ void add_sweep_command(CLI::App& app) {
   merge->add_option("--out,-o", o->merge_out, "output folder: sweep.json, sweep.csv, sweep.md and trials/")->required();
   merge->add_option("shards", o->shards, "the shards' output folders (SHARD_OUT...)")->required()->check(CLI::ExistingDirectory);
   merge->callback([o] {
+    io::OutputPlan plan;
+    for (const auto& shard : o->shards) plan.input("shard", shard);
+    plan.output_folder("--out", o->merge_out);
+    io::OutputTransaction outputs(plan);  // sweep.json, .csv, .md
     const auto run = experiment::merge_sweeps(o->merge_out, o->shards);
+    outputs.commit();
     print_result(run.to_report());
   });
 
@@ -48,12 +53,21 @@ void add_sweep_command(CLI::App& app) {
     if (o->out.empty()) throw ConfigError("sweep: --out is required");
     if (o->data.empty() && o->inputs.empty()) throw ConfigError("sweep: give --data WINDOW_DIR or --input SEG.csv ...");
     const auto config = resolve_config(sections, o->common);
+    auto plan = file_plan(o->common);
+    if (!o->data.empty()) {
+      plan.input("--data", o->data + "/train.safetensors");
+      plan.input("--data", o->data + "/test.safetensors");
+    }
+    for (const auto& input : o->inputs) plan.input("--input", input);
+    plan.output_folder("--out", o->out);
+    io::OutputTransaction outputs(plan);  // sweep.json, .csv, .md (trials/ and windows/ are kept as they finish)
     ProgressBar bar("sweep", "epochs");
     experiment::SweepCallbacks callbacks;
     callbacks.on_epoch = [&](std::int64_t done, std::int64_t total) { bar.update(done, total); };
     experiment::SweepData d{o->data, o->inputs};
     const auto run = experiment::run_sweep(config, d, o->out, callbacks);
     bar.finish();
+    outputs.commit();
     print_result(run.to_report());
   });
 }

@@ -1,4 +1,6 @@
 // train: a checkpoint from window files (docs/design.md §5).
+#include <filesystem>
+
 #include "commands.hpp"
 #include "common.hpp"
 #include "progress.hpp"
@@ -28,6 +30,13 @@ void add_train_command(CLI::App& app) {
   cmd->add_option("--epochs-log", o->outputs.epochs_log, "write one JSON line per epoch here");
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
+    auto plan = file_plan(o->common);
+    // The file train reads, so that --out beside it in the window folder is fine.
+    plan.input("--data", std::filesystem::is_directory(o->data) ? o->data + "/train.safetensors" : o->data);
+    plan.output_file("--out", o->outputs.checkpoint);
+    plan.output_file("--report", o->outputs.report);
+    plan.output_file("--epochs-log", o->outputs.epochs_log);
+    io::OutputTransaction outputs(plan);
     ProgressBar bar("train", "batches");
     train::TrainCallbacks callbacks;
     const int epochs = config["train"]["epochs"].get<int>();
@@ -36,6 +45,7 @@ void add_train_command(CLI::App& app) {
     };
     const auto result = experiment::run_train_command(config, o->data, o->outputs, callbacks);
     bar.finish();
+    outputs.commit();
     print_result(result.to_report());
   });
 }

@@ -22,8 +22,13 @@ void add_window_command(CLI::App& app) {
   cmd->add_option("--out,-o", o->out, "folder for train.safetensors, test.safetensors and report.json")->required();
   cmd->callback([o, sections] {
     const auto config = resolve_config(sections, o->common);
+    auto plan = file_plan(o->common);
+    for (const auto& input : o->inputs) plan.input("--input", input);
+    plan.output_folder("--out", o->out);
+    io::OutputTransaction outputs(plan);  // train, test and report.json: all or none
     OutputDir dir(o->out);
     const auto result = experiment::run_window_command(config, o->inputs, o->out);
+    outputs.commit();
     dir.keep();
     print_result(result.to_report());
   });

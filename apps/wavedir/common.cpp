@@ -56,6 +56,12 @@ nlohmann::json resolve_config(const Sections& sections, const CommonOptions& opt
   return out;
 }
 
+io::OutputPlan file_plan(const CommonOptions& options) {
+  io::OutputPlan plan;
+  plan.input("--config", options.config);
+  return plan;
+}
+
 OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
   std::error_code ec;
   if (!std::filesystem::exists(dir_)) {

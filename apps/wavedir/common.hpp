@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/core/params.hpp"
+#include "wavedir/io/output_plan.hpp"
 
 namespace wavedir::app {
 
@@ -36,6 +37,11 @@ CLI::Option* add_param_alias(CLI::App* command, CommonOptions& options, const st
 // Defaults < --config < --set < aliases for `sections`; every other known section in the file
 // is validated too, so a typo anywhere is an error. Throws ConfigError listing every problem.
 nlohmann::json resolve_config(const Sections& sections, const CommonOptions& options);
+
+// The plan of a command's files (io/output_plan.hpp), with its --config as the first input; the
+// command adds its own inputs and outputs, then opens an io::OutputTransaction on it before any
+// work and commits it once everything is written.
+io::OutputPlan file_plan(const CommonOptions& options);
 
 // Creates `dir` when missing and removes it again on destruction unless keep() was called, so
 // a failed command leaves nothing behind.

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -146,6 +147,27 @@ std::string sha256_file_hex(const std::string& path) {
   std::size_t got;
   while ((got = std::fread(chunk.data(), 1, chunk.size(), file.get())) > 0) h.update(chunk.data(), got);
   if (std::ferror(file.get())) throw DataError(path + ": read error while hashing");
+  return h.finish_hex();
+}
+
+std::string sha256_folder_hex(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<std::string> names;
+  for (fs::recursive_directory_iterator it(path, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file()) names.push_back(it->path().lexically_relative(path).generic_string());
+  }
+  if (ec) throw DataError(path + ": cannot list the folder for hashing: " + ec.message());
+  std::sort(names.begin(), names.end());
+  // One line per file, "<relative name>\0<sha256 of its bytes>\n": renaming, adding, removing
+  // or changing a file changes the hash.
+  Sha256 h;
+  for (const auto& name : names) {
+    h.update(name);
+    h.update(std::string_view("\0", 1));
+    h.update(sha256_file_hex((fs::path(path) / name).string()));
+    h.update("\n");
+  }
   return h.finish_hex();
 }
 

@@ -18,6 +18,7 @@
 #include "wavedir/experiment/sweep_params.hpp"
 #include "wavedir/experiment/trial_engine.hpp"
 #include "wavedir/io/atomic_file.hpp"
+#include "wavedir/io/output_plan.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/metric_table.hpp"
 #include "wavedir/models/model.hpp"
@@ -215,6 +216,8 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   for (const auto& axis : sc.grid)
     if (!from_logs && axis.key.rfind("window.", 0) == 0)
       throw ConfigError("/sweep/grid/" + axis.key + ": a window key needs the segmented logs (--input), not a window folder (--data)");
+  // Window sets whose build was killed (SIGKILL) leave ".tmp-<hash>-<pid>" folders: removed here.
+  if (from_logs) io::remove_stale_temp_folders((fs::path(out_dir) / "windows").string());
   const auto points = sweep_points(sc);
 
   Json base_config = {{"train", params::with_defaults(train::train_section(), config.value("train", Json::object()))},

@@ -9,6 +9,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/io/atomic_file.hpp"
+#include "wavedir/io/output_plan.hpp"
 #include "wavedir/models/checkpoint.hpp"
 #include "wavedir/train/train_params.hpp"
 
@@ -68,6 +69,8 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
       auto meta = as_metadata(run.checkpoint_meta);
       meta["incomplete"] = e.what();
       models::save_checkpoint(*run.model, save_on_stop, meta);
+      // The one output a failed train keeps: renamed now even when a transaction holds it.
+      io::OutputTransaction::publish_now(save_on_stop);
       spdlog::warn("training stopped ({}); the last good parameters are saved in {}", e.what(), save_on_stop);
     }
     throw;
@@ -103,6 +106,8 @@ TrainCommandResult run_train_command(const nlohmann::json& config, const std::st
   train::train_config_from_json(config.at("train"));  // every config error before any work
   const std::string path = std::filesystem::is_directory(data) ? data + "/train.safetensors" : data;
   const auto set = data::load_windows(path);
+  // Before any training, so that nothing (not even an incomplete checkpoint) is written.
+  if (set.count == 0) throw DataError(path + ": no training window to train on");
   TrainCommandResult out;
   std::string epoch_lines;
   train::TrainCallbacks wrapped = callbacks;

@@ -16,6 +16,7 @@
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/sha256.hpp"
 #include "wavedir/io/atomic_file.hpp"
+#include "wavedir/io/output_plan.hpp"
 #include "wavedir/io/report.hpp"
 
 namespace wavedir::experiment {
@@ -204,6 +205,7 @@ TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOp
   std::error_code ec;
   fs::create_directories(options.trials_dir, ec);
   if (ec) throw DataError(options.trials_dir + ": cannot create the output folder (" + ec.message() + ")");
+  io::remove_stale_temporaries(options.trials_dir, true);  // trial files of runs killed while writing
   spdlog::info("{}: {} trials: {} to run, {} reused, {} job(s)", options.name, out.trials.size(), pending.size(), out.reused,
                options.jobs);
 

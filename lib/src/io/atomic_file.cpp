@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/io/output_plan.hpp"
 
 namespace fs = std::filesystem;
 
@@ -69,6 +70,11 @@ void AtomicFile::commit() {
   const std::string flush_reason = flushed ? "" : system_reason();
   const bool closed = std::fclose(file) == 0;
   if (!flushed || !closed) throw DataError(located(path_, 0, 0, "cannot write: " + (flushed ? system_reason() : flush_reason)));
+  // Inside an output transaction the rename waits for the transaction's commit.
+  if (OutputTransaction::stage(path_, temp_path_)) {
+    committed_ = true;
+    return;
+  }
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0)
     throw DataError(located(path_, 0, 0, "cannot rename the temporary file into place: " + system_reason()));
   committed_ = true;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/sha256.hpp"
@@ -41,7 +42,10 @@ Report::Report(std::string command)
 void Report::set_config(const Json& resolved_config) { config_ = sanitized(resolved_config); }
 
 std::size_t Report::add_input(const std::string& path, std::optional<std::int64_t> rows) {
-  return add_input_hashed(path, sha256_file_hex(path), rows);
+  // A folder input (an sbgBasicLogger export) is hashed as its files, never as a file.
+  std::error_code ec;
+  const bool folder = std::filesystem::is_directory(path, ec);
+  return add_input_hashed(path, folder ? sha256_folder_hex(path) : sha256_file_hex(path), rows);
 }
 
 std::size_t Report::add_input_hashed(const std::string& path, const std::string& sha256,

@@ -39,5 +39,8 @@ std::string sha256_hex(std::string_view bytes);
 // Hash of a file's bytes, read in fixed-size chunks (memory independent of its size).
 // Throws DataError naming the path when it cannot be opened or read.
 std::string sha256_file_hex(const std::string& path);
+// Hash of a folder as its files: every regular file below it (recursively), sorted by relative
+// name, hashed as the lines "<name>\0<sha256_file_hex>\n". Throws DataError naming the path.
+std::string sha256_folder_hex(const std::string& path);
 
 }  // namespace wavedir

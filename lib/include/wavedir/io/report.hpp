@@ -32,8 +32,9 @@ class Report {
 
   // The resolved config (all sections the command read, defaults filled in).
   void set_config(const nlohmann::json& resolved_config);
-  // Records an input file and hashes it now (streaming); `rows` may be set later with
-  // set_input_rows. Returns the input's index. Throws DataError when the file cannot be read.
+  // Records an input file and hashes it now (streaming); a folder is hashed as its files
+  // (sha256_folder_hex). `rows` may be set later with set_input_rows. Returns the input's index.
+  // Throws DataError when the file cannot be read.
   std::size_t add_input(const std::string& path, std::optional<std::int64_t> rows = std::nullopt);
   // For inputs already hashed (or not files, e.g. stdin): the sha256 given as it is.
   std::size_t add_input_hashed(const std::string& path, const std::string& sha256,
