@@ -13,6 +13,7 @@
 #include "wavedir/core/version.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/io/atomic_file.hpp"
+#include "wavedir/io/output_plan.hpp"
 #include "wavedir/models/checkpoint.hpp"
 #include "wavedir/train/train_params.hpp"
 #include "wavedir/train/train_state.hpp"
@@ -180,6 +181,8 @@ TrainCommandResult run_train_command(const nlohmann::json& config, const std::st
   train::train_config_from_json(config.at("train"));  // every config error before any work
   const std::string path = std::filesystem::is_directory(data) ? data + "/train.safetensors" : data;
   const auto set = data::load_windows(path);
+  // Before any training, so that nothing (not even an incomplete checkpoint) is written.
+  if (set.count == 0) throw DataError(path + ": no training window to train on");
   TrainResume resume;
   resume.path = resume_path(outputs.checkpoint);
   resume.resume = outputs.resume;
