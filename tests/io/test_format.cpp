@@ -113,18 +113,18 @@ TEST_CASE("bad format files are ConfigErrors naming the file and the JSON pointe
 
 TEST_CASE("a column's unit needs a units row and must agree with angle_unit and rate_unit", "[io][format][units]") {
   TempDir dir;
-  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "columns": [{"source": "y", "canonical": "yaw", "unit": "(deg)"}]}]})") ==
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "columns": [{"source": "y", "canonical": "yaw", "unit": "(deg)"}]}]})J") ==
         "/sources/0/columns/0/unit: is checked against the units row: needs \"units_row\": true");
-  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "units_row": true, "time": {"unit": "(us)"}, "quaternion": {"columns": ["a", "b", "c", "d"], "unit": "(au)"}}]})")
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "units_row": true, "time": {"unit": "(us)"}, "quaternion": {"columns": ["a", "b", "c", "d"], "unit": "(au)"}}]})J")
             .empty());
-  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "time": {"unit": "(us)"}, "columns": [{"source": "x", "canonical": "accel_x"}]}]})") ==
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "time": {"unit": "(us)"}, "columns": [{"source": "x", "canonical": "accel_x"}]}]})J") ==
         "/sources/0/time: a time \"unit\" is checked against the units row: needs \"units_row\": true");
-  CHECK(config_error_of(dir, R"({"angle_unit": "deg", "sources": [{"file": "a", "units_row": true, "columns": [{"source": "y", "canonical": "yaw", "unit": "(rad)"}]}]})") ==
+  CHECK(config_error_of(dir, R"J({"angle_unit": "deg", "sources": [{"file": "a", "units_row": true, "columns": [{"source": "y", "canonical": "yaw", "unit": "(rad)"}]}]})J") ==
         "/sources/0/columns/0/unit: '(rad)' contradicts \"angle_unit\": \"deg\"");
-  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "units_row": true, "columns": [{"source": "g", "canonical": "gyro_z", "unit": "(deg.s^-1)"}]}]})") ==
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "units_row": true, "columns": [{"source": "g", "canonical": "gyro_z", "unit": "(deg.s^-1)"}]}]})J") ==
         "/sources/0/columns/0/unit: '(deg.s^-1)' contradicts \"rate_unit\": \"rad/s\"");
   // A unit wavedir does not classify (here a unit of speed) is still checked against the units row, not against angle_unit.
-  CHECK(config_error_of(dir, R"({"sources": [{"file": "a", "units_row": true, "columns": [{"source": "v", "canonical": "north_vel", "unit": "(m.s^-1)"}]}]})")
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "units_row": true, "columns": [{"source": "v", "canonical": "north_vel", "unit": "(m.s^-1)"}]}]})J")
             .empty());
 }
 

@@ -245,8 +245,8 @@ TEST_CASE("a units row that disagrees with the format fails naming the file, the
   // Any column, not only angles: accelerations in g where the format says m.s^-2.
   TempDir dir;
   const auto log = dir.write("imu.txt", "timestamp\taccelX\n(us)\t(g)\n0\t1\n");
-  const auto format = dir.write("f.json", R"({"defaults": {"separator": "\t", "units_row": true, "time": {"column": "timestamp", "unit": "(us)", "scale": 1e-6}},
-    "sources": [{"file": "imu.txt", "columns": [{"source": "accelX", "canonical": "accel_x", "unit": "(m.s^-2)"}]}]})");
+  const auto format = dir.write("f.json", R"J({"defaults": {"separator": "\t", "units_row": true, "time": {"column": "timestamp", "unit": "(us)", "scale": 1e-6}},
+    "sources": [{"file": "imu.txt", "columns": [{"source": "accelX", "canonical": "accel_x", "unit": "(m.s^-2)"}]}]})J");
   CHECK_THROWS_WITH(wavedir::io::open_log(log, format), log + ":2:2: column 'accelX' is in '(g)' by the units row, but the format file " + format +
                                                             " expects '(m.s^-2)': this export is not the layout that format describes (docs/formats.md lists the shipped formats)");
   const auto iso = dir.write("iso.txt", "timestamp\taccelX\n(yyyy-mm-ddThh:mm:ss.sssZ)\t(m.s^-2)\n0\t1\n");
