@@ -133,8 +133,9 @@ TEST_CASE("spectral --mode vessel on the simulated sea scenario: per transect an
   auto sim = nlohmann::json::parse(wavedir::test::read_text(source_path("configs/sim/sea.json")));
   sim["simulate"]["trajectories"] = nlohmann::json::array({sim["simulate"]["trajectories"][0]});
   const auto config = dir.write("sea1.json", sim.dump());
-  REQUIRE(run_wavedir("simulate --config " + config + " --out " + dir.path()).exit_code == 0);
-  REQUIRE(run_wavedir("clean --config " + source_path("configs/clean/sea.json") + " --input " + dir.file("traj_00.csv") + " --out " +
+  // The logs go to a folder of their own: an output folder may not hold the command's config.
+  REQUIRE(run_wavedir("simulate --config " + config + " --out " + dir.file("sim")).exit_code == 0);
+  REQUIRE(run_wavedir("clean --config " + source_path("configs/clean/sea.json") + " --input " + dir.file("sim/traj_00.csv") + " --out " +
                       dir.file("c.csv")).exit_code == 0);
   REQUIRE(run_wavedir("segment --config " + source_path("configs/segment/sea.json") + " --input " + dir.file("c.csv") + " --out " +
                       dir.file("s.csv")).exit_code == 0);
