@@ -1,5 +1,7 @@
 // sweep: every configuration of a hyperparameter grid trained and scored over seeds (the
 // paper's Table II), in parallel, resumable and shardable trials; `sweep merge` combines shards.
+#include <filesystem>
+
 #include "commands.hpp"
 #include "common.hpp"
 #include "progress.hpp"
@@ -41,7 +43,14 @@ void add_sweep_command(CLI::App& app) {
   merge->callback([o] {
     io::OutputPlan plan;
     for (const auto& shard : o->shards) plan.input("shard", shard);
-    plan.output_folder("--out", o->merge_out);
+    // The shards usually sit inside --out (scripts/slurm/submit-sweep.sh): an existing --out
+    // declares only the three files merge writes there, so the shards are inputs beside them.
+    if (std::filesystem::is_directory(o->merge_out)) {
+      for (const char* name : {"sweep.json", "sweep.csv", "sweep.md"})
+        plan.output_file("--out", (std::filesystem::path(o->merge_out) / name).string());
+    } else {
+      plan.output_folder("--out", o->merge_out);
+    }
     io::OutputTransaction outputs(plan);  // sweep.json, .csv, .md
     const auto run = experiment::merge_sweeps(o->merge_out, o->shards);
     outputs.commit();

@@ -237,7 +237,7 @@ TEST_CASE("every command refuses an output that is one of its inputs, exit 2 bef
       {"sweep --input " + dir.file("segs/seg.csv") + " --out " + dir.file("segs"),
        "--out " + dir.file("segs") + " is a folder that holds --input " + dir.file("segs/seg.csv")},
       {"sweep --data " + p.win + " --out " + p.win, "--out " + p.win + " is a folder that holds --data " + train_windows},
-      {"sweep merge --out " + p.win + " " + p.win, "--out " + p.win + " is the same file as shard " + p.win},
+      {"sweep merge --out " + p.win + " " + p.win, "--out " + p.win + "/sweep.json is inside the folder shard " + p.win},
       {"check --new " + clean_report + " --baseline " + clean_report + " --out " + clean_report,
        "--out " + clean_report + " is the same file as --new " + clean_report},
   };

@@ -123,6 +123,14 @@ TEST_CASE("wavedir sweep: the table, --jobs 1 = --jobs 2, shards merged = the un
   check_same_table(merged["results"]["table"], table);
   CHECK(merged["results"]["best"] == results["best"]);
   CHECK(fs::exists(dir.file("merged/sweep.md")));
+  // The layout of scripts/slurm/submit-sweep.sh: the shards inside the folder merged into.
+  fs::create_directories(dir.file("outer"));
+  for (const std::string k : {"1", "2"})
+    fs::copy(dir.file("s" + k), dir.file("outer/shard-" + k), fs::copy_options::recursive);
+  const Json nested = run_ok("sweep merge --out " + dir.file("outer") + " " + dir.file("outer/shard-1") + " " +
+                             dir.file("outer/shard-2"));
+  check_same_table(nested["results"]["table"], table);
+  CHECK(fs::exists(dir.file("outer/sweep.md")));
 
   // A rerun reuses every trial.
   const Json again = run_ok(smoke(inputs) + " --out " + dir.file("full"));
