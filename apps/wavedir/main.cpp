@@ -2,6 +2,7 @@
 // (0 ok, 1 bad data / runtime, 2 usage or config, 130 interrupted) and prints; nothing else.
 #include <algorithm>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -72,6 +73,11 @@ int main(int argc, char** argv) {
     if (const auto* error = dynamic_cast<const Error*>(&e)) {
       std::cerr << "wavedir " << command << ": error: " << e.what() << "\n";
       return error->exit_code();
+    }
+    if (dynamic_cast<const std::bad_alloc*>(&e) != nullptr) {
+      std::cerr << "wavedir " << command << ": error: out of memory: a size in the config or an input is larger than "
+                << "this machine can hold\n";
+      return 1;
     }
     std::cerr << "wavedir: internal error: " << e.what() << "\n";
     return 1;

@@ -74,8 +74,9 @@ TEST_CASE("SIGINT and SIGTERM end a command blocked reading a FIFO or standard i
   const auto model = dir.file("m.safetensors");
   test::save_stream_checkpoint(model, {{"type", "lstm"}}, 10);
   const auto fifo = dir.file("in.fifo");
+  const auto transects = logs.write("transects.json", "[[0, 10]]");
   for (const int sig : {SIGINT, SIGTERM}) {
-    for (const std::string what : {"clean, no writer yet", "segment, writer idle", "check --config, writer idle",
+    for (const std::string what : {"clean, no writer yet", "segment --transects, writer idle", "check --config, writer idle",
                                    "predict, standard input idle"}) {
       INFO((sig == SIGINT ? "SIGINT: " : "SIGTERM: ") << what);
       ::unlink(fifo.c_str());
@@ -96,7 +97,8 @@ TEST_CASE("SIGINT and SIGTERM end a command blocked reading a FIFO or standard i
         REQUIRE(writer >= 0);
         REQUIRE(::write(writer, "time,yaw", 8) == 8);
         if (what.rfind("segment", 0) == 0) {
-          args.insert(args.end(), {"segment", "--input", fifo, "--out", dir.file("out.csv")});
+          // Manual transects: segment reads the FIFO once (automatic segmentation refuses one).
+          args.insert(args.end(), {"segment", "--input", fifo, "--transects", transects, "--out", dir.file("out.csv")});
         } else {
           args.insert(args.end(), {"check", "--config", fifo});
         }
@@ -119,6 +121,18 @@ TEST_CASE("SIGINT and SIGTERM end a command blocked reading a FIFO or standard i
   }
   ::unlink(fifo.c_str());
   CHECK(dir.entries() == std::vector<std::string>{"m.safetensors"});
+}
+
+TEST_CASE("automatic segment refuses a FIFO at once: it reads its input twice", "[e2e][interrupt]") {
+  TempDir dir;
+  const auto fifo = dir.file("in.fifo");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  // Before, the first pass read the FIFO and the second waited for another writer forever.
+  const auto r = test::run_wavedir("segment --input " + fifo + " --out " + dir.file("out.csv"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains(fifo + ": automatic segmentation reads its input twice"));
+  CHECK_FALSE(test::file_exists(dir.file("out.csv")));
+  ::unlink(fifo.c_str());
 }
 
 TEST_CASE("clean reads a FIFO once, as it streams: the report gives it no hash", "[e2e][interrupt]") {

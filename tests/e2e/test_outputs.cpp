@@ -494,6 +494,32 @@ TEST_CASE("a run killed with SIGKILL leaves a temporary that the next run writin
   CHECK(file_exists(dir.file("notes.tmp")));
 }
 
+TEST_CASE("eval on a raw log removes the scratch folders a killed earlier eval left in TMPDIR", "[e2e][outputs]") {
+  TempDir dir;
+  const auto p = pipeline(dir);
+  const std::string tmp = dir.file("tmp");
+  fs::create_directories(tmp);
+  // What SIGKILL leaves: the scratch of a process that no longer runs (no pid is this high), beside
+  // a live process's scratch (this test's pid) and a user's folder of a similar name.
+  const std::string stale = tmp + "/wavedir-eval-99999999-AbC123", live = tmp + "/wavedir-eval-" + std::to_string(::getpid()) + "-XyZ789",
+                    user = tmp + "/wavedir-eval-notes";
+  for (const auto& d : {stale, live, user}) {
+    fs::create_directories(d);
+    dir.write(fs::relative(d, dir.path()).string() + "/c.csv", "time\n");
+  }
+  setenv("TMPDIR", tmp.c_str(), 1);
+  const auto r = run_wavedir("eval --model " + p.model + " --data " + p.raw + " --reference-dir 30 --out " + dir.file("raw.eval.json"));
+  unsetenv("TMPDIR");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(live + "/c.csv"));
+  CHECK(fs::exists(user + "/c.csv"));
+  int left = 0;  // eval's own scratch is gone too
+  for (const auto& e : fs::directory_iterator(tmp)) left += e.path().filename().string().rfind("wavedir-eval-", 0) == 0;
+  CHECK(left == 2);
+}
+
 TEST_CASE("a sweep removes the window-set and trial temporaries of a killed earlier run", "[e2e][outputs][sweep]") {
   TempDir dir;
   const auto p = pipeline(dir);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "wavedir/core/json_text.hpp"
@@ -160,6 +161,13 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
     time_ranges = load_manual_transects(manual_path);
   } else {
     result.mode = "automatic";
+    // Transects are found in a first pass and the rows written in a second: a FIFO or device
+    // would be empty (or wait for a writer forever) the second time.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(input, ec) && std::filesystem::exists(input, ec))
+      throw ConfigError(input + ": automatic segmentation reads its input twice (transects first, then rows), so it "
+                                "needs a regular file, not a FIFO or a device: write the log to a file first, or give "
+                                "the transects with --transects (read once)");
     io::CsvReader pass1(input);
     const Columns c = find_columns(pass1);
     TransectFinder finder(config);

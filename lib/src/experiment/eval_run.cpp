@@ -13,6 +13,7 @@
 #include "wavedir/data/segment.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/io/csv.hpp"
+#include "wavedir/io/output_plan.hpp"
 #include "wavedir/metrics/metric_table.hpp"
 #include "wavedir/metrics/predictions.hpp"
 #include "wavedir/models/checkpoint.hpp"
@@ -57,12 +58,31 @@ void require_feature_definition(int version, const std::string& source, const st
                        : ": use a newer wavedir"));
 }
 
+// The scratch folders are "wavedir-eval-<pid>-<random>" in the temporary folder: the pid lets a
+// later eval remove those of a process that died without its destructor (SIGKILL).
+void remove_stale_scratch(const fs::path& parent) {
+  const std::string prefix = "wavedir-eval-";
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const auto dash = name.find('-', prefix.size());
+    const std::string pid = name.substr(prefix.size(), dash == std::string::npos ? 0 : dash - prefix.size());
+    if (pid.empty() || pid.size() > 18 || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (io::process_alive(std::stol(pid)) || !it->is_directory(ec)) continue;
+    std::error_code rm;
+    fs::remove_all(it->path(), rm);
+  }
+}
+
 // A scratch folder for the intermediate clean/segment files, removed with its contents.
 struct ScratchDir {
   fs::path path;
   ScratchDir() {
-    std::string tmpl = (fs::temp_directory_path() / "wavedir-eval-XXXXXX").string();
-    if (mkdtemp(tmpl.data()) == nullptr) throw DataError("cannot create a temporary folder");
+    const fs::path parent = fs::temp_directory_path();
+    remove_stale_scratch(parent);
+    std::string tmpl = (parent / ("wavedir-eval-" + std::to_string(::getpid()) + "-XXXXXX")).string();
+    if (mkdtemp(tmpl.data()) == nullptr) throw DataError(parent.string() + ": cannot create a temporary folder");
     path = tmpl;
   }
   ~ScratchDir() {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <iterator>
+#include <new>
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
@@ -185,6 +186,9 @@ Checkpoint checkpoint_from_file(const io::SafetensorsFile& file) {
     ck.model = make_model<float>(ck.meta.model);
   } catch (const ConfigError& e) {
     throw DataError(src + ": " + e.what());
+  } catch (const std::bad_alloc&) {
+    // Within every bound, yet larger than memory: a damaged or foreign file, not a crash.
+    throw DataError(src + ": the model its metadata describes (" + ck.meta.model.dump() + ") does not fit in memory");
   }
   for (const auto& e : ck.model->parameter_table()) {
     const std::vector<float> values = file.get_f32(e.name, e.shape);

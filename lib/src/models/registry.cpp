@@ -107,11 +107,12 @@ nlohmann::json resolve_hyperparameters(const ModelType& type, const nlohmann::js
 
 namespace {
 
-Index positive_int(const nlohmann::json& config, const char* key) {
+Index positive_int(const nlohmann::json& config, const char* key, long long max) {
   if (!config.contains(key)) throw ConfigError(std::string("model config: '") + key + "' is missing");
   const auto& v = config.at(key);
-  if (!v.is_number_integer() || v.get<long long>() < 1)
-    throw ConfigError(std::string("model config: '") + key + "' must be an integer >= 1, got " + v.dump());
+  if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > max)
+    throw ConfigError(std::string("model config: '") + key + "' must be an integer from 1 to " + std::to_string(max) + ", got " +
+                      v.dump());
   return Index(v.get<long long>());
 }
 
@@ -129,8 +130,8 @@ std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t
   if (!config.is_object() || !config.contains("type") || !config.at("type").is_string())
     throw ConfigError("model config: 'type' (a string) is missing");
   const ModelType& type = find_model_type(config.at("type").get<std::string>());
-  const Index features = positive_int(config, "features");
-  const Index steps = positive_int(config, "steps");
+  const Index features = positive_int(config, "features", kMaxFeatures);
+  const Index steps = positive_int(config, "steps", kMaxSteps);
   std::unique_ptr<Model<T>> model = builder<T>(type)(features, steps, resolve_hyperparameters(type, config));
   Rng rng(seed);
   model->reset_parameters(rng);

@@ -61,6 +61,10 @@ nlohmann::json resolve_hyperparameters(const ModelType& type, const nlohmann::js
 // such as 1e12 is an error naming the key rather than an allocation failure.
 constexpr long long kMaxLayers = 32;
 constexpr long long kMaxLayerWidth = 65536;
+// The same for a model config's input shape (features per step, steps per window: window.n's
+// maximum), which a checkpoint's metadata states.
+constexpr long long kMaxFeatures = 65536;
+constexpr long long kMaxSteps = 100000;
 
 // Checks for hyperparameter declarations: a number > 0; a non-empty list of at most kMaxLayers
 // integers from 1 to kMaxLayerWidth; an odd integer.
