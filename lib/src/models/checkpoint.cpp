@@ -210,8 +210,8 @@ Checkpoint checkpoint_from_file(const io::SafetensorsFile& file) {
   // A tensor the model does not know means the file is not what its metadata claims; only a
   // training state (train/train_state.hpp) carries more, under "resume/".
   const bool train_state = file.metadata.count("resume_format") != 0;
-  for (const auto& [name, tensor] : file.tensors) {
-    (void)tensor;
+  for (const auto& entry : file.tensors) {
+    const std::string& name = entry.first;  // not a structured binding: C++17 lambdas cannot capture one
     if (train_state && name.rfind("resume/", 0) == 0) continue;
     const auto& t = ck.model->parameter_table();
     const auto& bt = ck.model->buffer_table();
