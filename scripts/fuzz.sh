@@ -5,7 +5,8 @@
 # Targets: fuzz_csv fuzz_csv_format fuzz_format fuzz_safetensors fuzz_checkpoint fuzz_config.
 # The corpora grow in build-fuzz/corpus/TARGET (seeded from the repository's fixtures, configs and
 # format files); a crash, hang (-timeout), leak or sanitizer report is kept in build-fuzz/findings/.
-# Exit status 1 when any target found something. FUZZ_JOBS sets the build's parallelism.
+# Exit status 1 when any target found something. FUZZ_JOBS sets the build's parallelism,
+# FUZZ_PARALLEL how many targets fuzz at once (default: the number of cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 src=$PWD
@@ -58,11 +59,10 @@ for fmt in "$src"/configs/formats/*.json; do
   done < <(jq -r '.sources[].file' "$fmt")
 done
 
-status=0
-for target in "${targets[@]}"; do
-  kind=${target#fuzz_}
+# run_target TARGET: fuzzes one target and writes its summary line to $build/TARGET.result.
+run_target() {
+  local target=$1 kind=${1#fuzz_} log=$build/$1.log start rc execs found artifact what
   mkdir -p "$corpus/$kind"
-  log=$build/$target.log
   start=$(date +%s)
   # -timeout: one input running longer than 10 s is a hang; -rss_limit_mb: memory that grows
   # without bound is a finding too. libFuzzer merges new inputs into the first corpus folder.
@@ -75,13 +75,31 @@ for target in "${targets[@]}"; do
   if [ -z "$execs" ]; then execs=$(grep -o '#[0-9]*' "$log" | tail -n 1 | tr -d '#'); fi
   found="nothing"
   if [ $rc -ne 0 ]; then
-    status=1
     artifact=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -n 1)
     what=$(grep -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|wavedir fuzz:|SUMMARY' "$log" || true)
     found="FINDING (exit $rc): ${what:-see $log}; input: ${artifact:-none}"
   fi
-  line="$target: ${execs:-0} executions in $(( $(date +%s) - start )) s, corpus $(find "$corpus/$kind" -type f | wc -l) inputs, found $found"
-  echo "$line"
+  echo "$target: ${execs:-0} executions in $(( $(date +%s) - start )) s, corpus $(find "$corpus/$kind" -type f | wc -l) inputs, found $found" \
+    >"$build/$target.result"
+}
+
+# FUZZ_PARALLEL targets at a time (default: one per core), each fuzzing on one core.
+parallel=${FUZZ_PARALLEL:-$(nproc)}
+running=0
+for target in "${targets[@]}"; do
+  rm -f "$build/$target.result"
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n
+    running=$((running - 1))
+  fi
+  run_target "$target" &
+  running=$((running + 1))
+done
+wait
+status=0
+for target in "${targets[@]}"; do
+  if [ -f "$build/$target.result" ]; then cat "$build/$target.result"; else echo "$target: did not run"; status=1; fi
+  grep -q 'found nothing$' "$build/$target.result" 2>/dev/null || status=1
 done
 echo "fuzz.sh: ${#targets[@]} targets, ${seconds} s each; logs in $build/*.log" >&2
 exit $status

@@ -1,8 +1,16 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
+# The test programs' own code only drives the library, which keeps its build type's flags: it is
+# compiled at -O1 (or WAVEDIR_TEST_CODE_FLAGS: .ci/run's sanitizer build gives -O0), which
+# takes a third less CPU than -O3 and computes the same (no fast-math, no FP contraction in
+# ISO C++ mode).
+set(WAVEDIR_TEST_CODE_FLAGS "-O1" CACHE STRING "Optimization of the test programs' own code (the library is not affected)")
+add_library(wavedir_test_code_flags INTERFACE)
+target_compile_options(wavedir_test_code_flags INTERFACE ${WAVEDIR_TEST_CODE_FLAGS})
+
 add_library(wavedir_catch_main OBJECT catch_main.cpp)
-target_link_libraries(wavedir_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(wavedir_catch_main PUBLIC Catch2::Catch2 PRIVATE wavedir_test_code_flags)
 
 # The CLI the e2e tests run. In a cross build (cmake/toolchain-aarch64.cmake) the tests run
 # under CMAKE_CROSSCOMPILING_EMULATOR, and so must the CLI they start: a script that runs it there.
@@ -18,7 +26,7 @@ endif()
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(wavedir_test_support STATIC ${support_sources})
 target_include_directories(wavedir_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(wavedir_test_support PUBLIC wavedir_core Catch2::Catch2 PRIVATE wavedir_warnings)
+target_link_libraries(wavedir_test_support PUBLIC wavedir_core Catch2::Catch2 PRIVATE wavedir_warnings wavedir_test_code_flags)
 target_compile_definitions(wavedir_test_support PUBLIC
   WAVEDIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WAVEDIR_BINARY="${wavedir_test_binary}")
@@ -32,7 +40,8 @@ function(wavedir_test_area area link_target)
     return()
   endif()
   add_executable(test_${area} ${sources} $<TARGET_OBJECTS:wavedir_catch_main>)
-  target_link_libraries(test_${area} PRIVATE ${link_target} wavedir_test_support Catch2::Catch2 wavedir_warnings)
+  target_link_libraries(test_${area} PRIVATE ${link_target} wavedir_test_support Catch2::Catch2 wavedir_warnings
+                        wavedir_test_code_flags)
   catch_discover_tests(test_${area} TEST_SPEC "~[slow]" TEST_PREFIX "${area}: "
     PROPERTIES LABELS fast)
   # Only areas that have slow tests get the second discovery (an empty one warns at build time).

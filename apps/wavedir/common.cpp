@@ -80,6 +80,9 @@ OutputDir::~OutputDir() {
   }
 }
 
-void print_result(const nlohmann::json& result) { std::cout << result.dump(2) << std::endl; }
+// A path that is not UTF-8 (legal on Linux) is printed with U+FFFD, as in the report file.
+void print_result(const nlohmann::json& result) {
+  std::cout << result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+}
 
 }  // namespace wavedir::app

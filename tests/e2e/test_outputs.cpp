@@ -88,7 +88,7 @@ std::string write_sbg_folder(const TempDir& dir, const std::string& name) {
     for (const auto& f : fields) os << "\t" << f.unit;
     os << "\n";
     for (const auto& row : rows) {
-      char stamp[16];
+      char stamp[24];
       std::snprintf(stamp, sizeof stamp, "%10lld", static_cast<long long>(std::llround(row[0] * 1e6)) + 1000000LL);
       os << stamp << "\t0";
       for (const auto& f : fields) {

@@ -271,7 +271,17 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
         problems.push_back({o.source, pointer, e.detail()});
         continue;
       }
-      value = text;  // bare words are strings: --set window.features=body
+      // Bare words are strings (--set window.features=body); JSON holds only UTF-8 text, and a
+      // string it cannot write would fail far from here, in an error message or a report.
+      try {
+        (void)Json(text).dump();
+      } catch (const Json::type_error&) {
+        std::string pointer;
+        for (const auto& part : path) pointer += "/" + part;
+        problems.push_back({o.source, pointer, "the value is not valid UTF-8 text"});
+        continue;
+      }
+      value = text;
     }
     Json one = Json::object();
     *nested_slot(one, path) = value;
