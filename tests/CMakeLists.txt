@@ -42,7 +42,10 @@ function(wavedir_test_area area link_target)
   add_executable(test_${area} ${sources} $<TARGET_OBJECTS:wavedir_catch_main>)
   target_link_libraries(test_${area} PRIVATE ${link_target} wavedir_test_support Catch2::Catch2 wavedir_warnings
                         wavedir_test_code_flags)
-  catch_discover_tests(test_${area} TEST_SPEC "~[slow]" TEST_PREFIX "${area}: "
+  # -w NoTests: a ctest entry that matches no test case fails instead of passing with nothing run
+  # (a test name holding ';' is split in two by CMake, and unbalanced [ ] join two names: each
+  # matched nothing, silently).
+  catch_discover_tests(test_${area} TEST_SPEC "~[slow]" TEST_PREFIX "${area}: " EXTRA_ARGS -w NoTests
     PROPERTIES LABELS fast)
   # Only areas that have slow tests get the second discovery (an empty one warns at build time).
   set(has_slow FALSE)
@@ -53,7 +56,7 @@ function(wavedir_test_area area link_target)
     endif()
   endforeach()
   if(has_slow)
-    catch_discover_tests(test_${area} TEST_SPEC "[slow]" TEST_PREFIX "${area}: "
+    catch_discover_tests(test_${area} TEST_SPEC "[slow]" TEST_PREFIX "${area}: " EXTRA_ARGS -w NoTests
       PROPERTIES LABELS slow)
   endif()
 endfunction()

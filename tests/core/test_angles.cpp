@@ -4,7 +4,7 @@
 
 using namespace wavedir;
 
-TEST_CASE("wrap_pi maps into (-pi, pi]", "[angles]") {
+TEST_CASE("wrap_pi maps into -pi (excluded) to pi (included)", "[angles]") {
   CHECK(wrap_pi(0.0) == Approx(0.0));
   CHECK(wrap_pi(kPi) == Approx(kPi));
   CHECK(wrap_pi(-kPi) == Approx(kPi));  // -pi is represented as +pi
@@ -13,7 +13,7 @@ TEST_CASE("wrap_pi maps into (-pi, pi]", "[angles]") {
   CHECK(wrap_pi(10 * kPi + 0.25) == Approx(0.25));
 }
 
-TEST_CASE("wrap360 maps into [0, 360)", "[angles]") {
+TEST_CASE("wrap360 maps into 0 (included) to 360 (excluded)", "[angles]") {
   CHECK(wrap360(360.0) == Approx(0.0));
   CHECK(wrap360(-10.0) == Approx(350.0));
   CHECK(wrap360(725.0) == Approx(5.0));

@@ -89,7 +89,7 @@ TEST_CASE("check: a worse angular score beyond tolerance exits 1 and names the m
   CHECK(Json::parse(wavedir::test::read_text(dir.file("diff.json")))["results"]["verdict"] == "regression");
 }
 
-TEST_CASE("check: within tolerance exits 0; an improvement is reported, exit 1 with --strict", "[e2e][check]") {
+TEST_CASE("check: within tolerance exits 0, and an improvement is reported, exit 1 with --strict", "[e2e][check]") {
   TempDir dir;
   const auto base = dir.write("base.json", eval_report(10.0).dump());
   const auto within = dir.write("within.json", eval_report(10.2).dump());
@@ -135,7 +135,7 @@ TEST_CASE("check: rows missing from a compare report are findings, new rows note
   CHECK(out["results"]["counts"]["new"] == 1);
 }
 
-TEST_CASE("check: sweep rows are matched by their params; a grid point missing is a regression", "[e2e][check]") {
+TEST_CASE("check: sweep rows are matched by their params, and a grid point missing is a regression", "[e2e][check]") {
   TempDir dir;
   auto sweep = [](const std::vector<std::pair<double, double>>& points) {
     Json r = envelope("sweep");

@@ -100,7 +100,7 @@ std::string model_file(const TempDir& dir) {
 
 }  // namespace
 
-TEST_CASE("predict: a line per row after the first window; bad line, gap and rest each restart it once", "[e2e][predict]") {
+TEST_CASE("predict: a line per row after the first window, and bad line, gap and rest each restart it once", "[e2e][predict]") {
   TempDir dir;
   const auto model = model_file(dir);
   const auto log = events_log();
@@ -256,7 +256,7 @@ TEST_CASE("predict and eval --causal give the same numbers on a log", "[e2e][pre
         Approx(rad_to_deg(std::sqrt(sum_sq / static_cast<double>(steady.size())))).epsilon(1e-9));
 }
 
-TEST_CASE("predict: a log with a fix gives its lat, lon; the report names the columns", "[e2e][predict]") {
+TEST_CASE("predict: a log with a fix gives its lat, lon, and the report names the columns", "[e2e][predict]") {
   TempDir dir;
   const auto model = model_file(dir);
   std::string text = test::stream_csv_header();

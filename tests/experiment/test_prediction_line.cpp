@@ -69,7 +69,7 @@ TEST_CASE("prediction line: north_m, east_m after the predictions columns, stead
   CHECK(c[11] == "1");
 }
 
-TEST_CASE("prediction line: lat, lon with a fix; no truth and not steady leave empty cells", "[predict]") {
+TEST_CASE("prediction line: lat, lon with a fix, and no truth and not steady leave empty cells", "[predict]") {
   const std::vector<std::string> position = {"lat", "lon"};
   experiment::PredictionLine line(position);
   auto e = estimate();

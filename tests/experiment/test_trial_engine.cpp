@@ -150,7 +150,7 @@ TEST_CASE("shards split the plan and a merge run reuses every shard's trials", "
   CHECK_THROWS_AS(run_trials(specs(), o, merge.fn()), wavedir::ConfigError);
 }
 
-TEST_CASE("a failed trial is kept apart; a thrown error stops the run", "[trial_engine]") {
+TEST_CASE("a failed trial is kept apart, and a thrown error stops the run", "[trial_engine]") {
   TempDir dir;
   const RunTrial failing = [](const TrialSpec& spec, const std::function<void()>&) {
     TrialOutcome out;

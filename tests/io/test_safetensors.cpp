@@ -153,7 +153,7 @@ TEST_CASE("safetensors refuses a header number beyond a double, naming the file 
         "w.safetensors: header: /x: number -1e999 is out of range (beyond a double)");
 }
 
-TEST_CASE("safetensors load names an unreadable path; a failed save leaves no file", "[io][safetensors]") {
+TEST_CASE("safetensors load names an unreadable path, and a failed save leaves no file", "[io][safetensors]") {
   TempDir dir;
   CHECK_THROWS_WITH(SafetensorsFile::load(dir.file("none.safetensors")), Catch::StartsWith(dir.file("none.safetensors") + ": cannot open"));
   SafetensorsFile file;

@@ -34,7 +34,7 @@ TEST_CASE("LOS guidance: on the path, off to starboard, leg switching, looping",
   CHECK(rad_to_deg(g.leg_heading(2)) == Approx(-135.0));
 }
 
-TEST_CASE("routes: transects follow their headings; every flower petal passes the centre", "[sim][autopilot]") {
+TEST_CASE("routes: transects follow their headings, and every flower petal passes the centre", "[sim][autopilot]") {
   TransectRoute t;
   t.headings_deg = {0, 90, 225};
   t.leg_length_m = 10;

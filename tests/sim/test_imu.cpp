@@ -38,7 +38,7 @@ TEST_CASE("quaternion and Euler angles are one rotation (Hamilton, w first, body
   }
 }
 
-TEST_CASE("specific force: level at rest (0, 0, -g); bow up by theta gives +g sin theta on x", "[sim][imu]") {
+TEST_CASE("specific force: level at rest (0, 0, -g), and bow up by theta gives +g sin theta on x", "[sim][imu]") {
   VehicleState s;
   VehicleRates r;
   const MagneticField field{0.0, deg_to_rad(63.5), 1.0};

@@ -122,7 +122,7 @@ TEST_CASE("quaternion: continuous as yaw crosses 180 deg (the sign of the previo
   CHECK(worst < 0.05);
 }
 
-TEST_CASE("sensor presets: the same seed gives the same motion; their difference is the sensor error alone",
+TEST_CASE("sensor presets: the same seed gives the same motion, and their difference is the sensor error alone",
           "[sim][sensors][simulate]") {
   auto run = [](const std::string& preset, double scale, bool hold_mag) {
     nlohmann::json j = {{"seed", 3},

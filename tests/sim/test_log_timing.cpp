@@ -12,7 +12,7 @@
 using namespace wavedir;
 using namespace wavedir::sim;
 
-TEST_CASE("log timing: no loss and no jitter is the nominal grid; losing every row keeps the ends", "[sim]") {
+TEST_CASE("log timing: no loss and no jitter is the nominal grid, and losing every row keeps the ends", "[sim]") {
   const LogTiming exact(Rng(1), 10000, 40.0, 0.0, 0.0);
   CHECK(exact.kept() == 10000);
   CHECK(exact.dropped().empty());

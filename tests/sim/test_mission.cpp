@@ -50,7 +50,7 @@ TEST_CASE("at rest in calm water, level: accel mean (0, 0, -9.81), gyro mean 0, 
   }
 }
 
-TEST_CASE("kinematic consistency: integrated specific force gives the logged velocity; quaternion = Euler",
+TEST_CASE("kinematic consistency: integrated specific force gives the logged velocity, and quaternion = Euler",
           "[sim][mission]") {
   SimConfig c = test::quiet_config();
   TrajectorySpec spec = test::straight(30.0, 1.2, 40.0);

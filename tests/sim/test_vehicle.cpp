@@ -33,7 +33,7 @@ TEST_CASE("vehicle at rest in calm water stays at rest", "[sim][vehicle]") {
   CHECK(e.yaw == 1.0);
 }
 
-TEST_CASE("surge: constant thrust reaches the drag balance; Nomoto: full command gives the max turn rate",
+TEST_CASE("surge: constant thrust reaches the drag balance, and Nomoto: full command gives the max turn rate",
           "[sim][vehicle]") {
   const VehicleParams p;
   // 10 u + 12 u^2 = 42 N  ->  u = (-10 + sqrt(100 + 4 * 12 * 42)) / 24 = 1.5 m/s.

@@ -41,7 +41,7 @@ std::vector<float> batch_forward(const train::Predictor& p) {
 
 }  // namespace
 
-TEST_CASE("predictor: no estimate before the window is full; row t is estimated from rows t-n+1..t-1", "[predict]") {
+TEST_CASE("predictor: no estimate before the window is full, and row t is estimated from rows t-n+1..t-1", "[predict]") {
   Harness h;
   std::vector<std::vector<double>> rows;
   for (int i = 0; i < kN; ++i) rows.push_back(stream_log_row(i * kDt, 0.4, 1.0));
@@ -141,7 +141,7 @@ TEST_CASE("predictor: a bad line, a gap, a spike and a stationary stretch each r
   CHECK(h.p.resets() == 5);
 }
 
-TEST_CASE("predictor: steady over straight runs, not in a turn or slow; smoothing averages the run's steady estimates", "[predict]") {
+TEST_CASE("predictor: steady over straight runs, not in a turn or slow, and smoothing averages the run's steady estimates", "[predict]") {
   // Without the spike test: a trailing median/MAD test flags the first rows of a turn this fast
   // (docs/predict.md); here only the steady rule is under test.
   Harness h({{"type", "lstm"}}, kN, {{"spike", {{"channels", nlohmann::json::array()}}}});
