@@ -2,10 +2,9 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # The test programs' own code only drives the library, which keeps its build type's flags: it is
-# compiled at -O1 (or WAVEDIR_TEST_CODE_FLAGS: .ci/run's sanitizer build gives -O0), which
-# takes a third less CPU than -O3 and computes the same (no fast-math, no FP contraction in
-# ISO C++ mode).
-set(WAVEDIR_TEST_CODE_FLAGS "-O1" CACHE STRING "Optimization of the test programs' own code (the library is not affected)")
+# compiled at -O0 (or WAVEDIR_TEST_CODE_FLAGS), which takes half the CPU of -O3 and computes the
+# same (no fast-math, no FP contraction in ISO C++ mode).
+set(WAVEDIR_TEST_CODE_FLAGS "-O0" CACHE STRING "Optimization of the test programs' own code (the library is not affected)")
 add_library(wavedir_test_code_flags INTERFACE)
 target_compile_options(wavedir_test_code_flags INTERFACE ${WAVEDIR_TEST_CODE_FLAGS})
 
