@@ -158,6 +158,26 @@ std::vector<std::string> changed(const std::map<std::string, std::string>& befor
   return names;
 }
 
+// A command line refused before any work, and what its error must say.
+struct Refusal {
+  std::string args, message;
+};
+
+// Each refusal exits 2 with its message, prints no result and leaves every file under `root`
+// as it was: nothing written, nothing removed.
+void check_refused(const std::string& root, const std::vector<Refusal>& refusals) {
+  for (const auto& c : refusals) {
+    INFO(c.args);
+    const auto before = snapshot(root);
+    const auto r = run_wavedir(c.args);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.message));
+    CHECK(r.out.empty());
+    CHECK(changed(before, snapshot(root)).empty());
+  }
+}
+
 // The comma-separated fields of a line.
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> fields(1);
@@ -197,10 +217,7 @@ TEST_CASE("every command refuses an output that is one of its inputs, exit 2 bef
   const std::string dotted = dir.path() + "/./win/../raw.csv";
   const std::string body_model = " --set 'train.model={\"type\": \"lstm\", \"hidden\": 4, \"layers\": 1}' --set train.epochs=1";
 
-  struct Case {
-    std::string args, message;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<Refusal> cases = {
       {"clean --input " + p.raw + " --out " + dir.file("o.csv") + " --report " + p.raw,
        "--report " + p.raw + " is the same file as --input " + p.raw},
       {"clean --input " + p.raw + " --out " + dir.file("o.csv") + " --report " + dir.file("o.csv"),
@@ -241,26 +258,14 @@ TEST_CASE("every command refuses an output that is one of its inputs, exit 2 bef
       {"check --new " + clean_report + " --baseline " + clean_report + " --out " + clean_report,
        "--out " + clean_report + " is the same file as --new " + clean_report},
   };
-  for (const auto& c : cases) {
-    INFO(c.args);
-    const auto before = snapshot(dir.path());
-    const auto r = run_wavedir(c.args);
-    INFO(r.err);
-    CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Catch::Contains(c.message));
-    CHECK(r.out.empty());
-    CHECK(changed(before, snapshot(dir.path())).empty());
-  }
+  check_refused(dir.path(), cases);
 }
 
 TEST_CASE("a failed command leaves none of its outputs: every place is checked before any work", "[e2e][outputs]") {
   TempDir dir;
   const auto p = pipeline(dir);
   const std::string model = " --set 'train.model={\"type\": \"lstm\", \"hidden\": 4, \"layers\": 1}' --set train.epochs=1";
-  struct Case {
-    std::string args, message;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<Refusal> cases = {
       // The report's folder is missing: before, clean wrote out.csv and then failed.
       {"clean --input " + p.raw + " --out " + dir.file("out.csv") + " --report " + dir.file("nodir/r.json"),
        "--report " + dir.file("nodir/r.json") + ": the folder " + dir.file("nodir") + " does not exist"},
@@ -285,15 +290,7 @@ TEST_CASE("a failed command leaves none of its outputs: every place is checked b
       {"simulate --config " + source_path("configs/sim/pool-small.json") + " --out " + p.raw + "/sim",
        "--out " + p.raw + "/sim: cannot be created"},
   };
-  for (const auto& c : cases) {
-    INFO(c.args);
-    const auto before = snapshot(dir.path());
-    const auto r = run_wavedir(c.args);
-    INFO(r.err);
-    CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Catch::Contains(c.message));
-    CHECK(changed(before, snapshot(dir.path())).empty());
-  }
+  check_refused(dir.path(), cases);
 
   // Zero training windows: exit 1 before training, no checkpoint (incomplete or not).
   wavedir::data::WindowSet empty;
