@@ -196,6 +196,11 @@ def eval_reference(report):
     return report.get("config", {}).get("eval", {}).get("reference_dir_deg")
 
 
+def is_predict_output(p):
+    """predict's lines end with `steady` (docs/predict.md); eval's predictions CSV has no such column."""
+    return "steady" in p
+
+
 def plot_eval_direction(p, report, args):
     plt = pyplot()
     t, breaks = elapsed_time(p["time"])
@@ -205,8 +210,16 @@ def plot_eval_direction(p, report, args):
     reference = eval_reference(report)
     has_truth = np.isfinite(true_dir).any()
     center = reference if reference is not None else circular_mean_deg(true_dir if has_truth else pred)
-    fig, ax = plt.subplots(figsize=(8.0, 3.8), dpi=100)
-    ax.plot(*break_jumps(t, around(pred, center), breaks), lw=0.5, alpha=0.5, color="tab:blue", label="estimate")
+    predict = is_predict_output(p)
+    # An estimate that is not steady comes from a window outside the training distribution
+    # (docs/predict.md): drawn as faded grey dots, not as part of the estimate's line.
+    steady = p["steady"] == 1 if predict else np.ones(pred.size, dtype=bool)
+    fig, ax = plt.subplots(figsize=(8.0, 4.2), dpi=100)
+    ax.plot(*break_jumps(t, around(np.where(steady, pred, np.nan), center), breaks), lw=0.5, alpha=0.6,
+            color="tab:blue", label="estimate, steady" if predict else "estimate")
+    if (~steady).any():
+        ax.plot(t[~steady], around(pred[~steady], center), ".", ms=2, color="0.6", alpha=0.6,
+                label="estimate, not steady (outside training)")
     if np.isfinite(smooth).any():
         window = report.get("config", {}).get("eval", {}).get("smooth_s") if report else None
         label = f"trailing circular mean ({window:g} s)" if window else "trailing circular mean"
@@ -216,10 +229,13 @@ def plot_eval_direction(p, report, args):
     if reference is not None:
         ax.axhline(around(reference, center), color="tab:red", lw=1.0, ls=":", label=f"reference {reference:g}")
     degree_ticks(ax, center)
-    ax.set_xlabel("time (s; test logs laid end to end)")
+    # predict streams one log and writes its time as logged; eval's rows are test logs (or
+    # windows) one after the other, each log's time restarting.
+    ax.set_xlabel("time since predict's first estimate (s)" if predict else "time (s; test logs laid end to end)")
     ax.set_ylabel(f"wave direction (deg, {CONVENTION})")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="lower right")
+    # Above the axes: a direction series can fill the whole +- 180 band, so no corner is free.
+    ax.legend(fontsize=8, loc="lower left", bbox_to_anchor=(0.0, 1.01), ncol=3, frameon=False, borderaxespad=0.0)
     fig.tight_layout()
     return save(fig, args.out, "eval_direction", args.svg)
 
@@ -260,18 +276,67 @@ def plot_eval_sectors(report, args):
     score = np.array([s["angular_score_deg"] if s["angular_score_deg"] is not None else np.nan for s in sectors])
     ax.bar(centers, np.nan_to_num(score), width=widths * 0.95, alpha=0.7, edgecolor="black", lw=0.5)
     top = np.nanmax(score) if np.isfinite(score).any() else 1.0
-    for c, v in zip(centers, score):
+    # Each sector's score with its sample count: a score over a handful of samples says little.
+    for c, v, s in zip(centers, score, sectors):
+        count = f"n={s['samples']}" if "samples" in s else ""
         if np.isfinite(v):
-            ax.annotate(f"{v:.1f}", (c, v + 0.04 * top), fontsize=7, ha="center")
+            ax.annotate(f"{v:.1f}\n{count}".strip(), (c, v + 0.04 * top), fontsize=7, ha="center", va="bottom")
+        elif count:
+            ax.annotate(count, (c, 0.15 * top), fontsize=7, ha="center", va="center", color="0.4")
+    ax.set_ylim(0.0, 1.3 * top)  # room for the labels above the longest bar
+    ax.set_rlabel_position(22.5)  # the radial scale on a sector boundary, between two bars
+    ax.tick_params(axis="y", labelsize=7, labelcolor="0.4")
     ax.set_xticks(np.radians([0, 90, 180, 270]))
     ax.set_xticklabels(["bow\n(rel 0)", "starboard\n(rel -90)", "stern\n(rel 180)", "port\n(rel 90)"], fontsize=8)
-    ax.set_title("angular score (deg) by the side the waves come from\n(empty sectors had no samples)", fontsize=9)
+    ax.set_title("angular score (deg) by the side the waves come from\n(n: the samples in the sector)", fontsize=9)
     fig.tight_layout()
     return save(fig, args.out, "eval_sectors", args.svg)
 
 
+def format_lat_lon(lat, lon):
+    """'48.40000° N, 4.50000° W': five decimals are about a metre, the resolution of a fix."""
+    lon = float(wrap180(lon))
+    return f"{abs(lat):.5f}° {'N' if lat >= 0 else 'S'}, {abs(lon):.5f}° {'E' if lon >= 0 else 'W'}"
+
+
+def srgb_to_linear(c):
+    c = np.asarray(c, dtype=float)
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def linear_to_srgb(c):
+    c = np.clip(np.asarray(c, dtype=float), 0.0, 1.0)
+    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
+
+
+def relative_luminance(rgb):
+    """WCAG 2 relative luminance of sRGB colours (rows of r, g, b in [0, 1]): 0 black, 1 white."""
+    lin = srgb_to_linear(rgb)
+    return lin[..., 0] * 0.2126 + lin[..., 1] * 0.7152 + lin[..., 2] * 0.0722
+
+
+# The direction colour map: the hue circle (red, yellow, green, cyan, blue, magenta, red) with every
+# colour brought to one luminance, 0.16 (CIE L* 47). It is cyclic (0 and 360 are the same red), has
+# a contrast of 5:1 with the white background everywhere (twilight's 0/360 has 1.4:1, nearly
+# white) and no lightness step that would draw a false edge.
+DIRECTION_LUMINANCE = 0.16
+
+
+def direction_cmap():
+    from matplotlib.colors import ListedColormap, hsv_to_rgb
+    hue = np.linspace(0.0, 1.0, 360)
+    lin = srgb_to_linear(hsv_to_rgb(np.stack([hue, np.ones_like(hue), np.ones_like(hue)], axis=1)))
+    lum = relative_luminance(linear_to_srgb(lin))[:, None]
+    # Luminance is linear in linear RGB: darken the light hues by scaling, lighten the dark ones
+    # (blue) by mixing in white, each exactly to the target.
+    darker = lin * (DIRECTION_LUMINANCE / lum)
+    lighter = lin + (DIRECTION_LUMINANCE - lum) / (1.0 - lum) * (1.0 - lin)
+    return ListedColormap(linear_to_srgb(np.where(lum > DIRECTION_LUMINANCE, darker, lighter)), name="direction")
+
+
 def plot_eval_track(p, args):
     plt = pyplot()
+    title = None
     if "lat" in p and "lon" in p:
         # Metres from the first fix (a local flat earth), readable where degrees would need offsets.
         ok = np.isfinite(p["lat"]) & np.isfinite(p["lon"])
@@ -280,19 +345,20 @@ def plot_eval_track(p, args):
         lat0, lon0 = p["lat"][ok][0], p["lon"][ok][0]
         x = EARTH_RADIUS_M * math.cos(math.radians(lat0)) * np.radians(wrap180(p["lon"] - lon0))
         y = EARTH_RADIUS_M * np.radians(p["lat"] - lat0)
-        xlabel = f"east of {lat0:.5f} N, {lon0:.5f} E (m)"
-        ylabel = "north (m)"
+        title = f"metres from the first fix, {format_lat_lon(lat0, lon0)}"
     elif "north_m" in p and "east_m" in p:
-        x, y, xlabel, ylabel = p["east_m"], p["north_m"], "east (m)", "north (m)"
+        x, y = p["east_m"], p["north_m"]
     else:
         return None
     fig, ax = plt.subplots(figsize=(5.6, 4.6), dpi=100)
     # Direction is circular: a cyclic colour map, so 359 and 1 look alike.
-    sc = ax.scatter(x, y, c=wrap360(p["wave_dir_pred_deg"]), cmap="twilight", vmin=0, vmax=360, s=3, lw=0)
+    sc = ax.scatter(x, y, c=wrap360(p["wave_dir_pred_deg"]), cmap=direction_cmap(), vmin=0, vmax=360, s=3, lw=0)
     cb = fig.colorbar(sc, ax=ax, ticks=np.arange(0, 361, 90))
     cb.set_label(f"estimated wave direction (deg, {CONVENTION})", fontsize=8)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
+    ax.set_xlabel("east (m)")
+    ax.set_ylabel("north (m)")
+    if title:
+        ax.set_title(title, fontsize=9)
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -314,28 +380,52 @@ def plot_eval(args):
 COMPARE_METRICS = [("angular_score_deg", "angular score (deg)"), ("mape_pct", "MAPE (%)")]
 
 
+def plain_log_ticks(ax, low, high):
+    """Ticks of a log y axis labelled as plain numbers (20, 50, 100, not 2x10^1): 1, 2, 5 per
+    decade (1, 2, 3, 5 under a decade, 1 over three decades), no labels on the minor ticks."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+    decades = math.log10(high / low)
+    subs = (1.0,) if decades > 3 else (1.0, 2.0, 5.0) if decades > 1 else (1.0, 2.0, 3.0, 5.0)
+    ax.yaxis.set_major_locator(LogLocator(base=10.0, subs=subs))
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_locator(LogLocator(base=10.0, subs=np.arange(1.0, 10.0)))
+    ax.yaxis.set_minor_formatter(NullFormatter())
+
+
 def plot_compare(args):
+    """Points at the mean over seeds with +- one standard deviation, each seed a dot beside it,
+    on a log axis: the rows of a Table III span decades (models near 0.3 deg, the constant
+    predictor near 100), and on a log axis a bar's length would mean nothing (docs/figures.md)."""
     plt = pyplot()
     report = load_json(args.report)
     table = report["results"]["table"]
     trained = [r for r in table if not r.get("training_free")]
     free = [r for r in table if r.get("training_free")]
     res = report["results"]
-    fig, axes = plt.subplots(1, len(COMPARE_METRICS), figsize=(10.0, 4.2), dpi=100)
+    fig, axes = plt.subplots(1, len(COMPARE_METRICS), figsize=(10.0, 4.4), dpi=100)
     for ax, (key, label) in zip(axes, COMPARE_METRICS):
         means = np.array([r["metrics"][key]["mean"] if r["metrics"][key]["mean"] is not None else np.nan for r in trained])
         stds = np.array([r["metrics"][key]["std"] or 0.0 for r in trained])
+        seeds = [[v for v in r["metrics"][key]["values"] if v is not None] for r in trained]
         xs = np.arange(len(trained))
-        ax.bar(xs, means, yerr=stds, capsize=3, alpha=0.75, color="tab:blue", label="mean +- std over seeds")
-        for x, r in zip(xs, trained):
-            values = [v for v in r["metrics"][key]["values"] if v is not None]
-            ax.plot([x] * len(values), values, "k.", ms=3)
-        ax.set_yscale("log")
-        finite = means[np.isfinite(means) & (means > 0)]
-        low = finite.min() / 3 if finite.size else 1e-3
-        shown = [v for v in list(means + stds) + [r["metrics"][key]["mean"] for r in free]
+        drawn = [v for v in list(means) + [v for s in seeds for v in s] if np.isfinite(v) and v > 0]
+        low = min(drawn) / 2 if drawn else 1e-3
+        # The lower error bar stops at the axis when mean - std is not positive.
+        lower = np.minimum(stds, np.maximum(means - low, 0.0))
+        ax.errorbar(xs, means, yerr=[lower, stds], fmt="o", ms=6, capsize=4, color="tab:blue", zorder=3,
+                    label="mean +- std over seeds")
+        for x, m in zip(xs, means):
+            if np.isfinite(m):
+                ax.annotate(f"{m:.3g}", (x, m), xytext=(-8, 0), textcoords="offset points", ha="right", va="center",
+                            fontsize=7)
+        for i, (x, values) in enumerate(zip(xs, seeds)):
+            ax.plot([x + 0.2] * len(values), values, "k.", ms=3, label="one seed" if i == 0 else None)
+        shown = [v for v in list(means + stds) + drawn + [r["metrics"][key]["mean"] for r in free]
                  if v is not None and np.isfinite(v) and v >= low]
-        ax.set_ylim(low, max(shown) * 1.6 if shown else None)
+        high = max(shown) * 1.6 if shown else 10 * low
+        ax.set_yscale("log")
+        ax.set_ylim(low, high)
+        plain_log_ticks(ax, low, high)
         below = []
         for r, style in zip(free, ["--", ":", "-.", "-"]):
             v = r["metrics"][key]["mean"]
@@ -349,11 +439,16 @@ def plot_compare(args):
             ax.text(0.02, 0.02, "below the axis: " + "; ".join(below), transform=ax.transAxes, fontsize=7)
         ax.set_xticks(xs)
         ax.set_xticklabels([r["label"] for r in trained], rotation=30, ha="right", fontsize=8)
+        ax.set_xlim(-0.6, len(trained) - 0.4)
         ax.set_ylabel(label + ", log scale")
         ax.grid(alpha=0.3, axis="y", which="both")
-        ax.legend(fontsize=7, loc="upper left")
+        # The model entries first, then the training-free lines; above the axes, clear of the data.
+        handles, labels = ax.get_legend_handles_labels()
+        order = sorted(range(len(labels)), key=lambda i: (labels[i] != "mean +- std over seeds", labels[i] != "one seed"))
+        ax.legend([handles[i] for i in order], [labels[i] for i in order], fontsize=7, loc="lower left",
+                  bbox_to_anchor=(0.0, 1.01), ncol=2, frameon=False, borderaxespad=0.0)
     split = res.get("split", {}).get("method", "?")
-    fig.suptitle(f"features \"{res.get('features', '?')}\", {split} split, {len(res.get('seeds', []))} seeds, "
+    fig.suptitle(f"features \"{res.get('features', '?')}\", {split} split, {len(res.get('seeds', []))} seed{'' if len(res.get('seeds', [])) == 1 else 's'}, "
                  f"{res.get('windows', {}).get('test', '?')} test windows", fontsize=10)
     fig.tight_layout()
     return [save(fig, args.out, "compare", args.svg)]
