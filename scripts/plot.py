@@ -9,14 +9,16 @@ clockwise from north, in degrees (docs/design.md §1).
       train_loss.png: training and validation loss per epoch.
   plot.py eval PREDICTIONS.csv [--report EVAL.json] --out DIR
       eval_direction.png: estimated absolute direction over time, its trailing circular moving
-        average, and the truth (from the log) or the reference direction (from the report);
+        average, and the truth (from the log) or the reference direction (from the report); on
+        predict's output (a `steady` column) the unsteady estimates as grey dots;
       eval_scatter.png: predicted against true relative direction, -180 to 180;
-      eval_sectors.png: angular score by relative-direction sector, a polar plot (needs --report);
+      eval_sectors.png: angular score and sample count by relative-direction sector, a polar plot
+        (needs --report);
       eval_track.png: the vehicle's track coloured by the estimated direction (needs the lat/lon
         or north_m/east_m columns eval writes when the data has a position).
   plot.py compare COMPARE.json --out DIR
-      compare.png: the Table III metrics per model (mean over seeds, the seeds as dots, +- one
-        standard deviation), the training-free rows as lines.
+      compare.png: the Table III metrics per model on a log axis (a point at the mean over seeds
+        with +- one standard deviation, the seeds as dots), the training-free rows as lines.
   plot.py noise STUDY.json --out DIR
       noise.png: angular score against the sensor noise scale (scripts/noise_study.sh); prints
         the Markdown table of the same numbers.
