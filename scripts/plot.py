@@ -311,10 +311,14 @@ def linear_to_srgb(c):
     return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
 
 
+def linear_luminance(lin):
+    """Luminance of linear-light RGB rows: 0 black, 1 white."""
+    return lin[..., 0] * 0.2126 + lin[..., 1] * 0.7152 + lin[..., 2] * 0.0722
+
+
 def relative_luminance(rgb):
     """WCAG 2 relative luminance of sRGB colours (rows of r, g, b in [0, 1]): 0 black, 1 white."""
-    lin = srgb_to_linear(rgb)
-    return lin[..., 0] * 0.2126 + lin[..., 1] * 0.7152 + lin[..., 2] * 0.0722
+    return linear_luminance(srgb_to_linear(rgb))
 
 
 # The direction colour map: the hue circle (red, yellow, green, cyan, blue, magenta, red) with every
@@ -328,7 +332,7 @@ def direction_cmap():
     from matplotlib.colors import ListedColormap, hsv_to_rgb
     hue = np.linspace(0.0, 1.0, 360)
     lin = srgb_to_linear(hsv_to_rgb(np.stack([hue, np.ones_like(hue), np.ones_like(hue)], axis=1)))
-    lum = relative_luminance(linear_to_srgb(lin))[:, None]
+    lum = linear_luminance(lin)[:, None]
     # Luminance is linear in linear RGB: darken the light hues by scaling, lighten the dark ones
     # (blue) by mixing in white, each exactly to the target.
     darker = lin * (DIRECTION_LUMINANCE / lum)
@@ -354,7 +358,15 @@ def plot_eval_track(p, args):
         return None
     fig, ax = plt.subplots(figsize=(5.6, 4.6), dpi=100)
     # Direction is circular: a cyclic colour map, so 359 and 1 look alike.
-    sc = ax.scatter(x, y, c=wrap360(p["wave_dir_pred_deg"]), cmap=direction_cmap(), vmin=0, vmax=360, s=3, lw=0)
+    # predict's unsteady estimates (outside the training distribution) as light grey, as in
+    # eval_direction.png: the track stays whole, the colour is only where the estimate is steady.
+    steady = p["steady"] == 1 if is_predict_output(p) else np.ones(x.size, dtype=bool)
+    if (~steady).any():
+        ax.scatter(x[~steady], y[~steady], color="0.75", s=3, lw=0, label="estimate not steady")
+        ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(0.0, 1.06), frameon=False, borderaxespad=0.0,
+                  markerscale=3)
+    sc = ax.scatter(x[steady], y[steady], c=wrap360(p["wave_dir_pred_deg"][steady]), cmap=direction_cmap(), vmin=0,
+                    vmax=360, s=3, lw=0)
     cb = fig.colorbar(sc, ax=ax, ticks=np.arange(0, 361, 90))
     cb.set_label(f"estimated wave direction (deg, {CONVENTION})", fontsize=8)
     ax.set_xlabel("east (m)")

@@ -240,6 +240,14 @@ for csv_path, kind in [(eval_csv, "eval"), (predict_csv, "predict")]:
             check(not (steady_c & unsteady_c), "eval_direction.png (predict): unsteady estimates drawn like steady ones")
         texts = [t.get_text() for t in legend.get_texts()] if legend else []
         check(any("steady" in s for s in texts), f"eval_direction.png (predict): no legend entry for the unsteady estimates ({texts})")
+        # The track colours only the steady estimates; the unsteady ones are grey.
+        track = drawn(figures["eval_track"]).axes[0]
+        mapped = [c for c in track.collections if isinstance(c, PathCollection) and c.get_array() is not None]
+        colours = {tuple(rgba) for x, y, rgba in drawn_points(track)}
+        check(len(mapped) == 1 and len(mapped[0].get_offsets()) == sum(STEADY),
+              "eval_track.png (predict): the colour map draws other estimates than the steady ones")
+        check(len(colours) > 1 and any(np.allclose(c[:3], c[0]) for c in colours),
+              "eval_track.png (predict): the unsteady estimates are not grey")
 
 # ---- eval_track.png ----------------------------------------------------------------------------
 
