@@ -23,7 +23,6 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import PathCollection  # noqa: E402
 from matplotlib.colors import to_rgba  # noqa: E402
 from matplotlib.container import BarContainer  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
 
 src, work = sys.argv[1], sys.argv[2]
 os.makedirs(work, exist_ok=True)
@@ -282,4 +281,4 @@ for s in sectors:
 if failures:
     print("\n".join("figure properties: " + f for f in failures))
     sys.exit(1)
-print(f"figure properties: compare, eval_direction (eval and predict), eval_track and eval_sectors hold")
+print("figure properties: compare, eval_direction (eval and predict), eval_track and eval_sectors hold")
