@@ -52,10 +52,16 @@ void add_check_command(CLI::App& app) {
         throw ConfigError("--new compares reports: --config, --set, --params and --params-doc do not go with it");
       auto plan = file_plan(o->common);
       plan.input("--new", o->regression.new_report);
-      plan.input("--baseline", o->regression.baseline);
+      // With --update the baseline is also written, so it must be no other input (--new a.json
+      // --baseline a.json --update would rewrite the report it reads); it is staged with --out.
+      if (o->regression.update) {
+        plan.output_file("--baseline (--update)", o->regression.baseline);
+      } else {
+        plan.input("--baseline", o->regression.baseline);
+      }
       plan.input("--tolerances", o->regression.tolerances);
       plan.output_file("--out", o->out);
-      io::OutputTransaction outputs(plan);  // --out; --update rewrites the baseline on its own, atomically
+      io::OutputTransaction outputs(plan);
       const auto run = experiment::run_check(o->regression);
       if (run.compared) std::cerr << run.comparison.table();
       if (run.updated) std::cerr << "baseline " << o->regression.baseline << " updated: " << o->regression.reason << "\n";
@@ -66,13 +72,13 @@ void add_check_command(CLI::App& app) {
       return;
     }
     if (o->params_doc) {
-      std::cout << params::render_markdown(all);
+      print_text(params::render_markdown(all));
       return;
     }
     if (!o->section.empty()) {
       for (const auto* s : all) {
         if (s->name == o->section) {
-          std::cout << params::render_help(*s);
+          print_text(params::render_help(*s));
           return;
         }
       }

@@ -1,6 +1,8 @@
 #include "common.hpp"
 
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <stdexcept>
 
@@ -82,7 +84,13 @@ OutputDir::~OutputDir() {
 
 // A path that is not UTF-8 (legal on Linux) is printed with U+FFFD, as in the report file.
 void print_result(const nlohmann::json& result) {
-  std::cout << result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+  print_text(result.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
+
+// A result that cannot be written (a full disk, a closed pipe) is an error, never a silent 0.
+void print_text(const std::string& text) {
+  std::cout << text << std::flush;
+  if (!std::cout) throw DataError("standard output: write failed (" + std::string(std::strerror(errno)) + ")");
 }
 
 }  // namespace wavedir::app

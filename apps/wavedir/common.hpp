@@ -56,7 +56,9 @@ class OutputDir {
   bool created_ = false, keep_ = false;
 };
 
-// Prints a JSON result to stdout (the only thing commands print there).
+// Prints a JSON result to stdout (the only thing commands print there); print_text prints text.
+// Both throw DataError (exit 1) when standard output cannot be written (`> /dev/full`).
 void print_result(const nlohmann::json& result);
+void print_text(const std::string& text);
 
 }  // namespace wavedir::app

@@ -1,6 +1,7 @@
 // wavedir: the command-line front end. Parses arguments, maps errors to exit codes
 // (0 ok, 1 bad data / runtime, 2 usage or config, 130 interrupted) and prints; nothing else.
 #include <algorithm>
+#include <cctype>
 #include <iostream>
 #include <new>
 #include <string>
@@ -14,6 +15,46 @@
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/suggest.hpp"
 #include "wavedir/core/version.hpp"
+
+namespace {
+
+// The first word that looks like an option the command does not have, with a "did you mean".
+// CLI11 checks required options before unexpected ones, so "--ouput x" would read only as
+// "--out is required"; the misspelt option is the error a person needs. "" when there is none.
+std::string unknown_option_error(CLI::App& app, int argc, char** argv) {
+  CLI::App* command = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--") break;
+    if (word.size() < 2 || word[0] != '-' || (word[1] != '-' && !std::isalpha(static_cast<unsigned char>(word[1])))) {
+      // A subcommand's name (sweep merge) moves the search into it; other words are values.
+      for (CLI::App* sub : command->get_subcommands([](const CLI::App*) { return true; }))
+        if (sub->get_name() == word) command = sub;
+      continue;
+    }
+    const std::string name = word.substr(0, word.find('='));
+    const bool is_long = name.rfind("--", 0) == 0;
+    if (!is_long && name.size() > 2) continue;  // -abc: short flags together, or a negative number
+    bool known = false;
+    for (const CLI::App* scope = command; scope != nullptr && !known; scope = scope->get_parent())
+      known = scope->get_option_no_throw(name) != nullptr;
+    if (known) continue;
+    std::vector<std::string> names;
+    for (const CLI::Option* option : command->get_options())
+      for (const auto& long_name : option->get_lnames()) names.push_back("--" + long_name);
+    // Of equally near names the one with the same first letter wins ("--ouput": --out, not --input).
+    if (is_long && name.size() > 2)
+      std::stable_partition(names.begin(), names.end(), [&](const std::string& n) { return n.size() > 2 && n[2] == name[2]; });
+    std::string path;  // "sweep merge "
+    for (const CLI::App* scope = command; scope != &app && scope != nullptr; scope = scope->get_parent())
+      path = scope->get_name() + " " + path;
+    return "unknown option '" + name + "'" + wavedir::did_you_mean_suffix(name, names) +
+           "; the options are listed by wavedir " + path + "--help";
+  }
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace wavedir;
@@ -60,14 +101,18 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "wavedir: error: " << e.what() << "\n";
+    const std::string unknown = unknown_option_error(app, argc, argv);
+    std::cerr << "wavedir: error: " << (unknown.empty() ? std::string(e.what()) : unknown) << "\n";
     return 2;
   } catch (const std::exception& e) {
     for (auto* sub : app.get_subcommands()) command = sub->get_name();
     // After SIGINT or SIGTERM, a failure is the signal's doing (a system call it cut short
     // fails as a read or write error): the command was interrupted.
+    // What failed while stopping (a state that could not be saved on a full disk) is said too.
     if (interrupt_requested()) {
-      std::cerr << "wavedir " << command << ": error: interrupted\n";
+      std::cerr << "wavedir " << command << ": error: interrupted";
+      if (dynamic_cast<const Interrupted*>(&e) == nullptr) std::cerr << ", and then: " << e.what();
+      std::cerr << "\n";
       return Interrupted().exit_code();
     }
     if (const auto* error = dynamic_cast<const Error*>(&e)) {

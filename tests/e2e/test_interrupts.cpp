@@ -68,17 +68,17 @@ TEST_CASE("SIGINT late in clean or segment exits 130 and leaves no output", "[e2
   CHECK(dir.entries() == std::vector<std::string>{"raw.csv"});
 }
 
-TEST_CASE("SIGINT and SIGTERM end a command blocked reading a FIFO or standard input within a second", "[e2e][interrupt]") {
+TEST_CASE("SIGINT, SIGTERM and SIGHUP end a command blocked reading a FIFO or standard input within a second", "[e2e][interrupt]") {
   TempDir dir, logs;
   ::signal(SIGPIPE, SIG_IGN);
   const auto model = dir.file("m.safetensors");
   test::save_stream_checkpoint(model, {{"type", "lstm"}}, 10);
   const auto fifo = dir.file("in.fifo");
   const auto transects = logs.write("transects.json", "[[0, 10]]");
-  for (const int sig : {SIGINT, SIGTERM}) {
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
     for (const std::string what : {"clean, no writer yet", "segment --transects, writer idle", "check --config, writer idle",
                                    "predict, standard input idle"}) {
-      INFO((sig == SIGINT ? "SIGINT: " : "SIGTERM: ") << what);
+      INFO((sig == SIGINT ? "SIGINT: " : sig == SIGTERM ? "SIGTERM: " : "SIGHUP: ") << what);
       ::unlink(fifo.c_str());
       REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
       int writer = -1, pipe_fds[2] = {-1, -1};

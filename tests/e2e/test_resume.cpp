@@ -152,23 +152,45 @@ TEST_CASE("train --resume refuses a missing state and one of another config or d
   CHECK_FALSE(file_exists(out));
 }
 
-TEST_CASE("SIGTERM during train exits 130, writes nothing at --out and leaves a state that loads", "[e2e][resume]") {
+TEST_CASE("SIGTERM or SIGHUP during train exits 130, writes nothing at --out and leaves a state that loads", "[e2e][resume]") {
+  // SIGHUP is what a closed terminal sends: the default action would kill the training unsaved.
+  for (const std::string signal : {"TERM", "HUP"}) {
+    INFO("SIG" << signal);
+    TempDir dir;
+    const auto win = pool_small_windows(dir);
+    const auto args = "train --set train.model.hidden=4 --set train.epochs=400 --set train.batch_size=64 --data " + win;
+    const std::string out = dir.file("m.safetensors");
+    // The log line that starts the training shows it is under way; then the signal.
+    bash(std::string(WAVEDIR_BINARY) + " " + args + " --out " + out + " --epochs-log " + dir.file("never.log") +
+         " >/dev/null 2>" + dir.file("err") + " & pid=$!; for i in $(seq 1 1000); do grep -q \"for 400 epochs\" " +
+         dir.file("err") + " && break; sleep 0.01; done; sleep 0.2; kill -" + signal + " $pid; wait $pid; echo $? > " +
+         dir.file("rc"));
+    INFO(read_text(dir.file("err")));
+    REQUIRE(std::stoi(read_text(dir.file("rc"))) == 130);
+    CHECK_FALSE(file_exists(out));
+    CHECK_FALSE(file_exists(dir.file("never.log")));
+    REQUIRE(wavedir::train::load_train_state(out + ".resume").state);
+    // The state holds its config: finishing sooner is another config, refused.
+    auto r = run_wavedir(args + " --set train.epochs=399 --out " + out + " --resume");
+    CHECK(r.exit_code == 2);
+  }
+}
+
+TEST_CASE("a training stopped when its state cannot be saved says so by name", "[e2e][resume]") {
+  // A folder in the state's place makes its save fail, as a full disk would.
   TempDir dir;
   const auto win = pool_small_windows(dir);
-  const auto args = "train --set train.model.hidden=4 --set train.epochs=400 --set train.batch_size=64 --data " + win;
   const std::string out = dir.file("m.safetensors");
-  // The log line that starts the training shows it is under way; then SIGTERM.
-  bash(std::string(WAVEDIR_BINARY) + " " + args + " --out " + out + " --epochs-log " + dir.file("never.log") +
-       " >/dev/null 2>" + dir.file("err") + " & pid=$!; for i in $(seq 1 1000); do grep -q \"for 400 epochs\" " + dir.file("err") +
-       " && break; sleep 0.01; done; sleep 0.2; kill -TERM $pid; wait $pid; echo $? > " + dir.file("rc"));
-  INFO(read_text(dir.file("err")));
-  REQUIRE(std::stoi(read_text(dir.file("rc"))) == 130);
+  fs::create_directories(out + ".resume/held");
+  bash(std::string(WAVEDIR_BINARY) + " train --set train.model.hidden=4 --set train.epochs=400 --set train.batch_size=64 --data " +
+       win + " --out " + out + " >/dev/null 2>" + dir.file("err") + " & pid=$!; for i in $(seq 1 1000); do grep -q \"for 400 epochs\" " +
+       dir.file("err") + " && break; sleep 0.01; done; sleep 0.2; kill -INT $pid; wait $pid; echo $? > " + dir.file("rc"));
+  const std::string err = read_text(dir.file("err"));
+  INFO(err);
+  CHECK(std::stoi(read_text(dir.file("rc"))) == 130);
+  CHECK(err.find("interrupted, and then: " + out + ".resume: the training state could not be saved") != std::string::npos);
+  CHECK(err.find("the training state is saved") == std::string::npos);
   CHECK_FALSE(file_exists(out));
-  CHECK_FALSE(file_exists(dir.file("never.log")));
-  REQUIRE(wavedir::train::load_train_state(out + ".resume").state);
-  // The state holds its config: finishing sooner is another config, refused.
-  auto r = run_wavedir(args + " --set train.epochs=399 --out " + out + " --resume");
-  CHECK(r.exit_code == 2);
 }
 
 TEST_CASE("a compare trial interrupted mid-trial continues on the rerun to the uninterrupted table", "[e2e][resume]") {

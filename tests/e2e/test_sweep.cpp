@@ -170,8 +170,9 @@ TEST_CASE("a sweep stopped by SIGINT or SIGKILL and rerun ends with the uninterr
 TEST_CASE("wavedir sweep refuses a bad grid before any work, exit 2", "[e2e][sweep]") {
   TempDir dir;
   const std::string any_file = source_path("configs/sweep/smoke.json");
+  const std::string any_log = source_path("datasets/pool-small/traj_00.csv");  // one file may not be two inputs
   auto r = run_wavedir("sweep --config " + any_file + " --set 'sweep.grid={\"train.model.hiden\": [10, 20]}' --input " +
-                       any_file + " --out " + dir.file("out"));
+                       any_log + " --out " + dir.file("out"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("/sweep/grid/train.model.hiden") && Catch::Contains("did you mean \"train.model.hidden\""));
   CHECK_FALSE(fs::exists(dir.file("out")));

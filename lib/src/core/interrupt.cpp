@@ -24,6 +24,9 @@ void install_interrupt_handler() {
   action.sa_flags = 0;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // A closed terminal (SIGHUP) is a stop like any other: a training saves its state, outputs
+  // are removed (the default action would kill the process with nothing saved).
+  sigaction(SIGHUP, &action, nullptr);
 }
 
 bool interrupt_requested() { return g_interrupted != 0; }

@@ -11,7 +11,10 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/sha256.hpp"
 #include "wavedir/core/version.hpp"
+#include "wavedir/data/clean.hpp"
+#include "wavedir/data/provenance.hpp"
 #include "wavedir/data/schema.hpp"
+#include "wavedir/data/segment.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/output_plan.hpp"
 #include "wavedir/models/checkpoint.hpp"
@@ -78,6 +81,30 @@ std::optional<train::LoadedTrainState> usable_state(const TrainResume& resume, c
   return loaded;
 }
 
+// The clean or segment settings the checkpoint records, so that eval and predict treat a raw
+// log as the model's data was treated: those the windows' logs went through (their provenance,
+// data/provenance.hpp) when recorded, else the config's. A config that gives other settings
+// than the data's own is refused by name; one that gives none (or only the defaults) defers.
+nlohmann::json stage_settings(const nlohmann::json& config, const data::WindowSet& train_set, const params::Section& section) {
+  const std::string& stage = section.name;
+  const nlohmann::json given = config.value(stage, nlohmann::json::object());
+  const nlohmann::json recorded = train_set.info.contains("provenance") && train_set.info["provenance"].contains(stage)
+                                      ? train_set.info["provenance"][stage]
+                                      : nlohmann::json();
+  if (recorded.is_null()) {
+    if (train_set.info.contains("provenance"))  // written by a window that reads provenance: the logs had none
+      spdlog::warn("the windows do not record how their logs went through {}; the checkpoint records the config's {} "
+                   "section, which eval and predict will use on raw logs",
+                   stage, stage);
+    return given;
+  }
+  if (given.empty() || given == recorded || given == params::with_defaults(section, nlohmann::json::object()))
+    return recorded;
+  throw ConfigError("/" + stage + ": the windows' logs went through other " + stage + " settings than the config gives (" +
+                    data::first_difference(recorded, given, stage) +
+                    ", recorded against given); give none, and the checkpoint records the data's own");
+}
+
 }  // namespace
 
 TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set, const train::TrainCallbacks& callbacks,
@@ -95,8 +122,8 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
                                          {"std", train_set.feature_std}}
                               .dump()},
       {"train_config", config.at("train").dump()},
-      {"clean_config", config.value("clean", nlohmann::json::object()).dump()},
-      {"segment_config", config.value("segment", nlohmann::json::object()).dump()},
+      {"clean_config", stage_settings(config, train_set, data::clean_section()).dump()},
+      {"segment_config", stage_settings(config, train_set, data::segment_section()).dump()},
       {"window_config", window_config.dump()},
       {"training_mean_rel_deg", nlohmann::json(rad_to_deg(dirs.mean_rel)).dump()},
       {"training_mean_wave_dir_deg", nlohmann::json(wrap360(rad_to_deg(dirs.mean_wave_dir))).dump()},
@@ -120,12 +147,20 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
   hooks.from = from ? &*from : nullptr;
   hooks.stop_after_step = test_stop_after_step();
   const auto meta = as_metadata(run.checkpoint_meta);
+  bool stopping = false;  // on_stop ran: an error after it is the stop's, not a non-finite loss
   if (!resume.path.empty())
     hooks.on_stop = [&](const train::TrainState& st) {
+      stopping = true;
       auto m = meta;
       m["incomplete"] = "interrupted after epoch " + std::to_string(st.epoch) + ", batch " +
                         std::to_string(st.batches_done) + " (continue with --resume)";
-      train::save_train_state(resume.path, *run.model, m, identity, &st);
+      try {
+        train::save_train_state(resume.path, *run.model, m, identity, &st);
+      } catch (const std::exception& e) {
+        // Said by name: a stop on a full disk must not read like one that kept the work.
+        throw DataError(resume.path + ": the training state could not be saved (" + e.what() +
+                        "); this training cannot be resumed");
+      }
       spdlog::warn("interrupted: the training state is saved in {}", resume.path);
     };
   bool stepped = false;  // a DataError before the first step (data that does not fit) saves nothing
@@ -140,7 +175,7 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
   } catch (const DataError& e) {
     // A non-finite loss: the model holds the last parameters that gave a finite loss. Keep them,
     // marked incomplete, so hours of training are not lost (never at the checkpoint path).
-    if (!resume.path.empty() && stepped) {
+    if (!resume.path.empty() && stepped && !stopping) {
       auto m = meta;
       m["incomplete"] = e.what();
       train::save_train_state(resume.path, *run.model, m, identity, nullptr);

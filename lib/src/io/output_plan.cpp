@@ -10,6 +10,7 @@
 #include <set>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -59,7 +60,26 @@ bool inside(const std::string& inner, const std::string& outer) {
   return i != in.end();
 }
 
-bool writable_folder(const std::string& folder) { return ::access(folder.c_str(), W_OK | X_OK) == 0; }
+// Whether a file can be created in `folder`, tried for real: permissions alone pass a folder of
+// a virtual file system (/proc, /sys), where a create then fails only after all the work. The
+// probe's name follows the AtomicFile pattern, so one left by a crash is removed as stale.
+// `why` gets the system's reason when it cannot.
+bool writable_folder(const std::string& folder, std::string* why = nullptr) {
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    if (why) *why = std::strerror(errno);
+    return false;
+  }
+  const std::string probe = (fs::path(folder) / (".wavedir-probe." + std::to_string(::getpid()) + ".0.tmp")).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) {
+    if (errno == EEXIST) return true;  // our own probe of a moment ago: the folder takes files
+    if (why) *why = std::strerror(errno);
+    return false;
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return true;
+}
 
 bool all_digits(const std::string& text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
@@ -89,7 +109,13 @@ std::vector<OutputTransaction*> g_open;
 }  // namespace
 
 void OutputPlan::input(const std::string& option, const std::string& path) {
-  if (path.empty() || path == "-") return;
+  if (path.empty()) return;
+  if (path == "-") {
+    // Standard input redirected from a file (< raw.csv) is that file: no output may be it.
+    struct stat st {};
+    if (::fstat(STDIN_FILENO, &st) == 0 && S_ISREG(st.st_mode)) stdin_file_ = {option, st.st_dev, st.st_ino};
+    return;
+  }
   inputs_.push_back({option, path, is_folder(path)});
 }
 
@@ -103,6 +129,14 @@ void OutputPlan::output_folder(const std::string& option, const std::string& pat
 
 void OutputPlan::check() const {
   const std::string never = "; inputs are never modified";
+  if (stdin_file_) {
+    for (const auto& out : outputs_) {
+      struct stat st {};
+      if (::stat(out.path.c_str(), &st) == 0 && st.st_dev == stdin_file_->device && st.st_ino == stdin_file_->inode)
+        throw ConfigError(out.option + " " + out.path + " is the file standard input reads (" + stdin_file_->option +
+                          " -)" + never);
+    }
+  }
   for (const auto& out : outputs_) {
     const bool out_folder = out.folder || is_folder(out.path);
     for (const auto& in : inputs_) {
@@ -119,6 +153,15 @@ void OutputPlan::check() const {
       if (same_file(outputs_[a].path, outputs_[b].path))
         throw ConfigError(outputs_[b].option + " " + outputs_[b].path + " is the same file as " + outputs_[a].option + " " +
                           outputs_[a].path + "; every output needs its own path");
+    }
+  }
+  // One file given twice as an input (window --input X --input X, also through a link) would
+  // count its data twice, or put the same windows in training and test.
+  for (std::size_t a = 0; a < inputs_.size(); ++a) {
+    for (std::size_t b = a + 1; b < inputs_.size(); ++b) {
+      if (same_file(inputs_[a].path, inputs_[b].path))
+        throw ConfigError(inputs_[b].option + " " + inputs_[b].path + " is the same file as " + inputs_[a].option + " " +
+                          inputs_[a].path + "; give each input once");
     }
   }
   // Where each output goes can be written, or created by the command.
@@ -139,12 +182,14 @@ void OutputPlan::check() const {
         throw ConfigError(what + ": the folder " + parent + " does not exist");
       }
       if (!is_folder(parent)) throw ConfigError(what + ": " + parent + " is not a folder");
-      if (!writable_folder(parent)) throw ConfigError(what + ": the folder " + parent + " is not writable");
+      std::string why;
+      if (!writable_folder(parent, &why)) throw ConfigError(what + ": the folder " + parent + " is not writable (" + why + ")");
       continue;
     }
     if (exists(out.path)) {
       if (!is_folder(out.path)) throw ConfigError(what + ": exists and is not a folder");
-      if (!writable_folder(out.path)) throw ConfigError(what + ": the folder is not writable");
+      std::string why;
+      if (!writable_folder(out.path, &why)) throw ConfigError(what + ": the folder is not writable (" + why + ")");
       continue;
     }
     // A folder to create: its nearest existing ancestor must be a writable folder.
@@ -152,8 +197,9 @@ void OutputPlan::check() const {
     while (!ancestor.empty() && !exists(ancestor.string())) ancestor = ancestor.parent_path();
     if (ancestor.empty() || !is_folder(ancestor.string()))
       throw ConfigError(what + ": cannot be created (" + ancestor.string() + " is not a folder)");
-    if (!writable_folder(ancestor.string()))
-      throw ConfigError(what + ": cannot be created, the folder " + ancestor.string() + " is not writable");
+    std::string why;
+    if (!writable_folder(ancestor.string(), &why))
+      throw ConfigError(what + ": cannot be created, the folder " + ancestor.string() + " is not writable (" + why + ")");
   }
 }
 

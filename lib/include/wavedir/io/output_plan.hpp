@@ -23,15 +23,19 @@
 // the next run writing them removes those temporaries (3). Commands stage their report last, so
 // a report on disk means every output it describes was renamed before it.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <sys/types.h>
 
 namespace wavedir::io {
 
 class OutputPlan {
  public:
-  // A file or folder the command reads (a folder: every file in it). "" and "-" (standard
-  // input) are ignored. `option` names it in errors: "--input".
+  // A file or folder the command reads (a folder: every file in it). "" is ignored; "-" is
+  // standard input, which no output may be when it is redirected from a file. `option` names
+  // it in errors: "--input".
   void input(const std::string& option, const std::string& path);
   // A file the command writes. "" is ignored (an optional output not asked for).
   void output_file(const std::string& option, const std::string& path);
@@ -45,12 +49,19 @@ class OutputPlan {
   const std::vector<Entry>& inputs() const { return inputs_; }
   const std::vector<Entry>& outputs() const { return outputs_; }
 
-  // Steps 1 and 2 above: throws ConfigError naming both options and the path, or the option
-  // and the place that cannot be written.
+  // Steps 1 and 2 above, and the same file given twice as an input: throws ConfigError naming
+  // both options and the path, or the option and the place that cannot be written (a create is
+  // tried there, so /proc and /sys are refused before any work).
   void check() const;
 
  private:
+  struct StdinFile {
+    std::string option;
+    dev_t device;
+    ino_t inode;
+  };
   std::vector<Entry> inputs_, outputs_;
+  std::optional<StdinFile> stdin_file_;
 };
 
 // Removes the stale temporaries of `output` (step 3): for a file, ".<name>.<pid>.<n>.tmp" beside
