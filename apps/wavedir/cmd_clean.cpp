@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "wavedir/data/clean.hpp"
+#include "wavedir/data/provenance.hpp"
 #include "wavedir/experiment/stage_runs.hpp"
 
 namespace wavedir::app {
@@ -27,6 +28,7 @@ void add_clean_command(CLI::App& app) {
     plan.input("--input", o->input);
     plan.input("--format", o->format);
     plan.output_file("--out", o->out);
+    plan.output_file("--out (its provenance)", data::provenance_path(o->out));
     plan.output_file("--report", o->report);
     io::OutputTransaction outputs(plan);
     const auto result = experiment::run_clean_command(config, o->input, o->format, o->out, o->report);

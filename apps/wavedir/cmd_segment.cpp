@@ -1,6 +1,7 @@
 // segment: cuts a cleaned log into transects (docs/design.md §4).
 #include "commands.hpp"
 #include "common.hpp"
+#include "wavedir/data/provenance.hpp"
 #include "wavedir/data/segment.hpp"
 #include "wavedir/experiment/stage_runs.hpp"
 
@@ -26,6 +27,7 @@ void add_segment_command(CLI::App& app) {
     plan.input("--input", o->input);
     plan.input("--transects", o->transects);
     plan.output_file("--out", o->out);
+    plan.output_file("--out (its provenance)", data::provenance_path(o->out));
     plan.output_file("--report", o->report);
     io::OutputTransaction outputs(plan);
     const auto result = experiment::run_segment_command(config, o->input, o->transects, o->out, o->report);

@@ -151,7 +151,47 @@ TEST_CASE("clean: a log written backwards reports the positive span of its times
     for (int i = 79; i >= 0; --i) w.row({i / 8.0, 0.0, 0.0, 0.0, 1.0, 0.0});  // 9.875 s down to 0
     w.commit();
   }
-  const auto r = clean_log(path, "", dir.file("clean.csv"), test_config());
+  auto c = test_config();
+  c.min_kept_share = 0.0;  // it keeps one row of 80: below the default share, which is its own test
+  const auto r = clean_log(path, "", dir.file("clean.csv"), c);
   CHECK(r.duration_in_s == 9.875);
   CHECK(r.dropped.at("time_order") == 79);  // every row after the first goes back in time
+}
+
+TEST_CASE("one bad timestamp is dropped as a spike, not every row after it", "[clean]") {
+  // 480 rows at 8 Hz at 1 m/s; row 30 says t = 1e300 (or 1000 s: a jump far past the gap).
+  for (const double bad : {1e300, 1000.0}) {
+    INFO("bad time " << bad);
+    test::TempDir dir;
+    const std::string raw = dir.file("raw.csv");
+    io::CsvWriter w(raw, {"time", "roll", "pitch", "yaw", "north_vel", "east_vel", "accel_x"});
+    for (int i = 0; i < 480; ++i) {
+      const double t = i == 30 ? bad : i / 8.0;
+      w.row(std::vector<double>{t, 0.1, -0.2, 1.0, 1.0, 0.0, std::sin(M_PI * i / 8.0)});
+    }
+    w.commit();
+    const auto r = clean_log(raw, "", dir.file("clean.csv"), test_config());
+    CHECK(r.rows_out == 479);
+    CHECK(r.dropped.at("spike") == 1);
+    CHECK(r.dropped.at("time_order") == 0);
+    CHECK(r.pieces == 1);  // no gap at the outlier: the log runs on
+  }
+}
+
+TEST_CASE("a clean that keeps nothing, or less than min_kept_share, fails naming the rule", "[clean]") {
+  test::TempDir dir;
+  const auto raw = write_faulty_log(dir);
+  auto c = test_config();
+  c.stationary_speed = 10.0;  // every row is slow: all of it is stationary
+  CHECK_THROWS_WITH(clean_log(raw, "", dir.file("clean.csv"), c),
+                    Catch::Contains(raw + ": clean kept 0 of 481 rows (0.0 %); ") &&
+                        Catch::Contains("were dropped as stationary") &&
+                        Catch::Contains("--set clean.stationary.speed_mps=0"));
+  CHECK_FALSE(test::file_exists(dir.file("clean.csv")));
+  // The same log keeps 421 of 481 rows (87.5 %); a share above that is an error too.
+  c = test_config();
+  c.min_kept_share = 0.9;
+  CHECK_THROWS_WITH(clean_log(raw, "", dir.file("clean.csv"), c), Catch::Contains("less than clean.min_kept_share"));
+  c.min_kept_share = 0.0;
+  CHECK(clean_log(raw, "", dir.file("clean.csv"), c).rows_out > 0);
 }

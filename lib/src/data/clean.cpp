@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include <spdlog/spdlog.h>
@@ -36,6 +37,16 @@ nlohmann::json CleanResult::to_json() const {
 }
 
 namespace {
+
+// What a drop reason's rule is and the keys that set it, for the error of a clean that kept too little.
+std::string drop_rule_hint(const std::string& reason) {
+  if (reason == "non_finite") return "a cell is empty, NaN or infinite";
+  if (reason == "out_of_bounds") return "a value is outside clean.bounds (a column in other units? see docs/formats.md)";
+  if (reason == "time_order") return "the time does not advance (a bad timestamp, or a log that is not in time order)";
+  if (reason == "spike") return "the spike test (clean.spike.threshold, clean.spike.half_window, clean.spike.min_scale)";
+  return "the vehicle is stationary (mean speed below clean.stationary.speed_mps for clean.stationary.min_duration_s); "
+         "for a moored or drifting platform, keep every row with --set clean.stationary.speed_mps=0";
+}
 
 int index_of(const std::vector<std::string>& cols, const std::string& name) {
   const auto it = std::find(cols.begin(), cols.end(), name);
@@ -115,6 +126,7 @@ class Cleaner {
         drop(reason);
         continue;
       }
+      before_last_accepted_t_ = last_accepted_t_;
       last_accepted_t_ = t;
       row.resize(width_);
       row[in_cols_.size() + kSpike] = 0.0;
@@ -144,6 +156,7 @@ class Cleaner {
       spdlog::warn("{}: {} rows whose time does not advance were dropped (first at lines {})", reader_.path(),
                    result_.dropped["time_order"], lines);
     }
+    check_kept_enough();
     throw_if_interrupted();  // the last chance before the output exists
     writer_->commit();
     return result_;
@@ -163,14 +176,50 @@ class Cleaner {
     for (const auto& b : bounds_) {
       if (row[b.col] < b.lo || row[b.col] > b.hi) return "out_of_bounds";
     }
-    if (row[t_col_] <= last_accepted_t_) {
+    if (row[t_col_] <= last_accepted_t_ && !take_back_time_outlier(row[t_col_])) {
       if (result_.time_order_lines.size() < 10) result_.time_order_lines.push_back(reader_.line());
       return "time_order";
     }
     return nullptr;
   }
 
+  // A row that goes back in time right after a jump forward, to a time after the row before
+  // the jump: the jump was one bad timestamp (an isolated outlier in time), not the log's new
+  // time, so every row after it would otherwise be dropped as not advancing. The jumped row,
+  // not judged yet, is taken back and counted as a spike; true when it was.
+  bool take_back_time_outlier(double t) {
+    const std::int64_t newest = ring_->end_seq() - 1;
+    if (ring_->empty() || newest < next_judge_ || !std::isfinite(before_last_accepted_t_) || !(t > before_last_accepted_t_) ||
+        !(last_accepted_t_ - before_last_accepted_t_ > config_.gap_s))
+      return false;
+    if (avg_hi_ > newest) {  // the speed average had taken it in
+      vn_sum_ -= ring_->at(newest)[vn_col_];
+      ve_sum_ -= ring_->at(newest)[ve_col_];
+      avg_hi_ = newest;
+    }
+    ring_->pop_back();
+    drop("spike");
+    last_accepted_t_ = before_last_accepted_t_;
+    before_last_accepted_t_ = -std::numeric_limits<double>::infinity();  // one at a time
+    return true;
+  }
+
   void drop(const char* reason) { ++result_.dropped[reason]; }
+
+  // A clean that keeps nothing, or less than clean.min_kept_share, fails naming the rule that
+  // dropped the most rows and the keys that set it: an empty output that exits 0 hides the cause.
+  void check_kept_enough() const {
+    const auto kept = out_.written, in = result_.rows_in;
+    if (kept > 0 && static_cast<double>(kept) >= config_.min_kept_share * static_cast<double>(in)) return;
+    std::string worst = clean_drop_reasons().front();
+    for (const auto& reason : clean_drop_reasons())
+      if (result_.dropped.at(reason) > result_.dropped.at(worst)) worst = reason;
+    char share[64];
+    std::snprintf(share, sizeof share, "%.1f %%", in > 0 ? 100.0 * static_cast<double>(kept) / static_cast<double>(in) : 0.0);
+    throw DataError(reader_.path() + ": clean kept " + std::to_string(kept) + " of " + std::to_string(in) + " rows (" + share +
+                    (kept > 0 ? ", less than clean.min_kept_share" : "") + "); " + std::to_string(result_.dropped.at(worst)) +
+                    " were dropped as " + worst + ": " + drop_rule_hint(worst));
+  }
 
   double time_of(std::int64_t seq) const { return ring_->at(seq)[t_col_]; }
 
@@ -331,6 +380,7 @@ class Cleaner {
   std::vector<double> scratch_, neighbours_, out_row_;
   CleanResult result_;
   double last_accepted_t_ = -std::numeric_limits<double>::infinity();
+  double before_last_accepted_t_ = -std::numeric_limits<double>::infinity();  // the accepted row before it
   double prev_judged_t_ = -std::numeric_limits<double>::infinity();
   std::int64_t next_judge_ = 0, avg_lo_ = 0, avg_hi_ = 0;
   double vn_sum_ = 0.0, ve_sum_ = 0.0;

@@ -72,6 +72,9 @@ const params::Section& clean_section() {
            "a slow period is dropped (reason stationary) only when it lasts at least this long, s. Its rows wait for "
            "the decision in at most 4 MiB of memory, the rest in a temporary file beside the output", {}},
           {"gap_s", Type::Number, 0.5, 0.0, {}, {}, "a time step larger than this, s, starts a new piece", {}},
+          {"min_kept_share", Type::Number, 0.05, 0.0, 1.0, {},
+           "clean fails (exit 1, naming the rule that dropped the most rows) when it keeps less than this share of "
+           "the input rows, and always when it keeps none; 0: only when it keeps none", {}},
       }};
   return s;
 }
@@ -90,6 +93,7 @@ CleanConfig clean_config_from_json(const Json& j) {
   c.stationary_window_s = params::at(j, "stationary.window_s").get<double>();
   c.stationary_min_duration_s = params::at(j, "stationary.min_duration_s").get<double>();
   c.gap_s = params::at(j, "gap_s").get<double>();
+  c.min_kept_share = params::at(j, "min_kept_share").get<double>();
   return c;
 }
 

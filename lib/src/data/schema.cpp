@@ -73,9 +73,14 @@ std::string check_features(const nlohmann::json& spec) {
     return "expected \"paper\", \"body\" or a list of feature names, got \"" + s + "\"";
   }
   if (!spec.is_array() || spec.empty()) return "expected \"paper\", \"body\" or a non-empty list of feature names";
+  std::vector<std::string> seen;
   for (const auto& v : spec) {
     if (!v.is_string()) return "feature names must be strings";
-    if (!known_feature(v.get<std::string>())) return "unknown feature \"" + v.get<std::string>() + "\"";
+    const auto name = v.get<std::string>();
+    if (!known_feature(name)) return "unknown feature \"" + name + "\"";
+    // A feature twice is a typo, and would give the model one input twice.
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) return "feature \"" + name + "\" is listed twice";
+    seen.push_back(name);
   }
   return "";
 }

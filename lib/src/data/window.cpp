@@ -6,11 +6,14 @@
 #include <map>
 #include <set>
 
+#include <spdlog/spdlog.h>
+
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/rng.hpp"
 #include "wavedir/data/position.hpp"
+#include "wavedir/data/provenance.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/io/csv.hpp"
 
@@ -149,95 +152,6 @@ std::vector<WindowRef> enumerate_windows(const std::vector<LogColumns>& logs, in
     }
   }
   return windows;
-}
-
-namespace {
-
-// Holds out whole groups (transects or trajectories) in a seeded random order until the test
-// share reaches the fraction; at least one group stays in training.
-Split split_by_groups(const std::vector<WindowRef>& windows, const std::vector<std::int64_t>& group_of, double fraction,
-                      std::uint64_t seed, const std::set<std::int64_t>& forced_test) {
-  std::map<std::int64_t, std::int64_t> sizes;
-  for (auto g : group_of) ++sizes[g];
-  std::set<std::int64_t> test_groups = forced_test;
-  if (forced_test.empty()) {
-    std::vector<std::int64_t> order;
-    for (const auto& kv : sizes) order.push_back(kv.first);
-    Rng rng(seed);
-    rng.shuffle(order);
-    const double target = fraction * static_cast<double>(windows.size());
-    std::int64_t taken = 0;
-    for (std::size_t i = 0; i + 1 < order.size() && static_cast<double>(taken) < target; ++i) {
-      test_groups.insert(order[i]);
-      taken += sizes[order[i]];
-    }
-  }
-  Split s;
-  for (std::size_t i = 0; i < windows.size(); ++i) (test_groups.count(group_of[i]) ? s.test : s.train).push_back(i);
-  return s;
-}
-
-}  // namespace
-
-Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& config, int trajectories) {
-  Split s;
-  const double f = config.test_fraction;
-  if (config.split_method == "random") {
-    std::vector<std::size_t> order(windows.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    Rng rng(config.seed);
-    rng.shuffle(order);
-    const auto n_test = static_cast<std::size_t>(std::llround(f * static_cast<double>(windows.size())));
-    s.test.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_test));
-    s.train.assign(order.begin() + static_cast<std::ptrdiff_t>(n_test), order.end());
-  } else if (config.split_method == "block") {
-    // Per transect: the last share of its windows is test; training windows must end before the
-    // first test window starts, so the n-1 windows in between are dropped (no shared rows).
-    std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> groups;
-    for (std::size_t i = 0; i < windows.size(); ++i) groups[{windows[i].trajectory, windows[i].transect}].push_back(i);
-    for (const auto& kv : groups) {
-      const auto& idx = kv.second;
-      const auto n_test = static_cast<std::size_t>(std::llround(f * static_cast<double>(idx.size())));
-      if (n_test == 0) {
-        s.train.insert(s.train.end(), idx.begin(), idx.end());
-        continue;
-      }
-      const std::int64_t cut = windows[idx[idx.size() - n_test]].start;
-      for (std::size_t j = 0; j < idx.size(); ++j) {
-        const auto& w = windows[idx[j]];
-        if (j >= idx.size() - n_test) {
-          s.test.push_back(idx[j]);
-        } else if (w.start + config.n - 1 < cut) {
-          s.train.push_back(idx[j]);
-        }
-      }
-    }
-  } else if (config.split_method == "transect") {
-    std::vector<std::int64_t> group(windows.size());
-    for (std::size_t i = 0; i < windows.size(); ++i)
-      group[i] = (static_cast<std::int64_t>(windows[i].trajectory) << 32) + windows[i].transect;
-    s = split_by_groups(windows, group, f, config.seed, {});
-  } else if (config.split_method == "trajectory") {
-    if (trajectories < 2 && f > 0.0)
-      throw ConfigError("/window/split/method: \"trajectory\" holds out whole input files and needs at least two inputs");
-    std::set<std::int64_t> forced;
-    for (int t : config.test_trajectories) {
-      if (t >= trajectories)
-        throw ConfigError("/window/split/test_trajectories: input " + std::to_string(t) + " does not exist (" +
-                          std::to_string(trajectories) + " inputs)");
-      forced.insert(t);
-    }
-    if (static_cast<int>(forced.size()) >= trajectories)
-      throw ConfigError("/window/split/test_trajectories: every input is held out; none is left for training");
-    std::vector<std::int64_t> group(windows.size());
-    for (std::size_t i = 0; i < windows.size(); ++i) group[i] = windows[i].trajectory;
-    s = split_by_groups(windows, group, f, config.seed, forced);
-  } else {
-    throw ConfigError("/window/split/method: unknown method \"" + config.split_method + "\"");
-  }
-  std::sort(s.train.begin(), s.train.end());
-  std::sort(s.test.begin(), s.test.end());
-  return s;
 }
 
 namespace {
@@ -409,6 +323,7 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
     throw ConfigError("/window/wave_dir_deg: " + std::to_string(config.wave_dir_deg.size()) + " directions for " +
                       std::to_string(inputs.size()) + " inputs");
   const auto features = resolve_features(config.features, "/window/features");
+  const nlohmann::json provenance_stages = common_provenance(inputs);  // before any work: it may refuse
   const auto alt_it = std::find(features.begin(), features.end(), "alt");
   const int alt_index = alt_it == features.end() ? -1 : static_cast<int>(alt_it - features.begin());
   const bool carries_heading = features_carry_heading(features);
@@ -436,6 +351,7 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
     throw DataError("no window of n = " + std::to_string(config.n) + " rows fits in any transect of the inputs");
   const Split split = split_windows(windows, config, static_cast<int>(inputs.size()));
   if (split.train.empty()) throw DataError("the split left no training window");
+  if (!split.note.empty()) spdlog::warn("window: {}", split.note);
 
   WindowResult result;
   std::vector<double> mean, stddev;
@@ -461,7 +377,8 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
                          {"standardize", config.standardize},
                          {"feature_definition_version", kFeatureDefinitionVersion},
                          {"features_carry_heading", carries_heading},
-                         {"sources", provenance}};
+                         {"sources", provenance},
+                         {"provenance", provenance_stages}};
   for (auto* set : {&result.train, &result.test}) {
     set->rate_hz = rate;
     set->info = info;
@@ -479,6 +396,7 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
                    {"feature_definition_version", kFeatureDefinitionVersion},
                    {"rate_hz", rate},
                    {"split", info["split"]},
+                   {"test_share", test_share(split)},
                    {"test_trajectories", std::vector<std::int32_t>(test_traj.begin(), test_traj.end())},
                    {"train_trajectories", std::vector<std::int32_t>(train_traj.begin(), train_traj.end())},
                    {"standardize", config.standardize},

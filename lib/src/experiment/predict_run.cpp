@@ -30,6 +30,8 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
   auto checkpoint = models::load_checkpoint(model_path);
   StreamStats stats;
   const std::string name = input == "-" ? "<stdin>" : input;
+  train::PredictorConfig named = config;
+  named.input_name = name;
   auto warn = [&name](const train::ResetEvent& e) { spdlog::warn("{}: {}", name, e.message); };
   std::vector<double> row;
   auto emit = [&](const train::Estimate* e) {
@@ -44,7 +46,7 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
   };
   if (format_path.empty()) {
     io::StreamCsvReader reader(input);
-    train::Predictor predictor(std::move(checkpoint), reader.header(), model_path, config);
+    train::Predictor predictor(std::move(checkpoint), reader.header(), model_path, named);
     predictor.set_reset_handler(warn);
     if (start) start(predictor.position_columns());
     for (;;) {
@@ -60,7 +62,7 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
     finish(predictor);
   } else {
     auto reader = io::open_log(input, format_path);
-    train::Predictor predictor(std::move(checkpoint), reader->columns(), model_path, config);
+    train::Predictor predictor(std::move(checkpoint), reader->columns(), model_path, named);
     predictor.set_reset_handler(warn);
     if (start) start(predictor.position_columns());
     while (reader->next(row)) {

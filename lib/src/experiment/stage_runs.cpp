@@ -6,6 +6,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/data/clean.hpp"
+#include "wavedir/data/provenance.hpp"
 #include "wavedir/data/segment.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/sim/sim_params.hpp"
@@ -61,6 +62,8 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   // point before the commit leaves no output.
   const auto input_index = report.add_input(input);
   const auto result = data::clean_log(input, format_path, output, clean);
+  // Beside the log, how it was cleaned: segment, window and train carry it on to the checkpoint.
+  data::write_provenance(output, {{"clean", config["clean"]}});
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
   report.metrics() = result.to_json();
@@ -72,11 +75,14 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
                                 const std::string& output, const std::string& report_path) {
   const auto seg = data::segment_config_from_json(config.at("segment"));
   check_not_an_input(output, {input});
+  nlohmann::json stages = data::read_provenance(input);  // how the input was cleaned, if it says
+  stages["segment"] = config["segment"];
   io::Report report("segment");
   // Hashed before the output is committed, as in clean.
   const auto input_index = report.add_input(input);
   const auto transects_index = transects_path.empty() ? 0 : report.add_input(transects_path);
   const auto result = data::segment_log(input, transects_path, output, seg);
+  data::write_provenance(output, stages);
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
   if (!transects_path.empty()) report.set_input_rows(transects_index, static_cast<std::int64_t>(result.transects.size()));

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/data/position.hpp"
 #include "wavedir/data/robust.hpp"
+#include "wavedir/data/stream_rate.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/models/lstm_model.hpp"
 
@@ -121,6 +123,7 @@ struct Predictor::Impl {
   std::size_t width = 0;  // values per input row
 
   // Cleaning state.
+  std::optional<data::StreamRateCheck> rate_check;  // the stream's rate against the model's
   double last_valid_t = -std::numeric_limits<double>::infinity();
   std::vector<std::vector<double>> spike_ring;  // [channel][2h] the previous non-spike rows, circular
   std::size_t spike_count = 0, spike_pos = 0;
@@ -181,6 +184,7 @@ struct Predictor::Impl {
     const auto& meta = ckpt.meta;
     n = required(meta.n, "n", source);
     rate = required(meta.rate_hz, "rate_hz", source);
+    rate_check.emplace(rate);
     features = required(meta.feature_names, "feature_names", source);
     const auto& info = section(meta, "windows_info", source);
     const int version = info.is_object() && info.contains("feature_definition_version") &&
@@ -343,6 +347,8 @@ struct Predictor::Impl {
       reset(ResetReason::TimeOrder, t, "row at " + at(t) + " does not advance in time; window restarted", true);
       return nullptr;
     }
+    if (auto wrong = rate_check->observe(t - last_valid_t))
+      throw DataError(config.input_name + ": " + *wrong + "; resample the log to the model's rate or use a model trained at its rate");
     const bool gap = t - last_valid_t > max_step;
     last_valid_t = t;
     // Spike test on trailing rows only: Hampel's rule against the previous 2h rows, with the

@@ -25,6 +25,7 @@ struct CleanConfig {
   double stationary_window_s = 3.0;         // centred averaging window
   double stationary_min_duration_s = 5.0;   // a slow run shorter than this is kept
   double gap_s = 0.5;                       // a larger time step starts a new piece
+  double min_kept_share = 0.05;             // keeping less of the input rows (or none) is an error
 };
 
 const params::Section& clean_section();

@@ -20,6 +20,7 @@ class RowRing {
   const double* at(std::int64_t seq) const { return storage_.data() + slot(seq) * width_; }
   double* at(std::int64_t seq) { return storage_.data() + slot(seq) * width_; }
   void pop_front() { ++front_; }
+  void pop_back() { --end_; }  // takes back the newest row (the ring must not be empty)
   bool empty() const { return front_ == end_; }
   std::int64_t front_seq() const { return front_; }  // oldest row kept
   std::int64_t end_seq() const { return end_; }      // one past the newest row

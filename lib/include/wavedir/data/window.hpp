@@ -71,8 +71,21 @@ std::vector<WindowRef> enumerate_windows(const std::vector<LogColumns>& logs, in
 // Split by method; returns (train, test) indices into `windows`, each ascending.
 struct Split {
   std::vector<std::size_t> train, test;
+  // Non-empty when a split of whole groups missed split.test_fraction by more than
+  // kSplitShareTolerance: the share it reached, why, and the closest share the groups allow.
+  std::string note;
 };
 Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& config, int trajectories);
+
+// The share of the split's windows that are test windows (0 when there are none).
+double test_share(const Split& split);
+// How far a split of whole groups may miss split.test_fraction before it says so.
+inline constexpr double kSplitShareTolerance = 0.05;
+// The note of Split for groups of `group_windows` windows each, `held_out` marking the test
+// groups: "" within the tolerance; else the share reached and, for up to 20 groups, the closest
+// share any choice of groups reaches (and, for input files, the test_trajectories that give it).
+std::string group_split_note(const std::vector<std::int64_t>& group_windows, const std::vector<bool>& held_out,
+                             double fraction, const std::string& group_word);
 
 struct WindowResult {
   WindowSet train, test;

@@ -25,6 +25,7 @@ namespace wavedir::train {
 
 struct PredictorConfig {
   double smooth_s = 16.0;  // trailing circular average of the steady absolute estimates; 0: off
+  std::string input_name = "the input";  // names the rows in errors about them (their rate)
 };
 
 // Why the window restarted. A row that fails a per-row check, a spike, a gap, the start of a
