@@ -174,7 +174,14 @@ TEST_CASE("a checkpoint reader rejects other formats, missing, misshapen and for
   {
     auto f = checkpoint_file(*m);
     f.metadata["model"] = R"({"type": "gru", "features": 6, "steps": 4})";
+    f.metadata["model_type"] = "gru";
     CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("'gru' is unknown"));
+  }
+  {
+    // A model_type that is not the model's own type: the file contradicts itself.
+    auto f = checkpoint_file(*m);
+    f.metadata["model_type"] = "cnn";
+    CHECK_THROWS_WITH(checkpoint_from_file(f), Catch::Contains("'model_type' is 'cnn' but 'model' describes a 'lstm' model"));
   }
   CHECK_THROWS_AS(checkpoint_file(*m, {{"format", "x"}}), ConfigError);
 }

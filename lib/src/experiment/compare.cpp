@@ -180,6 +180,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
   options.format = kTrialFormat;
   options.format_version = kTrialFormatVersion;
   options.jobs = cc.jobs;
+  options.required_metrics = paper_metric_ranges();
   TrialEngineCallbacks engine_callbacks;
   engine_callbacks.on_trial = callbacks.on_trial;
   engine_callbacks.on_work = callbacks.on_epoch;

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <filesystem>
 
+#include <spdlog/spdlog.h>
+
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/data/clean.hpp"
+#include "wavedir/data/provenance.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/segment.hpp"
 #include "wavedir/data/window.hpp"
@@ -219,6 +222,24 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
     if (set.n != n)
       throw DataError(data[0] + ": windows of n = " + std::to_string(set.n) + ", the model was trained with n = " + std::to_string(n));
     run.inputs.push_back({data[0], set.count});
+    // Windows of logs cleaned or segmented otherwise than the model's: allowed, and said.
+    if (set.info.contains("provenance")) {
+      for (const std::string stage : {"clean", "segment"}) {
+        const auto recorded = meta.json_sections.find(stage + "_config");
+        if (!set.info["provenance"].contains(stage) || recorded == meta.json_sections.end()) continue;
+        const std::string d = data::first_difference(set.info["provenance"][stage], recorded->second, stage);
+        if (!d.empty())
+          spdlog::warn("{}: its logs went through other {} settings than the model's data ({}, windows against model)",
+                       data[0], stage, d);
+      }
+    }
+    // The model has learnt these windows: their error says how well it fits, not how it does on
+    // data it has not seen. Allowed (a fit check), said, and recorded in the report.
+    if (set.info.value("split_part", "") == "train") {
+      spdlog::warn("{}: these are training windows (split_part \"train\"): the metrics measure the fit, not a test; "
+                   "evaluate test.safetensors for a test",
+                   data[0]);
+    }
   } else {
     set = windows_for_logs(data, format_path, meta, model_path, config.reference_dir_deg);
     for (std::size_t k = 0; k < data.size(); ++k)
@@ -237,6 +258,7 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
                  {"baselines", {{"constant", summary(baselines.constant)},
                                 {"heading_shortcut", summary(baselines.heading_shortcut)}}},
                  {"windows", set.count},
+                 {"windows_split_part", set.info.value("split_part", "")},
                  {"features", features},
                  {"features_carry_heading", data::features_carry_heading(features)},
                  {"model", meta.model}};
@@ -260,6 +282,7 @@ EvalCommandResult run_eval_command(const std::string& model_path, const std::vec
   report.metrics() = run.results["metrics"];
   report.results() = {{"baselines", run.results["baselines"]},
                       {"windows", run.results["windows"]},
+                      {"windows_split_part", run.results.value("windows_split_part", "")},
                       {"features", run.results["features"]},
                       {"features_carry_heading", run.results["features_carry_heading"]},
                       {"model", run.results["model"]}};

@@ -50,6 +50,7 @@ TrialEngineOptions engine_options(const std::string& out_dir, int jobs, int shar
   o.jobs = jobs;
   o.shard_index = shard_index;
   o.shard_count = shard_count;
+  o.required_metrics = paper_metric_ranges();
   return o;
 }
 

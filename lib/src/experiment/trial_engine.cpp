@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -12,6 +13,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "wavedir/core/duration_text.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
 #include "wavedir/core/interrupt.hpp"
@@ -26,6 +28,25 @@ using Json = nlohmann::json;
 
 namespace {
 
+// What is wrong with a finished trial's record, or "": a file edited by hand or damaged must not
+// enter a table (an angular score of -5, a MAPE missing).
+std::string trial_record_problem(const Json& j, const std::vector<MetricRange>& required) {
+  if (!j.contains("id") || !j["id"].is_string()) return "no trial id";
+  if (!j.contains("status") || (j["status"] != "ok" && j["status"] != "failed")) return "status is neither \"ok\" nor \"failed\"";
+  if (j["status"] != "ok") return "";
+  if (!j.contains("metrics") || !j["metrics"].is_object()) return "no metrics";
+  const Json& m = j["metrics"];
+  for (const auto& [key, value] : m.items())
+    if (value.is_number() && !std::isfinite(value.get<double>())) return "metrics." + key + " is not finite";
+  for (const auto& r : required) {
+    if (!m.contains(r.key) || !m[r.key].is_number()) return "metrics." + r.key + " is missing";
+    const double v = m[r.key].get<double>();
+    if (v < r.lo || v > r.hi)
+      return "metrics." + r.key + " is " + m[r.key].dump() + ", outside [" + Json(r.lo).dump() + ", " + Json(r.hi).dump() + "]";
+  }
+  return "";
+}
+
 std::optional<Json> read_trial(const std::string& path, const TrialEngineOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
@@ -33,6 +54,10 @@ std::optional<Json> read_trial(const std::string& path, const TrialEngineOptions
     auto j = parse_json_data(io::read_file(path), path);  // a duplicate key is damage too: run it again
     if (j.value("format", "") != options.format || j.value("format_version", 0) != options.format_version)
       return std::nullopt;
+    if (const auto problem = trial_record_problem(j, options.required_metrics); !problem.empty()) {
+      spdlog::warn("{}: damaged trial file ({}), not used", path, problem);
+      return std::nullopt;
+    }
     return j;
   } catch (const std::exception& e) {
     spdlog::warn("{}: unreadable trial file, running it again ({})", path, e.what());
@@ -67,11 +92,16 @@ void log_finished(const TrialEngineOptions& options, const TrialResult& t) {
   auto number = [](const Json& obj, const char* k) {
     return obj.contains(k) && obj[k].is_number() ? obj[k].get<double>() : NAN;
   };
-  spdlog::info("{}: {} in {:.1f} s: angular score {:.3f} deg, MAPE {:.2f} %", options.name, t.spec.id,
-               number(r["timings"], "train_s"), number(r["metrics"], "angular_score_deg"), number(r["metrics"], "mape_pct"));
+  spdlog::info("{}: {} in {}: angular score {:.3f} deg, MAPE {:.2f} %", options.name, t.spec.id,
+               duration_text(number(r["timings"], "train_s")), number(r["metrics"], "angular_score_deg"),
+               number(r["metrics"], "mape_pct"));
 }
 
 }  // namespace
+
+std::vector<MetricRange> paper_metric_ranges() {
+  return {{"angular_score_deg", 0.0, 180.0}, {"mape_pct", 0.0, std::numeric_limits<double>::max()}};
+}
 
 std::string trial_hash(const TrialSpec& spec, const TrialEngineOptions& options) {
   return sha256_hex(io::canonical_dump(Json{{"format", options.format},

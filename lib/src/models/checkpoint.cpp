@@ -83,6 +83,35 @@ void check_standardization(const CheckpointMeta& m, const MetaReader& r) {
     if (m.feature_names && v->size() != m.feature_names->size())
       throw DataError(r.source() + ": checkpoint metadata 'standardization' holds " + std::to_string(v->size()) + " " + part +
                       " values for the " + std::to_string(m.feature_names->size()) + " features of 'feature_names'");
+    // A std of 0 (or a non-finite statistic) would turn every input into finite garbage.
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      const double x = (*v)[i].get<double>();
+      const bool ok = std::isfinite(x) && (std::string(part) == "mean" || x > 0.0);
+      if (!ok)
+        throw DataError(r.source() + ": checkpoint metadata 'standardization' " + part + "[" + std::to_string(i) + "] is " +
+                        (*v)[i].dump() + (std::string(part) == "std" ? ", expected a finite number > 0" : ", expected a finite number"));
+    }
+  }
+}
+
+// Values that contradict what the checkpoint is: the model_type key against the model's own
+// type, a window of fewer than 2 rows, a rate that is not positive, a feature listed twice.
+void check_consistent(const CheckpointMeta& m, const MetaReader& r) {
+  if (m.model.contains("type") && m.model["type"].is_string() && m.model["type"].get<std::string>() != m.model_type)
+    throw DataError(r.source() + ": checkpoint metadata 'model_type' is '" + m.model_type + "' but 'model' describes a '" +
+                    m.model["type"].get<std::string>() + "' model: the file contradicts itself");
+  if (m.n && *m.n < 2) r.fail("n", r.required("n"), "an integer >= 2 (rows per window)");
+  if (m.rate_hz && !(std::isfinite(*m.rate_hz) && *m.rate_hz > 0.0)) r.fail("rate_hz", r.required("rate_hz"), "a rate > 0 (Hz)");
+  for (const char* key : {"training_mean_rel_deg", "training_mean_wave_dir_deg"}) {
+    const auto& v = std::string(key) == "training_mean_rel_deg" ? m.training_mean_rel_deg : m.training_mean_wave_dir_deg;
+    if (v && !std::isfinite(*v)) r.fail(key, r.required(key), "a finite number");
+  }
+  if (m.feature_names) {
+    const auto& names = *m.feature_names;
+    if (names.empty()) r.fail("feature_names", r.required("feature_names"), "a non-empty list of feature names");
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (std::find(names.begin() + static_cast<std::ptrdiff_t>(i) + 1, names.end(), names[i]) != names.end())
+        throw DataError(r.source() + ": checkpoint metadata 'feature_names' lists '" + names[i] + "' twice");
   }
 }
 
@@ -130,6 +159,7 @@ CheckpointMeta read_checkpoint_meta(const Metadata& raw, const std::string& sour
     }
   }
   check_standardization(m, r);
+  check_consistent(m, r);
   return m;
 }
 

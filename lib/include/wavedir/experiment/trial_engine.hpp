@@ -58,6 +58,14 @@ struct TrialOutcome {
 // anything thrown stops the whole run and is rethrown by run_trials.
 using RunTrial = std::function<TrialOutcome(const TrialSpec& spec, const std::function<void()>& work_done)>;
 
+// A metric's valid range, inclusive: {"angular_score_deg", 0, 180}.
+struct MetricRange {
+  std::string key;
+  double lo, hi;
+};
+// The two metrics of the paper that every compare and sweep table shows.
+std::vector<MetricRange> paper_metric_ranges();
+
 struct TrialEngineOptions {
   std::string name = "trials";   // log prefix: "compare"
   std::string trials_dir;        // where DIR/<id>.json live (created on the first run)
@@ -68,6 +76,10 @@ struct TrialEngineOptions {
   // without a shard over the same folder reuses every shard's files, and collect_trials gathers
   // them from several folders.
   int shard_index = 1, shard_count = 1;
+  // Metrics a finished trial's file must hold, each a finite number in its range; a file
+  // without them (or with a non-finite metric) is damaged: a run trains the trial again, a
+  // merge refuses it. Every metric present must be finite whatever this holds.
+  std::vector<MetricRange> required_metrics;
 };
 
 struct TrialEngineCallbacks {
