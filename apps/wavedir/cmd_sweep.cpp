@@ -32,8 +32,10 @@ void add_sweep_command(CLI::App& app) {
                   "segmented CSV (repeat for several trajectories): windowed once per distinct window section")
       ->check(CLI::ExistingFile)
       ->excludes(data);
+  // Not CLI11-required: `sweep merge` has an --out of its own. The help says so instead.
   cmd->add_option("--out,-o", o->out,
-                  "output folder: sweep.json, sweep.csv, sweep.md, trials/ and windows/ (a rerun reuses finished trials)");
+                  "REQUIRED (but with merge): output folder: sweep.json, sweep.csv, sweep.md, trials/ and windows/ (a "
+                  "rerun reuses finished trials)");
   add_param_alias(cmd, o->common, "--jobs,-j", "sweep.jobs");
   add_param_alias(cmd, o->common, "--shard", "sweep.shard");
 

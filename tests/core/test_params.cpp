@@ -109,3 +109,19 @@ TEST_CASE("find_param and describe read the declaration", "[params]") {
   CHECK(find_param(all(), "window.m") == nullptr);
   CHECK(find_param(all(), "n") == nullptr);
 }
+
+TEST_CASE("a half-open range refuses its maximum and says so", "[params]") {
+  Param dir{"dir_deg", Type::Number, Json(), 0.0, 360.0, {}, "direction", {}};
+  dir.max_exclusive = true;
+  const Section s{"eval", "test", {dir}};
+  CHECK(describe(s.params[0]) == "number, default (none), [0, 360)");
+  CHECK_NOTHROW(resolve({&s}, "", {"eval.dir_deg=359.9"}));
+  CHECK_THROWS_WITH(resolve({&s}, "", {"eval.dir_deg=360"}), Catch::Contains("the range is [0, 360)"));
+}
+
+TEST_CASE("--help puts a section's long help after its title, not inside it", "[params]") {
+  const Section s{"simulate", "One line.\n\n| a | b |\n|---|---|\n| 1 | 2 |", {{"n", Type::Int, 1, {}, {}, {}, "n", {}}}};
+  const std::string help = render_help(s);
+  CHECK(help.rfind("Parameters of section 'simulate' (One line.):\n", 0) == 0);
+  CHECK_THAT(help, Catch::Contains("\n    | a | b |\n    |---|---|\n    | 1 | 2 |\n\n  simulate.n"));
+}

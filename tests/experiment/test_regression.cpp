@@ -79,6 +79,20 @@ TEST_CASE("tolerances: defaults, the most specific rule, and errors that name th
   CHECK_THROWS_WITH(Tolerances::parse(Json::parse(R"({"defaults": {"metrc": {"abs": 1}}})"), "T.json"),
                     Catch::Contains("/defaults/metrc") && Catch::Contains("did you mean 'metric'"));
   CHECK_THROWS_AS(Tolerances::parse(Json::parse(R"({"rules": {"mae_deg": {}}})"), "T.json"), ConfigError);
+  // Every problem at once, each at a place a person reads: a pattern holding '/' is quoted,
+  // not escaped as a JSON pointer token (~1).
+  try {
+    Tolerances::parse(Json::parse(R"({"defaults": {"metric": {"abs": -1}},
+                                      "rules": {"/metrics/**": {"rel": "x"}, "mae_deg": {"abz": 1}}})"),
+                      "T.json");
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    const std::string text = e.what();
+    CHECK_THAT(text, Catch::Contains("T.json: /defaults/metric/abs: expected a non-negative number, got -1"));
+    CHECK_THAT(text, Catch::Contains("T.json: /rules/\"/metrics/**\"/rel: expected a non-negative number, got \"x\""));
+    CHECK_THAT(text, Catch::Contains("T.json: /rules/mae_deg/abz: unknown key (did you mean 'abs'?)"));
+    CHECK(text.find("~1") == std::string::npos);
+  }
 }
 
 TEST_CASE("an eval report: worse beyond tolerance, within tolerance, improved, counts exact", "[check]") {

@@ -61,6 +61,15 @@ std::string format_number(double x) {
   return os.str();
 }
 
+// The numeric range as the docs print it: "[0, 360)", ">= 0", "<= 1", or "".
+std::string describe_range(const Param& p) {
+  const std::string close = p.max_exclusive ? ")" : "]";
+  if (p.min && p.max) return "[" + format_number(*p.min) + ", " + format_number(*p.max) + close;
+  if (p.min) return ">= " + format_number(*p.min);
+  if (p.max) return (p.max_exclusive ? "< " : "<= ") + format_number(*p.max);
+  return "";
+}
+
 // Checks one value against its declaration; returns the problem or nullopt.
 std::optional<std::string> check_value(const Param& p, const Json& v) {
   // null resets an optional parameter (one without a default) to "not given".
@@ -98,6 +107,8 @@ std::optional<std::string> check_value(const Param& p, const Json& v) {
     double x = v.get<double>();
     if (p.min && x < *p.min) return "value " + v.dump() + " is below the minimum " + format_number(*p.min);
     if (p.max && x > *p.max) return "value " + v.dump() + " is above the maximum " + format_number(*p.max);
+    if (p.max && p.max_exclusive && x >= *p.max)
+      return "value " + v.dump() + " is not below " + format_number(*p.max) + " (the range is " + describe_range(p) + ")";
   }
   if (p.check) return p.check(v);
   return std::nullopt;
@@ -177,10 +188,7 @@ std::string range_text(const Param& p) {
     for (const auto& c : p.choices) s += (s.empty() ? "" : ", ") + c;
     return s;
   }
-  if (p.min && p.max) return "[" + format_number(*p.min) + ", " + format_number(*p.max) + "]";
-  if (p.min) return ">= " + format_number(*p.min);
-  if (p.max) return "<= " + format_number(*p.max);
-  return "";
+  return describe_range(p);
 }
 
 }  // namespace
@@ -355,7 +363,20 @@ std::string render_markdown(const std::vector<const Section*>& sections) {
 }
 
 std::string render_help(const Section& section) {
-  std::string out = "Parameters of section '" + section.name + "' (" + section.help + "):\n";
+  // The title holds the help's first line; a longer help (the simulator's preset table) follows
+  // it, indented, instead of sitting inside the title's parentheses.
+  const auto newline = section.help.find('\n');
+  std::string out = "Parameters of section '" + section.name + "' (" + section.help.substr(0, newline) + "):\n";
+  if (newline != std::string::npos) {
+    std::string rest = section.help.substr(newline + 1);
+    while (!rest.empty() && rest.front() == '\n') rest.erase(rest.begin());
+    for (std::size_t start = 0; start < rest.size();) {
+      const auto end = std::min(rest.find('\n', start), rest.size());
+      out += (end > start ? "    " + rest.substr(start, end - start) : std::string()) + "\n";
+      start = end + 1;
+    }
+    out += "\n";
+  }
   for (const auto& p : section.params) {
     out += "  " + section.name + "." + p.name + " (" + describe(p) + ")\n      " + p.help + "\n";
   }

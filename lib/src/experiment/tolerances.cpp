@@ -26,37 +26,51 @@ namespace {
 
 const QuantityKind kKinds[] = {QuantityKind::Metric, QuantityKind::Loss, QuantityKind::Count, QuantityKind::Value};
 
-std::string escape_pointer_token(const std::string& token) {
-  std::string out;
-  for (char c : token) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+// Every problem of a tolerances file, reported together (as a config's are), each at its place.
+class Problems {
+ public:
+  explicit Problems(const std::string& source) : source_(source) {}
+  void add(const std::string& place, const std::string& message) {
+    lines_ += (lines_.empty() ? "" : "\n") + source_ + ": " + (place.empty() ? "" : place + ": ") + message;
   }
-  return out;
-}
+  void throw_if_any() const {
+    if (!lines_.empty()) throw ConfigError(lines_);
+  }
 
-[[noreturn]] void fail(const std::string& source, const std::string& pointer, const std::string& message) {
-  throw ConfigError(source + ": " + (pointer.empty() ? "" : pointer + ": ") + message);
-}
+ private:
+  const std::string& source_;
+  std::string lines_;
+};
 
-void check_keys(const Json& object, const std::vector<std::string>& allowed, const std::string& source,
-                const std::string& pointer) {
-  if (!object.is_object()) fail(source, pointer, "expected a JSON object");
+// A key as a pointer segment: as it is, or quoted when it holds '/' or '~' (a rule's pattern
+// "/metrics/**" reads /rules/"/metrics/**", where JSON pointer escaping would give ~1metrics~1**).
+std::string segment(const std::string& key) {
+  return key.find_first_of("/~\"") == std::string::npos && !key.empty() ? key : Json(key).dump();
+}
+std::string rule_place(const std::string& pattern) { return "/rules/" + segment(pattern); }
+std::string child(const std::string& place, const std::string& key) { return place + "/" + segment(key); }
+
+// False (and a problem) when `object` is not an object; a problem for each unknown key.
+bool check_keys(const Json& object, const std::vector<std::string>& allowed, Problems& problems, const std::string& place) {
+  if (!object.is_object()) {
+    problems.add(place, "expected a JSON object");
+    return false;
+  }
   for (const auto& [key, value] : object.items()) {
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
-    if (!known)
-      fail(source, pointer + "/" + escape_pointer_token(key), "unknown key" + did_you_mean_suffix(key, allowed));
+    if (!known) problems.add(child(place, key), "unknown key" + did_you_mean_suffix(key, allowed));
   }
+  return true;
 }
 
-double non_negative(const Json& object, const char* key, double fallback, const std::string& source,
-                    const std::string& pointer) {
+double non_negative(const Json& object, const char* key, double fallback, Problems& problems, const std::string& place) {
   if (!object.contains(key)) return fallback;
   const auto& v = object[key];
-  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0)
-    fail(source, pointer + "/" + key, "expected a non-negative number, got " + v.dump());
+  if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0) {
+    problems.add(child(place, key), "expected a non-negative number, got " + v.dump());
+    return fallback;
+  }
   return v.get<double>();
 }
 
@@ -102,48 +116,51 @@ const Tolerance& Tolerances::default_for(QuantityKind kind) const { return defau
 
 Tolerances Tolerances::parse(const Json& doc, const std::string& source) {
   Tolerances t;
-  check_keys(doc, {"description", "defaults", "rules"}, source, "");
-  if (doc.contains("description") && !doc["description"].is_string())
-    fail(source, "/description", "expected a string");
-  if (doc.contains("defaults")) {
+  Problems problems(source);
+  if (!check_keys(doc, {"description", "defaults", "rules"}, problems, "")) problems.throw_if_any();
+  if (doc.contains("description") && !doc["description"].is_string()) problems.add("/description", "expected a string");
+  if (doc.contains("defaults") && check_keys(doc["defaults"], {"metric", "loss", "count", "value"}, problems, "/defaults")) {
     const auto& d = doc["defaults"];
-    check_keys(d, {"metric", "loss", "count", "value"}, source, "/defaults");
     for (QuantityKind k : kKinds) {
       const std::string name = kind_name(k);
       if (!d.contains(name)) continue;
       const std::string at = "/defaults/" + name;
-      check_keys(d[name], {"abs", "rel"}, source, at);
+      if (!check_keys(d[name], {"abs", "rel"}, problems, at)) continue;
       auto& tol = t.defaults_[static_cast<int>(k)];
-      tol.abs = non_negative(d[name], "abs", tol.abs, source, at);
-      tol.rel = non_negative(d[name], "rel", tol.rel, source, at);
+      tol.abs = non_negative(d[name], "abs", tol.abs, problems, at);
+      tol.rel = non_negative(d[name], "rel", tol.rel, problems, at);
       tol.source = source + " defaults." + name;
     }
   }
   if (doc.contains("rules")) {
     const auto& r = doc["rules"];
-    if (!r.is_object()) fail(source, "/rules", "expected an object of pattern: {abs, rel, ignore, why}");
+    if (!r.is_object()) {
+      problems.add("/rules", "expected an object of pattern: {abs, rel, ignore, why}");
+      problems.throw_if_any();
+    }
     for (const auto& [pattern, rule] : r.items()) {
-      const std::string at = "/rules/" + escape_pointer_token(pattern);
-      if (pattern.empty()) fail(source, at, "empty pattern");
-      check_keys(rule, {"abs", "rel", "ignore", "why"}, source, at);
+      const std::string at = rule_place(pattern);
+      if (pattern.empty()) problems.add(at, "empty pattern");
+      if (!check_keys(rule, {"abs", "rel", "ignore", "why"}, problems, at)) continue;
       ToleranceRule out;
       out.pattern = pattern;
-      out.tolerance.abs = non_negative(rule, "abs", 0.0, source, at);
-      out.tolerance.rel = non_negative(rule, "rel", 0.0, source, at);
+      out.tolerance.abs = non_negative(rule, "abs", 0.0, problems, at);
+      out.tolerance.rel = non_negative(rule, "rel", 0.0, problems, at);
       out.tolerance.source = pattern;
       if (rule.contains("ignore")) {
-        if (!rule["ignore"].is_boolean()) fail(source, at + "/ignore", "expected true or false");
-        out.ignore = rule["ignore"].get<bool>();
+        if (rule["ignore"].is_boolean()) out.ignore = rule["ignore"].get<bool>();
+        else problems.add(child(at, "ignore"), "expected true or false");
       }
       if (rule.contains("why")) {
-        if (!rule["why"].is_string()) fail(source, at + "/why", "expected a string");
-        out.why = rule["why"].get<std::string>();
+        if (rule["why"].is_string()) out.why = rule["why"].get<std::string>();
+        else problems.add(child(at, "why"), "expected a string");
       }
       if (!out.ignore && !rule.contains("abs") && !rule.contains("rel"))
-        fail(source, at, "a rule needs \"abs\", \"rel\" or \"ignore\": true");
+        problems.add(at, "a rule needs \"abs\", \"rel\" or \"ignore\": true");
       t.rules_.push_back(std::move(out));
     }
   }
+  problems.throw_if_any();
   return t;
 }
 

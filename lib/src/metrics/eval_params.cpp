@@ -13,11 +13,6 @@ std::optional<std::string> strictly_positive(const params::Json& v) {
   return std::nullopt;
 }
 
-std::optional<std::string> below_360(const params::Json& v) {
-  if (v.is_number() && v.get<double>() >= 360.0) return "must be in [0, 360), got " + v.dump();
-  return std::nullopt;
-}
-
 params::Section make_section() {
   params::Section s;
   s.name = "eval";
@@ -45,7 +40,8 @@ params::Section make_section() {
   ref.type = params::Type::Number;
   ref.default_value = nullptr;  // optional
   ref.min = 0.0;
-  ref.check = below_360;
+  ref.max = 360.0;
+  ref.max_exclusive = true;
   ref.help = "Reference wave direction (from, clockwise from north) for mean_dir_error_deg; [0, 360); none = no error";
   s.params.push_back(ref);
 

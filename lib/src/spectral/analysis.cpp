@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "wavedir/core/angles.hpp"
@@ -77,10 +78,22 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
       }
     }
   }
-  if (welch.segments() == 0)
-    throw DataError("the record is shorter than one segment: its longest unbroken stretch is " +
-                    std::to_string(static_cast<double>(longest) / record.rate_hz) + " s, spectral.segment_s is " +
-                    std::to_string(config.segment_s) + " s");
+  if (welch.segments() == 0) {
+    // Say what would work: the longest power-of-two segment that fits (a coarser frequency step).
+    const double stretch_s = static_cast<double>(longest) / record.rate_hz;
+    double fits = 1.0;
+    while (fits * 2.0 <= stretch_s) fits *= 2.0;
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "the record is shorter than one segment: its longest unbroken stretch is %.2f s, spectral.segment_s is %g s",
+                  stretch_s, config.segment_s);
+    std::string message = text;
+    if (stretch_s >= 2.0) {
+      std::snprintf(text, sizeof text, " (--set spectral.segment_s=%g fits, with a frequency step of %g Hz)", fits, 1.0 / fits);
+      message += text;
+    }
+    throw DataError(message);
+  }
   CrossSpectra spectra = welch.result();
   if (record.mode == Mode::Vessel && config.vessel_heave == VesselHeave::Accel) {
     // The acceleration is w_e^2 times the elevation, at the encounter frequency the hull feels.

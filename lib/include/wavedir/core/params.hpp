@@ -33,6 +33,7 @@ struct Param {
   std::string help;
   // For Type::Json (or extra checks): returns an error message, or nullopt when valid.
   std::function<std::optional<std::string>(const Json&)> check;
+  bool max_exclusive = false;  // max itself is out of range: [min, max), as for a direction in deg
 };
 
 struct Section {
