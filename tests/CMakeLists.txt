@@ -91,11 +91,23 @@ add_test(NAME figures.every_subcommand
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_figures.sh $<TARGET_FILE:wavedir> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/figures_work)
 set_tests_properties(figures.every_subcommand PROPERTIES LABELS figures)
+# What a reader sees in the figures (axes, legends, colours, labels), on small hand-made inputs:
+# no CLI needed.
+add_test(NAME figures.properties
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_plot_properties.py ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/figures_properties_work)
+set_tests_properties(figures.properties PROPERTIES LABELS figures)
 # scripts/sweep_observations.py against a hand-built Table II whose answers are known.
 add_test(NAME scripts.sweep_observations
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sweep_observations.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_observations_work)
 set_tests_properties(scripts.sweep_observations PROPERTIES LABELS fast)
+# README.md's pipeline block, run as written against the built CLI (it trains the paper's LSTM
+# for its 50 epochs on the three pool-small logs: label slow).
+add_test(NAME scripts.readme_pipeline
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_readme_pipeline.sh $<TARGET_FILE:wavedir> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/readme_pipeline_work)
+set_tests_properties(scripts.readme_pipeline PROPERTIES LABELS slow TIMEOUT 600)
 # The sweep's Slurm scripts against a real one-node cluster (scripts/slurm/local-cluster.sh):
 # label slurm, skipped (77) with a message where slurm-wlm and munge cannot be installed.
 add_test(NAME slurm.sweep

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# ctest `figures`: first the figures' properties on hand-made reports (test_plot_properties.py),
-# then every subcommand of scripts/plot.py on reports this test writes with the real CLI (the
-# committed pool-small logs, a few epochs; the smoke sweep), and every PNG must exist, be
-# non-empty and decode with matplotlib's imread. A broken figure fails CI.
+# ctest `figures.every_subcommand`: every subcommand of scripts/plot.py on reports this test
+# writes with the real CLI (the committed pool-small logs, a few epochs; the smoke sweep), and
+# every PNG must exist, be non-empty and decode with matplotlib's imread. A broken figure fails
+# CI. What a reader sees in them is `figures.properties` (test_plot_properties.py).
 #   test_figures.sh WAVEDIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 W=$1 src=$2 work=$3
@@ -11,8 +11,6 @@ PY=/usr/bin/python3
 rm -rf "$work"
 mkdir -p "$work"
 cd "$src"
-# What a reader sees (axes, labels, legend, colours, annotations), on hand-made reports.
-"$PY" tests/figures/test_plot_properties.py "$src" "$work/properties"
 inputs=()
 for log in datasets/pool-small/traj_*.csv; do
   name=$(basename "$log" .csv)
