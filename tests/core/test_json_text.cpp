@@ -59,8 +59,8 @@ TEST_CASE("JSON text: syntax errors give line and column", "[core][json]") {
 
 TEST_CASE("JSON files: a missing file is a config error naming it", "[core][json]") {
   test::TempDir dir;
-  CHECK_THROWS_WITH(parse_json_file(dir.file("none.json")), Catch::Contains("none.json: cannot open"));
-  CHECK(parse_json_file(dir.write("ok.json", "{\"x\": 1}"))["x"] == 1);
+  CHECK_THROWS_WITH(parse_json_file(dir.file("none.json"), "config file"), Catch::Contains("none.json: cannot open"));
+  CHECK(parse_json_file(dir.write("ok.json", "{\"x\": 1}"), "config file")["x"] == 1);
 }
 
 TEST_CASE("JSON text: an error carries its pointer and detail apart, for callers that collect problems", "[core][json]") {

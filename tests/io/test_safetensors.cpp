@@ -1,8 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "temp_dir.hpp"
@@ -31,13 +37,41 @@ std::string float_bytes(std::vector<float> values) {
   return bytes;
 }
 
-std::string parse_error(const std::string& bytes) {
+std::string load_error(const std::string& path) {
   try {
-    SafetensorsFile::parse(bytes, "w.safetensors");
+    SafetensorsFile::load(path);
   } catch (const DataError& error) {
     return error.what();
   }
   return "";
+}
+
+// parse's message for `bytes`, after checking that load, which reads a file in steps, refuses
+// the same file with the same message.
+std::string parse_error(const std::string& bytes) {
+  std::string parsed;
+  try {
+    SafetensorsFile::parse(bytes, "w.safetensors");
+  } catch (const DataError& error) {
+    parsed = error.what();
+  }
+  TempDir dir;
+  const auto path = dir.write("w.safetensors", bytes);
+  CHECK(load_error(path) == (parsed.empty() ? "" : path + parsed.substr(std::strlen("w.safetensors"))));
+  return parsed;
+}
+
+// A sparse file of `bytes` bytes after `head`: no disk and no time to make.
+std::string sparse_file(const TempDir& dir, const std::string& name, const std::string& head, off_t bytes) {
+  const auto path = dir.write(name, head);
+  REQUIRE(::truncate(path.c_str(), bytes) == 0);
+  return path;
+}
+
+long peak_rss_kib() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
 }
 
 }  // namespace
@@ -159,4 +193,62 @@ TEST_CASE("safetensors load names an unreadable path, and a failed save leaves n
   SafetensorsFile file;
   CHECK_THROWS_AS(file.save(dir.file("no/such/dir/w.safetensors")), DataError);
   CHECK(dir.entries().empty());
+}
+
+TEST_CASE("safetensors load reads only what the header declares: a file that is not safetensors fails at once",
+          "[io][safetensors]") {
+  TempDir dir;
+  const long peak_before = peak_rss_kib();
+  const auto start = std::chrono::steady_clock::now();
+  // /dev/zero (a device: no size) and a sparse gigabyte: a header length of 0.
+  CHECK(load_error("/dev/zero") == "/dev/zero: not a safetensors file: header length 0 cannot hold a JSON object");
+  const auto zeros = sparse_file(dir, "zeros.safetensors", "", off_t{1} << 30);
+  CHECK(load_error(zeros) == zeros + ": not a safetensors file: header length 0 cannot hold a JSON object");
+  // A valid header with a gigabyte behind it: the size is checked against the layout, unread.
+  const auto header = assemble(R"({"a":{"dtype":"F32","shape":[2],"data_offsets":[0,8]}})", float_bytes({1, 2}));
+  const auto padded = sparse_file(dir, "padded.safetensors", header, off_t{1} << 30);
+  CHECK(load_error(padded) == padded + ": bytes [8, " + std::to_string((off_t{1} << 30) - (header.size() - 8)) +
+                                  ") at the end of the data buffer belong to no tensor");
+  // A CSV given as a model: its first 8 bytes read as a length far beyond the format's 100 MB.
+  const auto csv = dir.write("log.csv", "time,yaw,roll\n0,1,2\n");
+  CHECK_THAT(load_error(csv), Catch::StartsWith(csv + ": not a safetensors file: header length ") &&
+                                  Catch::EndsWith(" is more than the 100000000 bytes the format allows"));
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500));
+  CHECK(peak_rss_kib() < peak_before + 64 * 1024);  // nothing near a gigabyte was held
+  std::string just_over = assemble("{}", "");
+  const std::uint64_t over = 100000001;
+  std::memcpy(just_over.data(), &over, 8);
+  CHECK(parse_error(just_over) == "w.safetensors: not a safetensors file: header length 100000001 is more than the 100000000 bytes the format allows");
+}
+
+TEST_CASE("safetensors load reads a stream (a pipe) as it reads a file, and refuses one with bytes past the data",
+          "[io][safetensors]") {
+  ::signal(SIGPIPE, SIG_IGN);
+  SafetensorsFile file;
+  const float w[] = {1.5f, -2.0f, 3.25f};
+  file.add_f32("w", {3}, w);
+  file.metadata["n"] = "3";
+  const std::string bytes = file.serialize();
+  for (const std::string& tail : {std::string(), std::string("extra")}) {
+    int fds[2];
+    REQUIRE(::pipe(fds) == 0);
+    std::thread writer([fd = fds[1], text = bytes + tail] {
+      for (std::size_t done = 0; done < text.size();) {
+        const ssize_t wrote = ::write(fd, text.data() + done, text.size() - done);
+        if (wrote <= 0) break;
+        done += static_cast<std::size_t>(wrote);
+      }
+      ::close(fd);
+    });
+    const std::string path = "/dev/fd/" + std::to_string(fds[0]);
+    if (tail.empty()) {
+      const auto back = SafetensorsFile::load(path);
+      CHECK(back.get_f32("w", {3}) == std::vector<float>{1.5f, -2.0f, 3.25f});
+      CHECK(back.meta("n") == "3");
+    } else {
+      CHECK(load_error(path) == path + ": bytes [12, 13) at the end of the data buffer belong to no tensor");
+    }
+    ::close(fds[0]);
+    writer.join();
+  }
 }

@@ -1,15 +1,10 @@
 #include "wavedir/core/json_text.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <iterator>
 #include <set>
 #include <vector>
 
-#include "wavedir/core/interrupt.hpp"
+#include "wavedir/core/text_file.hpp"
 
 namespace wavedir {
 namespace {
@@ -110,22 +105,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
   }
 }
 
-nlohmann::json parse_json_file(const std::string& path) {
-  // read(2), not an ifstream (which retries a read that a signal interrupted): a config given
-  // as a FIFO must not make Ctrl-C wait for a writer.
-  struct File {
-    int fd;
-    ~File() {
-      if (fd >= 0) ::close(fd);
-    }
-  } file{open_interruptible(path.c_str(), O_RDONLY)};
-  if (file.fd < 0) throw ConfigError(path + ": cannot open the file");
-  std::string text;
-  char chunk[1 << 16];
-  ssize_t got = 0;
-  while ((got = read_interruptible(file.fd, chunk, sizeof chunk)) > 0) text.append(chunk, static_cast<std::size_t>(got));
-  if (got < 0) throw ConfigError(path + ": read error: " + std::strerror(errno));
-  return parse_json_text(text, path);
+nlohmann::json parse_json_file(const std::string& path, const std::string& what) {
+  return parse_json_text(read_text_file(path, kConfigTextMaxBytes, what, TextFileRole::Config), path);
 }
 
 nlohmann::json parse_json_data(const std::string& text, const std::string& source) {

@@ -240,7 +240,7 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
     // Duplicate keys, numbers beyond a double and syntax errors name the file and the place;
     // they are collected with the --set problems, so that one run lists every error.
     try {
-      file_config = parse_json_file(config_path);
+      file_config = parse_json_file(config_path, "config file");
       auto found = validate(sections, file_config, config_path);
       problems.insert(problems.end(), found.begin(), found.end());
     } catch (const JsonTextError& e) {

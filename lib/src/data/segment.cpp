@@ -60,7 +60,7 @@ nlohmann::json SegmentResult::to_json() const {
 
 std::vector<std::pair<double, double>> load_manual_transects(const std::string& path) {
   if (!std::ifstream(path)) throw ConfigError(path + ": cannot open the transects file");
-  Json j = parse_json_file(path);
+  Json j = parse_json_file(path, "transects file");
   std::string base;
   if (j.is_object()) {
     if (!j.contains("transects")) throw ConfigError(path + ": /transects: missing (expected [[start, end], ...])");

@@ -6,6 +6,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
 #include "wavedir/core/sha256.hpp"
+#include "wavedir/core/text_file.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 namespace wavedir::experiment {
@@ -15,7 +16,7 @@ using Json = nlohmann::json;
 Json read_report(const std::string& path) {
   Json doc;
   try {
-    doc = parse_json_text(io::read_file(path), path);
+    doc = parse_json_text(read_text_file(path, kReportTextMaxBytes, "report", TextFileRole::Data), path);
   } catch (const JsonTextError& e) {
     throw DataError(e.what());  // a damaged report is bad data (exit 1), not a usage error
   }

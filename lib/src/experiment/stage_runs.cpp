@@ -73,13 +73,13 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
   const auto seg = data::segment_config_from_json(config.at("segment"));
   check_not_an_input(output, {input});
   io::Report report("segment");
-  // Hashed before the output is committed, as in clean.
+  // Hashed before the output is committed, as in clean. The transects file after segment_log
+  // has read it, within its bound: a gigabyte given as transects is refused at once, unhashed.
   const auto input_index = report.add_input(input);
-  const auto transects_index = transects_path.empty() ? 0 : report.add_input(transects_path);
   const auto result = data::segment_log(input, transects_path, output, seg);
+  if (!transects_path.empty()) report.add_input(transects_path, static_cast<std::int64_t>(result.transects.size()));
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
-  if (!transects_path.empty()) report.set_input_rows(transects_index, static_cast<std::int64_t>(result.transects.size()));
   report.metrics() = result.to_json();
   return finished(std::move(report), report_path);
 }

@@ -149,7 +149,7 @@ Tolerances Tolerances::parse(const Json& doc, const std::string& source) {
 
 Tolerances Tolerances::load(const std::string& path) {
   // A tolerances file is configuration: syntax errors and duplicate keys are exit 2, like its keys.
-  return parse(parse_json_file(path), path);
+  return parse(parse_json_file(path, "tolerances file"), path);
 }
 
 std::optional<Tolerance> Tolerances::lookup(const std::string& pointer, QuantityKind kind) const {

@@ -1,6 +1,11 @@
 #include "wavedir/io/safetensors.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -9,6 +14,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
+#include "wavedir/core/interrupt.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "safetensors data is little-endian; wavedir copies it as is");
@@ -271,19 +277,32 @@ std::string SafetensorsFile::serialize() const {
 
 void SafetensorsFile::save(const std::string& path) const { save_safetensors(path, metadata, views_of(tensors)); }
 
-SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::string& source) {
-  HeaderParser parser(source);
-  if (bytes.size() < 8) parser.fail("not a safetensors file: " + std::to_string(bytes.size()) + " bytes, shorter than the 8-byte header length");
-  std::uint64_t header_length = 0;
-  std::memcpy(&header_length, bytes.data(), 8);
-  if (header_length > bytes.size() - 8)
-    parser.fail("header length " + std::to_string(header_length) + " runs past the end of the file (" + std::to_string(bytes.size()) + " bytes)");
+namespace {
 
+// The safetensors format bounds its JSON header at 100,000,000 bytes: a larger length is not a
+// safetensors file (a text file's first 8 bytes read as a length), and must not be read.
+constexpr std::uint64_t kMaxHeaderBytes = 100000000;
+constexpr std::uint64_t kMinHeaderBytes = 2;  // "{}"
+
+// The header length's checks that need no more than the file's size (`file_bytes`).
+void check_header_length(const HeaderParser& parser, std::uint64_t header_length, std::uint64_t file_bytes) {
+  if (header_length > kMaxHeaderBytes)
+    parser.fail("not a safetensors file: header length " + std::to_string(header_length) + " is more than the " +
+                std::to_string(kMaxHeaderBytes) + " bytes the format allows");
+  if (header_length > file_bytes - 8)
+    parser.fail("header length " + std::to_string(header_length) + " runs past the end of the file (" + std::to_string(file_bytes) + " bytes)");
+  if (header_length < kMinHeaderBytes)
+    parser.fail("not a safetensors file: header length " + std::to_string(header_length) + " cannot hold a JSON object");
+}
+
+// The header: metadata and tensors without their bytes, and where each tensor's bytes lie.
+SafetensorsFile parse_header(const HeaderParser& parser, const std::string& header_text, const std::string& source,
+                             std::vector<Placement>& placements) {
   nlohmann::json header;
   try {
     // Strict (core/json_text): a repeated tensor name or metadata key, or a number beyond a
     // double, is refused with its place instead of keeping the last value.
-    header = parse_json_text(bytes.substr(8, static_cast<std::size_t>(header_length)), source + ": header");
+    header = parse_json_text(header_text, source + ": header");
   } catch (const JsonTextError& error) {
     if (error.kind() == JsonTextError::Kind::Syntax) parser.fail("header is not valid JSON (" + error.detail() + ")");
     parser.fail("header: " + error.pointer() + ": " + error.detail());
@@ -292,7 +311,6 @@ SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::stri
 
   SafetensorsFile file;
   file.source = source;
-  std::vector<Placement> placements;
   for (const auto& item : header.items()) {
     if (item.key() == kMetadataKey) {
       if (!item.value().is_object()) parser.fail("'__metadata__' is not an object");
@@ -307,16 +325,85 @@ SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::stri
     placements.push_back(placement);
     file.tensors[item.key()] = std::move(tensor);
   }
-
-  const std::uint64_t data_start = 8 + header_length;
-  parser.check_layout(placements, bytes.size() - data_start);
-  for (const auto& p : placements) {
-    auto& target = file.tensors[p.name].bytes;
-    target.assign(bytes.begin() + static_cast<std::ptrdiff_t>(data_start + p.begin), bytes.begin() + static_cast<std::ptrdiff_t>(data_start + p.end));
-  }
   return file;
 }
 
-SafetensorsFile SafetensorsFile::load(const std::string& path) { return parse(read_file(path), path); }
+// Hands each tensor its bytes of `data` (the layout checked).
+void fill_tensors(SafetensorsFile& file, const std::vector<Placement>& placements, const char* data) {
+  for (const auto& p : placements) file.tensors[p.name].bytes.assign(data + p.begin, data + p.end);
+}
+
+// Up to `bytes` bytes from `fd` (fewer at the end of the file), reserved at once when the file's
+// size vouches for them; DataError naming `path` on a read error.
+std::string read_up_to(int fd, std::uint64_t bytes, const std::string& path, bool vouched = false) {
+  std::string out;
+  if (vouched) out.reserve(static_cast<std::size_t>(bytes));
+  char block[1 << 16];
+  while (out.size() < bytes) {
+    const auto want = static_cast<std::size_t>(std::min<std::uint64_t>(sizeof block, bytes - out.size()));
+    const ssize_t got = read_interruptible(fd, block, want);
+    if (got < 0) throw DataError(located(path, 0, 0, std::string("cannot read: ") + std::strerror(errno)));
+    if (got == 0) break;
+    out.append(block, static_cast<std::size_t>(got));
+  }
+  return out;
+}
+
+}  // namespace
+
+SafetensorsFile SafetensorsFile::parse(const std::string& bytes, const std::string& source) {
+  HeaderParser parser(source);
+  if (bytes.size() < 8) parser.fail("not a safetensors file: " + std::to_string(bytes.size()) + " bytes, shorter than the 8-byte header length");
+  std::uint64_t header_length = 0;
+  std::memcpy(&header_length, bytes.data(), 8);
+  check_header_length(parser, header_length, bytes.size());
+  std::vector<Placement> placements;
+  SafetensorsFile file = parse_header(parser, bytes.substr(8, static_cast<std::size_t>(header_length)), source, placements);
+  const std::uint64_t data_start = 8 + header_length;
+  parser.check_layout(placements, bytes.size() - data_start);
+  fill_tensors(file, placements, bytes.data() + data_start);
+  return file;
+}
+
+SafetensorsFile SafetensorsFile::load(const std::string& path) {
+  // Read in steps, each bounded by what the earlier ones showed, so that a file that is not a
+  // safetensors file (/dev/zero, a 1 GB sparse file, a CSV) fails at its first bytes:
+  // the length, the header (at most 100 MB), then the data the header declares.
+  struct File {
+    int fd;
+    ~File() {
+      if (fd >= 0) ::close(fd);
+    }
+  } f{open_interruptible(path.c_str(), O_RDONLY)};
+  if (f.fd < 0) throw DataError(located(path, 0, 0, std::string("cannot open: ") + std::strerror(errno)));
+  HeaderParser parser(path);
+  struct stat info {};
+  const bool sized = ::fstat(f.fd, &info) == 0 && S_ISREG(info.st_mode);
+
+  const std::string length_bytes = read_up_to(f.fd, 8, path);
+  if (length_bytes.size() < 8)
+    parser.fail("not a safetensors file: " + std::to_string(length_bytes.size()) + " bytes, shorter than the 8-byte header length");
+  std::uint64_t header_length = 0;
+  std::memcpy(&header_length, length_bytes.data(), 8);
+  // A stream has no size: the header is read as far as it goes, and its end is checked below.
+  const std::uint64_t file_bytes = sized ? static_cast<std::uint64_t>(info.st_size) : 8 + std::min(header_length, kMaxHeaderBytes);
+  check_header_length(parser, header_length, file_bytes);
+  const std::string header_text = read_up_to(f.fd, header_length, path);
+  if (header_text.size() < header_length)
+    parser.fail("header length " + std::to_string(header_length) + " runs past the end of the file (" +
+                std::to_string(8 + header_text.size()) + " bytes)");
+  std::vector<Placement> placements;
+  SafetensorsFile file = parse_header(parser, header_text, path, placements);
+
+  // The data: a regular file's size is checked against the layout before a byte of it is
+  // read; a stream is read up to one byte past the declared end, which shows a longer one.
+  std::uint64_t declared = 0;
+  for (const auto& p : placements) declared = std::max(declared, p.end);
+  if (sized) parser.check_layout(placements, file_bytes - 8 - header_length);
+  const std::string data = read_up_to(f.fd, sized ? file_bytes - 8 - header_length : declared + 1, path, sized);
+  parser.check_layout(placements, data.size());
+  fill_tensors(file, placements, data.data());
+  return file;
+}
 
 }  // namespace wavedir::io

@@ -32,9 +32,10 @@ class JsonTextError : public ConfigError {
 // Parses `text`; `source` names it in errors (a path, or e.g. "--set train.lr").
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
-// Reads the file at `path` and parses it as above; a file that cannot be read is a ConfigError
-// naming it.
-nlohmann::json parse_json_file(const std::string& path);
+// Reads the file at `path` and parses it as above; a file that cannot be read, is not text or
+// is larger than kConfigTextMaxBytes (core/text_file.hpp) is a ConfigError naming it and `what`
+// it is ("config file", "transects file").
+nlohmann::json parse_json_file(const std::string& path, const std::string& what);
 
 // The same checks for JSON that wavedir wrote itself (checkpoint and window-file metadata,
 // safetensors headers, reports, trial files): damage there is bad data, so every failure is a
