@@ -9,10 +9,24 @@
 #include "wavedir/data/window.hpp"
 #include "wavedir/experiment/sweep.hpp"
 #include "wavedir/experiment/sweep_params.hpp"
+#include "wavedir/io/folder_lock.hpp"
+#include "wavedir/io/new_folders.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/train/train_params.hpp"
 
 namespace wavedir::app {
+namespace {
+
+// Two sweeps (or merges) writing one folder would build its window sets twice at once: the
+// second is refused while the first holds the folder. Creates the folder when missing.
+io::FolderLock lock_output_folder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw DataError(dir + ": cannot create the output folder (" + ec.message() + ")");
+  return io::FolderLock(dir, "sweep");
+}
+
+}  // namespace
 
 void add_sweep_command(CLI::App& app) {
   struct Options {
@@ -51,9 +65,13 @@ void add_sweep_command(CLI::App& app) {
     } else {
       plan.output_folder("--out", o->merge_out);
     }
+    // A failed merge leaves no folder it made; the trial files it copied go with them.
+    io::NewFolders made({{o->merge_out}, {(std::filesystem::path(o->merge_out) / "trials").string(), true}});
     io::OutputTransaction outputs(plan);  // sweep.json, .csv, .md
+    const auto lock = lock_output_folder(o->merge_out);
     const auto run = experiment::merge_sweeps(o->merge_out, o->shards);
     outputs.commit();
+    made.keep();
     print_result(run.to_report());
   });
 
@@ -69,7 +87,12 @@ void add_sweep_command(CLI::App& app) {
     }
     for (const auto& input : o->inputs) plan.input("--input", input);
     plan.output_folder("--out", o->out);
+    // A failed sweep keeps its finished trials and window sets (a rerun reuses them), and no
+    // folder it made that holds none.
+    const std::filesystem::path out(o->out);
+    io::NewFolders made({{o->out}, {(out / "trials").string()}, {(out / "windows").string()}});
     io::OutputTransaction outputs(plan);  // sweep.json, .csv, .md (trials/ and windows/ are kept as they finish)
+    const auto lock = lock_output_folder(o->out);
     ProgressBar bar("sweep", "epochs");
     experiment::SweepCallbacks callbacks;
     callbacks.on_epoch = [&](std::int64_t done, std::int64_t total) { bar.update(done, total); };
@@ -77,6 +100,7 @@ void add_sweep_command(CLI::App& app) {
     const auto run = experiment::run_sweep(config, d, o->out, callbacks);
     bar.finish();
     outputs.commit();
+    made.keep();
     print_result(run.to_report());
   });
 }

@@ -146,6 +146,15 @@ TEST_CASE("wavedir sweep: the table, --jobs 1 = --jobs 2, shards merged = the un
   r = run_wavedir("sweep merge --out " + dir.file("bad2") + " " + dir.file("s1"));
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("did not finish"));
+  // Neither failed merge leaves the folder it made, nor its trials/ (before: an empty trials/,
+  // or one with the trials copied before the missing one).
+  CHECK_FALSE(fs::exists(dir.file("bad")));
+  CHECK_FALSE(fs::exists(dir.file("bad2")));
+  // Into an existing folder: it keeps what it held, and no trials/ is added.
+  fs::create_directories(dir.file("kept"));
+  r = run_wavedir("sweep merge --out " + dir.file("kept") + " " + dir.file("s1"));
+  CHECK(r.exit_code == 1);
+  CHECK(fs::is_empty(dir.file("kept")));
 }
 
 TEST_CASE("a sweep stopped by SIGINT or SIGKILL and rerun ends with the uninterrupted table", "[e2e][sweep]") {

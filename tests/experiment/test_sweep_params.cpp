@@ -120,3 +120,39 @@ TEST_CASE("shards: counts differ by at most one, the cost is balanced costliest 
   const auto many = shard_assignment(specs, 8);
   CHECK(std::set<int>(many.begin(), many.end()).size() == 6);
 }
+
+namespace {
+
+// `count` distinct valid integers for an Int key whose range starts at 1 or 2.
+Json values_from_2(int count) {
+  Json values = Json::array();
+  for (int v = 2; v < 2 + count; ++v) values.push_back(v);
+  return values;
+}
+
+}  // namespace
+
+TEST_CASE("a grid larger than sweep.max_points is refused before it is planned, its size named", "[sweep]") {
+  const Json million = {{"window.n", values_from_2(100)}, {"train.epochs", values_from_2(100)}, {"train.batch_size", values_from_2(100)}};
+  CHECK(config_error({{"grid", million}}) ==
+        "/sweep/grid: 1000000 configurations (100 x 100 x 100), more than sweep.max_points = 1000; shrink the grid, or raise "
+        "sweep.max_points knowingly (every configuration is planned before the first trial)");
+  // Sampling draws from the whole grid, which must fit too.
+  CHECK_THAT(config_error({{"grid", million}, {"sample", {{"trials", 5}}}}), Catch::Contains("more than sweep.max_points"));
+  // Raised knowingly, it is planned (the same size check guards sweep_points).
+  const auto c = sweep_config_from_json({{"grid", million}, {"max_points", 1000000}, {"sample", {{"trials", 3}}}}, base());
+  CHECK(c.max_points == 1000000);
+  CHECK(sweep_points(c).size() == 3);
+  // 1000^5 = 10^15 would wrap no 64-bit count, 1000^7 would: both are named, not wrapped.
+  Json huge = Json::object();
+  for (const char* key : {"window.n", "window.stride", "train.epochs", "train.batch_size", "train.patience", "eval.smooth_s",
+                          "eval.mape_floor"})
+    huge[key] = values_from_2(1000);
+  CHECK_THAT(config_error({{"grid", huge}}), Catch::StartsWith("/sweep/grid: 1e+21 configurations (1000 x 1000 x 1000"));
+  // A hand-made config is checked by sweep_points as well.
+  SweepConfig by_hand;
+  by_hand.grid = {{"train.lr", {0.1, 0.01, 0.001}}};
+  by_hand.max_points = 2;
+  CHECK_THROWS_WITH(sweep_points(by_hand), Catch::StartsWith("/sweep/grid: 3 configurations (3), more than sweep.max_points = 2"));
+  CHECK_THAT(config_error({{"grid", {{"train.lr", {0.1}}}}, {"max_points", 0}}), Catch::Contains("/sweep/max_points"));
+}

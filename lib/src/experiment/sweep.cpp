@@ -10,8 +10,10 @@
 #include <spdlog/spdlog.h>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/json_text.hpp"
 #include "wavedir/core/sha256.hpp"
+#include "wavedir/core/text_file.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/experiment/scored_trial.hpp"
@@ -219,7 +221,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
       throw ConfigError("/sweep/grid/" + axis.key + ": a window key needs the segmented logs (--input), not a window folder (--data)");
   // Window sets whose build was killed (SIGKILL) leave ".tmp-<hash>-<pid>" folders: removed here.
   if (from_logs) io::remove_stale_temp_folders((fs::path(out_dir) / "windows").string());
-  const auto points = sweep_points(sc);
+  const auto indices = sweep_indices(sc);  // each configuration made as the plan reaches it
 
   Json base_config = {{"train", params::with_defaults(train::train_section(), config.value("train", Json::object()))},
                       {"eval", params::with_defaults(metrics::eval_section(), config.value("eval", Json::object()))}};
@@ -251,7 +253,9 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   // The plan: every configuration's model checked (ConfigError naming it) before any work.
   std::vector<TrialSpec> specs;
   Json configurations = Json::array();
-  for (const auto& point : points) {
+  for (const std::size_t index : indices) {
+    throw_if_interrupted();  // a large plan takes seconds: Ctrl-C must not wait for it
+    const SweepPoint point = sweep_point(sc, index);
     const std::string id = point_id(point, sc.grid);
     const Json cfg = apply_point(base_config, point);
     Json train = cfg["train"];
@@ -322,7 +326,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
     e->loaded = true;
     sets[folder_hash] = std::move(e);
   }
-  spdlog::info("sweep: {} configurations x {} seeds, shard {}/{}, {} window set(s)", points.size(), sc.seeds.size(),
+  spdlog::info("sweep: {} configurations x {} seeds, shard {}/{}, {} window set(s)", indices.size(), sc.seeds.size(),
                sc.shard_index, sc.shard_count, sets.size());
 
   const auto options = engine_options(out_dir, sc.jobs, sc.shard_index, sc.shard_count);
@@ -372,7 +376,7 @@ SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>
     if (!fs::is_regular_file(path)) throw ConfigError(path + ": missing (not the output of `wavedir sweep`)");
     Json j;
     try {
-      j = parse_json_data(io::read_file(path), path);  // duplicate keys and 1e400 named with their pointer
+      j = parse_json_data(read_text_file(path, kReportTextMaxBytes, "report", TextFileRole::Data), path);  // duplicate keys and 1e400 named with their pointer
     } catch (const DataError&) {
       throw;
     } catch (const std::exception& e) {

@@ -1,9 +1,11 @@
 #include "wavedir/experiment/sweep_params.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <regex>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/rng.hpp"
 
 namespace wavedir::experiment {
@@ -80,6 +82,11 @@ params::Section make_section() {
                       "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations drawn "
                       "from the grid without replacement",
                       check_sample});
+  s.params.push_back({"max_points", Type::Int, 1000, 1.0, 1000000.0, {},
+                      "the most configurations `grid` may have (the product of its lists' lengths, sampled or not): "
+                      "every one is planned before the first trial, so a larger grid is refused at once instead of planned for "
+                      "minutes; raise it knowingly",
+                      {}});
   s.params.push_back({"jobs", Type::Int, 1, 1.0, 256.0, {},
                       "trials trained at once, each on one thread (--jobs); the results do not depend on it", {}});
   s.params.push_back({"shard", Type::String, "1/1", {}, {}, {},
@@ -87,6 +94,22 @@ params::Section make_section() {
                       "`wavedir sweep merge` combines the shards",
                       check_shard});
   return s;
+}
+
+// The grid's size against sweep.max_points, multiplied in floating point so that a grid of
+// 10^30 configurations is named, not wrapped around.
+std::optional<std::string> check_grid_size(const std::vector<SweepAxis>& grid, std::size_t max_points) {
+  double total = 1.0;
+  std::string factors;
+  for (const auto& axis : grid) {
+    total *= static_cast<double>(axis.values.size());
+    factors += (factors.empty() ? "" : " x ") + std::to_string(axis.values.size());
+  }
+  if (total <= static_cast<double>(max_points)) return std::nullopt;
+  char count[64];
+  std::snprintf(count, sizeof count, total < 1e15 ? "%.0f" : "%.3g", total);
+  return "/sweep/grid: " + std::string(count) + " configurations (" + factors + "), more than sweep.max_points = " +
+         std::to_string(max_points) + "; shrink the grid, or raise sweep.max_points knowingly (every configuration is planned before the first trial)";
 }
 
 int table2_rank(const std::string& key) {
@@ -184,6 +207,8 @@ SweepConfig sweep_config_from_json(const Json& given, const std::vector<const pa
       const int ra = table2_rank(a.key), rb = table2_rank(b.key);
       return ra != rb ? ra < rb : a.key < b.key;
     });
+    c.max_points = s.at("max_points").get<std::size_t>();
+    if (auto too_large = check_grid_size(c.grid, c.max_points)) errors.push_back(*too_large);
   }
   if (!errors.empty()) {
     std::string msg;
@@ -193,7 +218,8 @@ SweepConfig sweep_config_from_json(const Json& given, const std::vector<const pa
   return c;
 }
 
-std::vector<SweepPoint> sweep_points(const SweepConfig& config) {
+std::vector<std::size_t> sweep_indices(const SweepConfig& config) {
+  if (auto too_large = check_grid_size(config.grid, config.max_points)) throw ConfigError(*too_large);
   std::size_t total = 1;
   for (const auto& axis : config.grid) total *= axis.values.size();
   std::vector<std::size_t> chosen(total);
@@ -208,18 +234,27 @@ std::vector<SweepPoint> sweep_points(const SweepConfig& config) {
     chosen.resize(k);
     std::sort(chosen.begin(), chosen.end());
   }
+  return chosen;
+}
+
+SweepPoint sweep_point(const SweepConfig& config, std::size_t index) {
+  SweepPoint point;
+  point.index = index;
+  std::size_t rest = index;
+  // The last axis varies fastest.
+  for (std::size_t a = config.grid.size(); a-- > 0;) {
+    const auto& axis = config.grid[a];
+    point.params[axis.key] = axis.values[rest % axis.values.size()];
+    rest /= axis.values.size();
+  }
+  return point;
+}
+
+std::vector<SweepPoint> sweep_points(const SweepConfig& config) {
   std::vector<SweepPoint> out;
-  for (const std::size_t index : chosen) {
-    SweepPoint point;
-    point.index = index;
-    std::size_t rest = index;
-    // The last axis varies fastest.
-    for (std::size_t a = config.grid.size(); a-- > 0;) {
-      const auto& axis = config.grid[a];
-      point.params[axis.key] = axis.values[rest % axis.values.size()];
-      rest /= axis.values.size();
-    }
-    out.push_back(std::move(point));
+  for (const std::size_t index : sweep_indices(config)) {
+    if (out.size() % 4096 == 0) throw_if_interrupted();
+    out.push_back(sweep_point(config, index));
   }
   return out;
 }

@@ -16,6 +16,7 @@
 #include "wavedir/core/json_text.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/sha256.hpp"
+#include "wavedir/core/text_file.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/output_plan.hpp"
 #include "wavedir/io/report.hpp"
@@ -30,10 +31,12 @@ std::optional<Json> read_trial(const std::string& path, const TrialEngineOptions
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
   try {
-    auto j = parse_json_data(io::read_file(path), path);  // a duplicate key is damage too: run it again
+    auto j = parse_json_data(read_text_file(path, kReportTextMaxBytes, "trial file", TextFileRole::Data), path);  // a duplicate key is damage too: run it again
     if (j.value("format", "") != options.format || j.value("format_version", 0) != options.format_version)
       return std::nullopt;
     return j;
+  } catch (const Interrupted&) {
+    throw;
   } catch (const std::exception& e) {
     spdlog::warn("{}: unreadable trial file, running it again ({})", path, e.what());
     return std::nullopt;
@@ -135,9 +138,7 @@ TrialSpec spec_from_json(const Json& j) {
 TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
                         const std::vector<std::string>& source_dirs) {
   TrialRun out;
-  std::error_code ec;
-  fs::create_directories(options.trials_dir, ec);
-  if (ec) throw DataError(options.trials_dir + ": cannot create the output folder (" + ec.message() + ")");
+  // Every trial found before the first is written: a missing one writes nothing.
   for (const auto& spec : specs) {
     TrialResult t;
     t.spec = spec;
@@ -157,10 +158,16 @@ TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOp
       throw DataError(options.name + ": trial " + spec.id + " is in none of " + dirs +
                       " with its hash (a shard that did not finish, or of another run)");
     }
-    io::write_file_atomic(t.path, t.record.dump(2) + "\n");
     t.reused = true;
     ++out.reused;
     out.trials.push_back(std::move(t));
+  }
+  std::error_code ec;
+  fs::create_directories(options.trials_dir, ec);
+  if (ec) throw DataError(options.trials_dir + ": cannot create the output folder (" + ec.message() + ")");
+  for (const auto& t : out.trials) {
+    throw_if_interrupted();
+    io::write_file_atomic(t.path, t.record.dump(2) + "\n");
   }
   return out;
 }

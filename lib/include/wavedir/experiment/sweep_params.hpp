@@ -32,6 +32,7 @@ struct SweepConfig {
   std::optional<SweepSample> sample;
   int jobs = 1;
   int shard_index = 1, shard_count = 1;
+  std::size_t max_points = 1000;  // the largest grid planned (sweep.max_points)
 };
 
 const params::Section& sweep_section();
@@ -42,8 +43,9 @@ std::pair<int, int> parse_shard(const std::string& text);
 // From the resolved `sweep` section. Every grid key is checked against the declarations of
 // `base_sections` (the sections a trial starts from: window, train, eval) before any work: an
 // unknown key gets a "did you mean", a value that does not validate names the key and the value,
-// and keys the sweep sets itself (train.seed: sweep.seeds; train.threads: one per trial) are
-// refused. ConfigError listing every problem.
+// keys the sweep sets itself (train.seed: sweep.seeds; train.threads: one per trial) are
+// refused, and so is a grid of more than sweep.max_points configurations (named with its size,
+// even one beyond any integer). ConfigError listing every problem.
 SweepConfig sweep_config_from_json(const nlohmann::json& sweep_section_json,
                                    const std::vector<const params::Section*>& base_sections);
 
@@ -54,9 +56,14 @@ struct SweepPoint {
   nlohmann::json params = nlohmann::json::object();
 };
 
-// Every configuration of the grid in plan order, or the sample's draw of them (still in plan
-// order): deterministic for the sample's seed. ConfigError when the sample asks for more
-// configurations than the grid has.
+// The indices in the full grid of the configurations a sweep plans: all of them in plan order,
+// or the sample's draw of them (still in plan order), deterministic for the sample's seed.
+// ConfigError when the grid has more than config.max_points configurations, or the sample asks
+// for more than the grid has.
+std::vector<std::size_t> sweep_indices(const SweepConfig& config);
+// The configuration at `index` of the full grid: a plan makes each one as it reaches it.
+SweepPoint sweep_point(const SweepConfig& config, std::size_t index);
+// Both at once: every planned configuration (throws Interrupted at SIGINT or SIGTERM).
 std::vector<SweepPoint> sweep_points(const SweepConfig& config);
 
 // `base` (whole config, sections as objects) with the point's values set at their dotted keys.

@@ -118,7 +118,8 @@ TrialRun run_trials(const std::vector<TrialSpec>& specs, const TrialEngineOption
 // The finished trials of `specs` (all shards) gathered from the trial folders `source_dirs`
 // (each shard's DIR of options.trials_dir) and copied into options.trials_dir: each trial file
 // is taken from the first folder where its hash matches. DataError naming the trial and the
-// folders when one is missing or none matches (a shard not run, or of another plan).
+// folders when one is missing or none matches (a shard not run, or of another plan), before
+// any file is written or options.trials_dir created.
 TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
                         const std::vector<std::string>& source_dirs);
 
