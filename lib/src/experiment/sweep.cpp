@@ -376,9 +376,10 @@ SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>
     if (!fs::is_regular_file(path)) throw ConfigError(path + ": missing (not the output of `wavedir sweep`)");
     Json j;
     try {
-      j = parse_json_data(read_text_file(path, kReportTextMaxBytes, "report", TextFileRole::Data), path);  // duplicate keys and 1e400 named with their pointer
-    } catch (const DataError&) {
-      throw;
+      // Bounded (core/text_file); duplicate keys and 1e400 named with their pointer.
+      j = parse_json_data(read_text_file(path, kReportTextMaxBytes, "report", TextFileRole::Data), path);
+    } catch (const Error&) {
+      throw;  // named already, or Interrupted
     } catch (const std::exception& e) {
       throw DataError(path + ": unreadable (" + std::string(e.what()) + ")");
     }
