@@ -6,6 +6,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
+#include "wavedir/core/text_file.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 namespace wavedir::data {
@@ -24,7 +25,8 @@ nlohmann::json read_provenance(const std::string& log) {
   const std::string path = provenance_path(log);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return nlohmann::json::object();
-  const nlohmann::json doc = parse_json_data(io::read_file(path), path);
+  const nlohmann::json doc =
+      parse_json_data(read_text_file(path, kConfigTextMaxBytes, "provenance file", TextFileRole::Data), path);
   if (!doc.is_object() || doc.value("format", "") != kFormat)
     throw DataError(path + ": not a wavedir provenance file (no \"format\": \"" + kFormat + "\")");
   if (!doc.contains("format_version") || !doc["format_version"].is_number_integer() ||

@@ -78,14 +78,14 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
   nlohmann::json stages = data::read_provenance(input);  // how the input was cleaned, if it says
   stages["segment"] = config["segment"];
   io::Report report("segment");
-  // Hashed before the output is committed, as in clean.
+  // Hashed before the output is committed, as in clean. The transects file after segment_log
+  // has read it, within its bound: a gigabyte given as transects is refused at once, unhashed.
   const auto input_index = report.add_input(input);
-  const auto transects_index = transects_path.empty() ? 0 : report.add_input(transects_path);
   const auto result = data::segment_log(input, transects_path, output, seg);
   data::write_provenance(output, stages);
+  if (!transects_path.empty()) report.add_input(transects_path, static_cast<std::int64_t>(result.transects.size()));
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
-  if (!transects_path.empty()) report.set_input_rows(transects_index, static_cast<std::int64_t>(result.transects.size()));
   report.metrics() = result.to_json();
   return finished(std::move(report), report_path);
 }
