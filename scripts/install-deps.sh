@@ -5,7 +5,7 @@
 #           readable reports (scripts/fuzz.sh; .ci/run passes it).
 set -euo pipefail
 
-packages=(build-essential cmake ninja-build ccache git libeigen3-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
+packages=(build-essential cmake ninja-build ccache git libeigen3-dev libcli11-dev libboost-dev nlohmann-json3-dev libspdlog-dev
           catch2 libbenchmark-dev python3 python3-numpy python3-matplotlib jq)
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev llvm-14); fi
 

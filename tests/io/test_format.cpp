@@ -111,14 +111,16 @@ TEST_CASE("bad format files are ConfigErrors naming the file and the JSON pointe
   CHECK(config_error_of(dir, "[1]") == "/: expected an object");
 }
 
-TEST_CASE("a column's unit needs a units row and must agree with angle_unit and rate_unit", "[io][format][units]") {
+TEST_CASE("a column's unit needs a header and must agree with angle_unit and rate_unit", "[io][format][units]") {
   TempDir dir;
-  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "columns": [{"source": "y", "canonical": "yaw", "unit": "(deg)"}]}]})J") ==
-        "/sources/0/columns/0/unit: is checked against the units row: needs \"units_row\": true");
+  // Without a units row a unit is checked against the header name ("outx(mm)"); a file without
+  // a header row has nothing to check it against.
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "columns": [{"source": "y", "canonical": "yaw", "unit": "(rad)"}]}]})J").empty());
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "column_names": ["t", "y"], "columns": [{"source": "y", "canonical": "yaw", "unit": "(rad)"}]}]})J") ==
+        "/sources/0/columns/0/unit: cannot be checked: the file has no header row (\"column_names\") and so no units");
   CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "units_row": true, "time": {"unit": "(us)"}, "quaternion": {"columns": ["a", "b", "c", "d"], "unit": "(au)"}}]})J")
             .empty());
-  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "time": {"unit": "(us)"}, "columns": [{"source": "x", "canonical": "accel_x"}]}]})J") ==
-        "/sources/0/time: a time \"unit\" is checked against the units row: needs \"units_row\": true");
+  CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "time": {"unit": "(us)"}, "columns": [{"source": "x", "canonical": "accel_x"}]}]})J").empty());
   CHECK(config_error_of(dir, R"J({"angle_unit": "deg", "sources": [{"file": "a", "units_row": true, "columns": [{"source": "y", "canonical": "yaw", "unit": "(rad)"}]}]})J") ==
         "/sources/0/columns/0/unit: '(rad)' contradicts \"angle_unit\": \"deg\"");
   CHECK(config_error_of(dir, R"J({"sources": [{"file": "a", "units_row": true, "columns": [{"source": "g", "canonical": "gyro_z", "unit": "(deg.s^-1)"}]}]})J") ==

@@ -53,6 +53,7 @@ struct CsvReader::Impl {
   std::vector<char> buffer;  // sized by the constructor
   std::size_t begin = 0, end = 0;  // the unread bytes are buffer[begin, end)
   bool at_eof = false;
+  bool checked_text = false;  // the first read has been checked for binary content
   std::int64_t line_number = 0;  // physical line of the last line handed out
   std::int64_t header_line = 0;
   std::vector<std::string> header;
@@ -75,6 +76,15 @@ struct CsvReader::Impl {
     if (got < 0) throw DataError(located(path, line_number + 1, 0, std::string("read error: ") + std::strerror(errno)));
     if (got == 0) at_eof = true;
     end += static_cast<std::size_t>(got);
+    if (!checked_text) check_text();
+  }
+
+  // A text log holds no NUL byte; a binary one (sbgECom frames, whose class byte is 0) has many
+  // in its first bytes. Refused at once, before it is split into "lines" of random length.
+  void check_text() {
+    checked_text = true;
+    if (end > 0 && std::memchr(buffer.data(), '\0', end) != nullptr)
+      throw DataError(located(path, 0, 0, "not a text file; use --format with a binary format (docs/formats.md)"));
   }
 
   // The next physical line without its "\n" or "\r\n"; false at the end of the file.
@@ -136,6 +146,13 @@ struct CsvReader::Impl {
     std::string_view line;
     for (int skipped = 0; skipped < options.skip_lines; ++skipped)
       if (!next_line(line)) throw DataError(located(path, 0, 0, "empty file"));
+    if (!options.column_names.empty()) {
+      // Declared names, no header row: the data begins here.
+      header = options.column_names;
+      header_line = line_number;
+      if (end == 0 && !at_eof) refill();  // the text check runs even before the first row
+      return;
+    }
     if (options.header_in_comment) {
       // "# year,month,...": the first non-blank line, without its comment character.
       do {
@@ -205,9 +222,13 @@ bool CsvReader::next() {
   }
   impl_->split(line);
   impl_->current_line = line;
-  if (impl_->fields.size() != impl_->header.size())
-    throw DataError(located(impl_->path, impl_->line_number, 0,
-                            "expected " + std::to_string(impl_->header.size()) + " fields, found " + std::to_string(impl_->fields.size())));
+  const std::size_t named = impl_->header.size(), found = impl_->fields.size();
+  if (found < named || found > named + static_cast<std::size_t>(impl_->options.extra_fields)) {
+    const std::string expected = impl_->options.extra_fields > 0
+                                     ? std::to_string(named) + " to " + std::to_string(named + static_cast<std::size_t>(impl_->options.extra_fields))
+                                     : std::to_string(named);
+    throw DataError(located(impl_->path, impl_->line_number, 0, "expected " + expected + " fields, found " + std::to_string(found)));
+  }
   return true;
 }
 

@@ -7,6 +7,8 @@
 #include "wavedir/core/suggest.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
+#include "sbgecom_messages.hpp"
+#include "utc_time.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 namespace wavedir::io {
@@ -108,7 +110,56 @@ class Section {
   const std::string& file_;
 };
 
-const std::vector<std::string> kSourceKeys = {"separator", "skip_lines", "units_row", "comment", "header_in_comment", "time"};
+const std::vector<std::string> kSourceKeys = {"separator", "skip_lines",   "units_row", "comment", "header_in_comment",
+                                             "column_names", "extra_fields", "status", "time"};
+
+// "time": {"rate_hz": R, "start": "2024-01-05T12:00:00Z" | "start_from_file_name": "{YYYY}..."}.
+void read_time_from_rate(const Section& time, SourceSpec& spec) {
+  spec.time_rate_hz = time.positive_number("rate_hz", spec.time_rate_hz);
+  for (const char* other : {"column", "calendar", "scale", "wrap", "unit"})
+    if (time.has(other)) time.fail(time.at(other), "not with \"rate_hz\" (the time comes from the row's position)");
+  if (time.has("start") == time.has("start_from_file_name"))
+    time.fail(time.at("start"), "with \"rate_hz\" give one of \"start\" (a UTC time such as \"2024-01-05T12:00:00Z\") or "
+                                "\"start_from_file_name\" (a pattern such as \"{YYYY}-{MM}-{DD}T{hh}h{mm}Z\")");
+  spec.calendar_columns.clear();
+  if (time.has("start")) {
+    const auto start = detail::parse_utc_time(time.string("start", ""));
+    if (!start) time.fail(time.at("start"), "expected a UTC time such as \"2024-01-05T12:00:00Z\" or \"2024-01-05\"");
+    spec.time_start = *start;
+    spec.time_start_pattern.clear();
+  } else {
+    spec.time_start_pattern = time.string("start_from_file_name", "");
+    const std::string problem = detail::file_name_pattern_problem(spec.time_start_pattern);
+    if (!problem.empty()) time.fail(time.at("start_from_file_name"), problem);
+    spec.time_start = std::numeric_limits<double>::quiet_NaN();
+  }
+  spec.time_offset = time.number("offset", spec.time_offset);
+}
+
+void read_column_names(const Section& section, SourceSpec& spec) {
+  const Json& names = section.value("column_names");
+  if (!names.is_array() || names.empty()) section.fail(section.at("column_names"), "expected a non-empty array of the file's column names");
+  spec.column_names.clear();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string pointer = section.at("column_names") + "/" + std::to_string(i);
+    if (!names[i].is_string() || names[i].get<std::string>().empty()) section.fail(pointer, "expected a non-empty column name");
+    const std::string name = names[i].get<std::string>();
+    if (std::find(spec.column_names.begin(), spec.column_names.end(), name) != spec.column_names.end())
+      section.fail(pointer, "duplicate column '" + name + "'");
+    spec.column_names.push_back(name);
+  }
+}
+
+void read_status(const Section& section, SourceSpec& spec, const std::string& file) {
+  const Section status(section.value("status"), section.at("status"), file);
+  status.allow_only({"column", "good"});
+  spec.status_column = status.required_string("column");
+  const Json& good = status.has("good") ? status.value("good") : Json();
+  if (!good.is_array() || good.empty() || !std::all_of(good.begin(), good.end(), [](const Json& v) { return v.is_number(); }))
+    status.fail(status.at("good"), "expected a non-empty array of the status values of a good row, e.g. [0]");
+  spec.status_good.clear();
+  for (const auto& value : good) spec.status_good.push_back(value.get<double>());
+}
 
 // Source-level settings, read from "defaults" first and then from each source, which wins.
 void read_source_settings(const Section& section, SourceSpec& spec, const std::string& file) {
@@ -117,11 +168,19 @@ void read_source_settings(const Section& section, SourceSpec& spec, const std::s
   spec.units_row = section.boolean("units_row", spec.units_row);
   spec.comment = section.character("comment", spec.comment, true);
   spec.header_in_comment = section.boolean("header_in_comment", spec.header_in_comment);
+  if (section.has("column_names")) read_column_names(section, spec);
+  spec.extra_fields = section.count("extra_fields", spec.extra_fields);
+  if (section.has("status")) read_status(section, spec, file);
   if (spec.header_in_comment && section.has("header_in_comment") && spec.comment == '\0')
     section.fail(section.at("header_in_comment"), "needs a \"comment\" character (the one the header row begins with)");
   if (section.has("time")) {
     const Section time(section.value("time"), section.at("time"), file);
-    time.allow_only({"column", "calendar", "scale", "offset", "wrap", "unit"});
+    time.allow_only({"column", "calendar", "scale", "offset", "wrap", "unit", "rate_hz", "start", "start_from_file_name"});
+    if (time.has("rate_hz")) {
+      read_time_from_rate(time, spec);
+      return;
+    }
+    if (time.has("column") || time.has("calendar")) spec.time_rate_hz = 0.0;  // a source's own time column wins over defaults
     spec.time_unit = time.string("unit", spec.time_unit);
     spec.time_column = time.string("column", spec.time_column);
     if (time.has("column")) spec.calendar_columns.clear();  // a source's column wins over calendar defaults
@@ -161,10 +220,31 @@ UnitKind angle_unit_kind(const std::string& unit, bool rate) {
   return UnitKind::Unknown;
 }
 
-// A column's stated unit needs a units row to be checked against.
+// A column's stated unit is checked against the units row or, without one, against the unit the
+// header writes in the column's name ("outx(mm)"); a file without a header row has neither.
 void check_unit(const Section& column, const std::string& key, const ColumnMap& map, const SourceSpec& spec) {
   if (map.unit.empty()) return;
-  if (!spec.units_row) column.fail(column.at(key), "is checked against the units row: needs \"units_row\": true");
+  if (!spec.column_names.empty())
+    column.fail(column.at(key), "cannot be checked: the file has no header row (\"column_names\") and so no units");
+}
+
+// With "column_names" (no header row) every column the source uses must be one of them, and
+// there is no header for a units row or a commented header.
+void check_declared_names(const Section& section, const SourceSpec& spec) {
+  if (spec.column_names.empty()) return;
+  if (spec.units_row) section.fail(section.at("units_row"), "not with \"column_names\" (the file has no header row)");
+  if (spec.header_in_comment) section.fail(section.at("header_in_comment"), "not with \"column_names\" (the file has no header row)");
+  if (!spec.time_unit.empty() || !spec.quaternion_unit.empty())
+    section.fail(section.at("time"), "a \"unit\" cannot be checked: the file has no header row (\"column_names\")");
+  const auto declared = [&](const std::string& name, const std::string& pointer) {
+    if (name.empty() || std::find(spec.column_names.begin(), spec.column_names.end(), name) != spec.column_names.end()) return;
+    section.fail(pointer, "'" + name + "' is not one of \"column_names\"" + did_you_mean_suffix(name, spec.column_names));
+  };
+  if (spec.time_rate_hz <= 0 && spec.calendar_columns.empty()) declared(spec.time_column, section.at("time") + "/column");
+  for (const auto& name : spec.calendar_columns) declared(name, section.at("time") + "/calendar");
+  declared(spec.status_column, section.at("status") + "/column");
+  for (std::size_t i = 0; i < spec.columns.size(); ++i) declared(spec.columns[i].source, section.at("columns") + "/" + std::to_string(i) + "/source");
+  for (const auto& name : spec.quaternion_columns) declared(name, section.at("quaternion") + "/columns");
 }
 
 SourceSpec read_source(const Json& json, const std::string& pointer, const SourceSpec& defaults, const std::string& file) {
@@ -199,8 +279,6 @@ SourceSpec read_source(const Json& json, const std::string& pointer, const Sourc
     const Section quaternion(section.value("quaternion"), section.at("quaternion"), file);
     quaternion.allow_only({"columns", "order", "unit"});
     spec.quaternion_unit = quaternion.string("unit", "");
-    if (!spec.quaternion_unit.empty() && !spec.units_row)
-      quaternion.fail(quaternion.at("unit"), "is checked against the units row: needs \"units_row\": true");
     const std::string order = quaternion.choice("order", "wxyz", {"wxyz", "xyzw"});
     spec.quaternion_order = order == "wxyz" ? QuaternionOrder::WXYZ : QuaternionOrder::XYZW;
     const Json& names = quaternion.has("columns") ? quaternion.value("columns") : Json();
@@ -209,7 +287,7 @@ SourceSpec read_source(const Json& json, const std::string& pointer, const Sourc
     for (const auto& name : names) spec.quaternion_columns.push_back(name.get<std::string>());
   }
   if (spec.columns.empty() && spec.quaternion_columns.empty()) section.fail(section.at("columns"), "a source must map at least one column");
-  if (!spec.time_unit.empty() && !spec.units_row) section.fail(section.at("time"), "a time \"unit\" is checked against the units row: needs \"units_row\": true");
+  check_declared_names(section, spec);
   return spec;
 }
 
@@ -251,6 +329,34 @@ void check_angle_units(const LogFormat& format, const Section& top) {
   }
 }
 
+// "reader": "sbgecom": the messages to read, each known and each canonical column produced once;
+// the binary log is NED in SI units and radians, so the text sources' settings do not apply.
+void read_binary_messages(const Section& top, LogFormat& format) {
+  for (const char* text_only : {"sources", "defaults", "frame", "angle_unit", "rate_unit"})
+    if (top.has(text_only)) top.fail(std::string("/") + text_only, "not with \"reader\": \"sbgecom\" (the binary log is NED, SI units, radians)");
+  const Json& messages = top.has("messages") ? top.value("messages") : Json();
+  if (!messages.is_array() || messages.empty())
+    top.fail("/messages", "expected a non-empty array of sbgECom message names (the first one is the primary source)");
+  const auto names = detail::sbgecom_message_names();
+  std::set<std::string> produced;
+  format.reader = BinaryReader::SbgEcom;
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    const std::string pointer = "/messages/" + std::to_string(i);
+    if (!messages[i].is_string()) top.fail(pointer, "expected a message name");
+    const std::string name = messages[i].get<std::string>();
+    const auto* message = detail::find_sbgecom_message(name);
+    if (message == nullptr) {
+      std::string list;
+      for (const auto& known : names) list += (list.empty() ? "" : ", ") + known;
+      top.fail(pointer, "'" + name + "' is not an sbgECom message this reader decodes (" + list + ")" + did_you_mean_suffix(name, names));
+    }
+    for (const auto& field : message->fields)
+      if (!produced.insert(field.canonical).second)
+        top.fail(pointer, "'" + std::string(field.canonical) + "' is produced twice (by " + name + " and an earlier message)");
+    format.messages.push_back(name);
+  }
+}
+
 }  // namespace
 
 bool same_unit(const std::string& a, const std::string& b) {
@@ -268,7 +374,7 @@ bool same_unit(const std::string& a, const std::string& b) {
 LogFormat parse_format(const Json& json, const std::string& path) {
   const Section top(json, "", path);
   top.allow_only({"format_version", "name", "description", "frame", "angle_unit", "rate_unit", "rate_hz", "time_base", "max_gap_s",
-                  "defaults", "sources"});
+                  "defaults", "sources", "reader", "messages"});
   if (top.has("format_version")) {
     const Json& version = top.value("format_version");
     if (!version.is_number_integer() || version.get<long long>() != kFormatVersion)  // not get<int>: 2^32 + 1 would read as 1
@@ -287,6 +393,11 @@ LogFormat parse_format(const Json& json, const std::string& path) {
   if (format.time_base == TimeBase::Uniform && format.rate_hz <= 0) top.fail("/rate_hz", "required (a positive number) for \"time_base\": \"uniform\"");
   format.max_gap_s = top.positive_number("max_gap_s", format.max_gap_s);
 
+  if (top.choice("reader", "text", {"text", "sbgecom"}) == "sbgecom") {
+    read_binary_messages(top, format);
+    return format;
+  }
+  if (top.has("messages")) top.fail("/messages", "only with a binary \"reader\" (\"sbgecom\")");
   SourceSpec defaults;
   if (top.has("defaults")) {
     const Section section(top.value("defaults"), "/defaults", path);

@@ -7,6 +7,9 @@
 #include <limits>
 #include <sstream>
 
+#include <fnmatch.h>
+
+#include "sbgecom_stream.hpp"
 #include "source_stream.hpp"
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
@@ -30,18 +33,17 @@ enum class Coverage { Covered, NotYetStarted, Ended };
 // A source and the two samples that bracket the current grid time.
 class Track {
  public:
-  Track(const SourceSpec& spec, const std::string& path, const LogFormat& format, bool strictly_increasing)
-      : stream_(spec, path, format, strictly_increasing), max_gap_s_(format.max_gap_s) {
-    has_next_ = stream_.read(next_);
-    for (const auto& name : stream_.outputs()) blend_.push_back(name == "roll" || name == "pitch" || name == "yaw" ? Blend::Angle : Blend::Linear);
+  Track(std::unique_ptr<SampleStream> stream, const LogFormat& format) : stream_(std::move(stream)), max_gap_s_(format.max_gap_s) {
+    has_next_ = stream_->read(next_);
+    for (const auto& name : stream_->outputs()) blend_.push_back(name == "roll" || name == "pitch" || name == "yaw" ? Blend::Angle : Blend::Linear);
     for (int i = 0; i < 4; ++i) {
       static const char* names[4] = {"w_quat", "x_quat", "y_quat", "z_quat"};
-      const auto found = std::find(stream_.outputs().begin(), stream_.outputs().end(), names[i]);
-      quaternion_[i] = found == stream_.outputs().end() ? -1 : static_cast<int>(found - stream_.outputs().begin());
+      const auto found = std::find(stream_->outputs().begin(), stream_->outputs().end(), names[i]);
+      quaternion_[i] = found == stream_->outputs().end() ? -1 : static_cast<int>(found - stream_->outputs().begin());
     }
   }
 
-  const SourceStream& stream() const { return stream_; }
+  const SampleStream& stream() const { return *stream_; }
   bool has_sample() const { return has_next_; }
   double first_time() const { return next_.time; }
   std::int64_t line() const { return used_line_; }  // the sample the last value came from (or began from)
@@ -50,7 +52,7 @@ class Track {
   bool read_raw(Sample& sample) {
     if (!has_next_) return false;
     std::swap(sample, next_);
-    has_next_ = stream_.read(next_);
+    has_next_ = stream_->read(next_);
     return true;
   }
 
@@ -62,7 +64,7 @@ class Track {
     while (has_next_ && next_.time < t - kTimeTolerance) {
       std::swap(prev_, next_);
       has_prev_ = true;
-      has_next_ = stream_.read(next_);
+      has_next_ = stream_->read(next_);
     }
     if (has_next_ && std::abs(next_.time - t) <= kTimeTolerance) return copy(next_, row, destinations);
     if (!has_next_) return has_prev_ && std::abs(prev_.time - t) <= kTimeTolerance ? copy(prev_, row, destinations) : Coverage::Ended;
@@ -108,7 +110,7 @@ class Track {
     for (int i = 0; i < 4; ++i) row[static_cast<std::size_t>(destinations[static_cast<std::size_t>(quaternion_[i])])] = blended[i] / norm;
   }
 
-  SourceStream stream_;
+  std::unique_ptr<SampleStream> stream_;
   double max_gap_s_;
   Sample prev_, next_;
   bool has_prev_ = false, has_next_ = false;
@@ -117,26 +119,62 @@ class Track {
   int quaternion_[4] = {-1, -1, -1, -1};
 };
 
-std::string source_path(const std::string& input, const LogFormat& format, const SourceSpec& spec) {
+bool has_wildcard(const std::string& name) { return name.find_first_of("*?") != std::string::npos; }
+
+// The files of a source whose name has wildcards: every match in `folder`, in name order
+// (a record split into consecutive files, named by their start times, reads in time order).
+std::vector<std::string> matching_files(const fs::path& folder, const SourceSpec& spec) {
+  const std::string pattern = fs::path(spec.file).filename().string();
+  const fs::path subfolder = fs::path(spec.file).parent_path();
+  const fs::path where = subfolder.empty() ? folder : folder / subfolder;
+  std::vector<std::string> files;
+  std::error_code error;
+  for (fs::directory_iterator it(where, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (it->is_regular_file() && ::fnmatch(pattern.c_str(), name.c_str(), FNM_PERIOD) == 0) files.push_back(it->path().string());
+  }
+  if (error) throw DataError(located(where.string(), 0, 0, "cannot list the folder: " + error.message()));
+  if (files.empty()) throw DataError(located(where.string(), 0, 0, "no file matches '" + pattern + "'"));
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<std::string> source_paths(const std::string& input, const LogFormat& format, const SourceSpec& spec) {
   std::error_code ignored;
-  if (fs::is_directory(input, ignored)) return (fs::path(input) / spec.file).string();
-  if (format.sources.size() == 1) return input;
+  if (fs::is_directory(input, ignored))
+    return has_wildcard(spec.file) ? matching_files(input, spec) : std::vector<std::string>{(fs::path(input) / spec.file).string()};
+  if (format.sources.size() == 1) return {input};
   // A multi-file export named by one of its files: the files sit beside it.
   const fs::path given(input);
   for (const auto& other : format.sources)
-    if (given.filename() == fs::path(other.file).filename()) return (given.parent_path() / spec.file).string();
+    if (given.filename() == fs::path(other.file).filename())
+      return has_wildcard(spec.file) ? matching_files(given.parent_path(), spec)
+                                     : std::vector<std::string>{(given.parent_path() / spec.file).string()};
   throw ConfigError(located(format.path, 0, 0, "/sources: this format reads " + std::to_string(format.sources.size()) +
                                                    " source files; give the folder that holds them as the input, not '" + input + "'"));
+}
+
+// One stream per source (a text format) or per logged message (a binary reader). Secondary
+// streams drop samples whose time does not advance; the primary one of a primary-grid merge passes
+// them through to `clean`, which reports them.
+std::vector<std::unique_ptr<SampleStream>> open_streams(const std::string& input, const LogFormat& format, bool primary_grid) {
+  std::vector<std::unique_ptr<SampleStream>> streams;
+  if (format.reader == BinaryReader::SbgEcom) {
+    const auto reported = std::make_shared<bool>(false);
+    for (std::size_t i = 0; i < format.messages.size(); ++i)
+      streams.push_back(std::make_unique<SbgMessageStream>(input, format.messages[i], !(primary_grid && i == 0), reported));
+    return streams;
+  }
+  for (std::size_t i = 0; i < format.sources.size(); ++i)
+    streams.push_back(std::make_unique<SourceStream>(format.sources[i], source_paths(input, format, format.sources[i]), format, !(primary_grid && i == 0)));
+  return streams;
 }
 
 class FormatLogReader : public LogReader {
  public:
   FormatLogReader(const std::string& input, LogFormat format) : format_(std::move(format)) {
     const bool primary_grid = format_.time_base == TimeBase::Primary;
-    for (std::size_t i = 0; i < format_.sources.size(); ++i) {
-      const bool strictly_increasing = !(primary_grid && i == 0);
-      tracks_.push_back(std::make_unique<Track>(format_.sources[i], source_path(input, format_, format_.sources[i]), format_, strictly_increasing));
-    }
+    for (auto& stream : open_streams(input, format_, primary_grid)) tracks_.push_back(std::make_unique<Track>(std::move(stream), format_));
     assign_columns();
     slots_ = std::make_unique<CanonicalSlots>(columns_);
     if (!primary_grid) start_uniform_grid();

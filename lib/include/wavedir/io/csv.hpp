@@ -18,11 +18,16 @@ struct CsvOptions {
   int skip_lines = 0;       // lines before the header (banners), skipped
   char comment = '\0';      // lines starting with this char are skipped ('\0': none)
   bool header_in_comment = false;  // the header line begins with `comment`, which is removed
+  // The file has no header row: these are its column names (after skip_lines, data starts).
+  std::vector<std::string> column_names;
+  // A row may carry up to this many unnamed fields after the named ones (ignored).
+  int extra_fields = 0;
 };
 
 class CsvReader {
  public:
-  // Opens the file and reads its header. Throws DataError: cannot open, "empty file".
+  // Opens the file and reads its header. Throws DataError: cannot open, "empty file", and
+  // "not a text file" for a file whose first MiB holds a NUL byte (a binary log).
   explicit CsvReader(const std::string& path, CsvOptions options = {});
   ~CsvReader();
   CsvReader(const CsvReader&) = delete;
@@ -34,7 +39,8 @@ class CsvReader {
   int require_column(std::string_view name) const;  // DataError "file:1: missing column 'x'"
 
   // Advances to the next data row; false at the end of the file. Blank lines are skipped.
-  // DataError "file:L: expected K fields, found M" on a wrong field count.
+  // DataError "file:L: expected K fields, found M" on a wrong field count (K to K + extra_fields
+  // fields are accepted).
   bool next();
   std::int64_t line() const;                 // file line number of the current row
   std::size_t field_count() const;

@@ -4,6 +4,7 @@
 // units rows, which source column feeds which canonical column with what scale and offset,
 // the time unit, angle units, quaternion order, frame (NED or ENU) and how sources at
 // different rates are merged onto one time base.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,8 @@ enum class Frame { NED, ENU };
 enum class AngleUnit { Rad, Deg };
 enum class QuaternionOrder { WXYZ, XYZW };
 enum class TimeBase { Primary, Uniform };
+// A built-in reader of a binary log instead of text sources.
+enum class BinaryReader { None, SbgEcom };
 
 struct ColumnMap {
   std::string source;     // column name in the source file's header
@@ -34,7 +37,9 @@ struct ColumnMap {
 };
 
 struct SourceSpec {
-  std::string file;  // relative to the input folder
+  // Relative to the input folder. A name with the wildcards * or ? names every matching file of
+  // the folder, read in name order as one source (consecutive files of one record, joined).
+  std::string file;
   char separator = ',';
   int skip_lines = 0;
   bool units_row = false;
@@ -52,6 +57,21 @@ struct SourceSpec {
   // is not blank (after skip_lines) is the header, with the comment character removed; other
   // comment lines are skipped as usual.
   bool header_in_comment = false;
+  // The file has no header row; these are its column names ("column_names").
+  std::vector<std::string> column_names;
+  // Rows may carry up to this many unnamed fields after the named ones (Spotter's *_FLT.CSV
+  // ends every row with an unnamed flag); they are ignored.
+  int extra_fields = 0;
+  // Time from the row's position instead of a column: the k-th data row of a file (rows dropped
+  // by `status` included) is at start + k / time_rate_hz. 0: the time is read from the file.
+  double time_rate_hz = 0.0;
+  // The start (seconds since 1970, UTC) of the first file, the later files of a joined source
+  // continuing its count; NaN when each file's start comes from its name instead.
+  double time_start = std::numeric_limits<double>::quiet_NaN();
+  std::string time_start_pattern;  // e.g. "{YYYY}-{MM}-{DD}T{hh}h{mm}Z", matched in each file's name
+  // A status column: rows whose status is not one of `status_good` are dropped and counted.
+  std::string status_column;
+  std::vector<double> status_good;
   std::vector<ColumnMap> columns;
   // Four source columns holding a quaternion in `quaternion_order`; empty when the
   // quaternion (if any) is mapped column by column.
@@ -77,6 +97,11 @@ struct LogFormat {
   TimeBase time_base = TimeBase::Primary; // grid of sources[0]'s samples, or uniform at rate_hz
   double max_gap_s = 1.0;  // a source with no sample for longer than this yields NaN cells there
   std::vector<SourceSpec> sources;        // sources[0] is the primary source
+  // "reader": "sbgecom": the input is one sbgECom binary log and `messages` (names such as
+  // "IMU_DATA", "EKF_EULER") say which of its messages are read, the first as the primary
+  // source; `sources` is then empty.
+  BinaryReader reader = BinaryReader::None;
+  std::vector<std::string> messages;
 };
 
 // Reads and validates a format file. ConfigError "file: /json/pointer: what" for a bad file:

@@ -1,0 +1,137 @@
+// The instruments' own files read as they are (docs/formats.md), end to end through the real
+// CLI: Datawell raw files and a Spotter's *_FLT.CSV through `spectral`, an sbgECom binary log
+// through `spectral` and `clean`, and binary input without a binary format refused.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "../spectral/synthetic.hpp"
+#include "run_command.hpp"
+#include "sbgecom_log.hpp"
+#include "temp_dir.hpp"
+#include "wavedir/core/angles.hpp"
+
+using Catch::Detail::Approx;
+using wavedir::test::run_wavedir;
+using wavedir::test::source_path;
+using wavedir::test::TempDir;
+
+namespace {
+
+double angle_error(double a, double b) { return std::abs(wavedir::wrap180(a - b)); }
+
+// A 240 s log at 40 Hz of a hull in head seas (the vessel record of the spectral tests: waves
+// from the north near 0.2 Hz encounter frequency, heading 30 deg, 1.5 m/s north) as the six
+// sbgECom messages of configs/formats/sbgecom-binary.json.
+std::string vessel_sbgecom_log() {
+  using namespace wavedir::spectral::test;
+  const auto rows = vessel_rows({{0.2, 0.0, 0.25, 0.3}, {0.205, 0.0, 0.25, 2.1}, {0.195, 0.0, 0.25, 4.0}}, 30.0, 40.0, 240.0);
+  std::string log;
+  for (const auto& r : rows) {  // time, heave_accel, heave_motion, pitch, roll, yaw, north_vel, east_vel
+    wavedir::test::SbgState s{};
+    s.accel[2] = -9.81;
+    s.mag[0] = std::cos(r[5]);
+    s.mag[1] = -std::sin(r[5]);
+    s.roll = r[4];
+    s.pitch = r[3];
+    s.yaw = r[5];
+    s.quat[0] = std::cos(r[5] / 2);
+    s.quat[3] = std::sin(r[5] / 2);
+    s.velocity[0] = 1.5;
+    s.lat = 48.0;
+    s.lon = -4.0;
+    s.heave_period = 5.0;
+    s.heave = r[2];
+    s.heave_accel = r[1];
+    log += wavedir::test::sbg_frames_of(static_cast<std::uint32_t>(std::lround(r[0] * 1e6)) + 5000000u, s);
+  }
+  return log;
+}
+
+}  // namespace
+
+TEST_CASE("datawell-raw.json: two consecutive raw files through spectral, the error rows dropped and counted", "[e2e][formats]") {
+  TempDir dir;
+  const auto r = run_wavedir("spectral --mode buoy --input " + source_path("tests/fixtures/datawell") + " --format " +
+                             source_path("configs/formats/datawell-raw.json") + " --out " + dir.file("r.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("wr_2023-01-05T12h00Z.raw and 1 more file: 2 of 1536 rows dropped: column 'status' marks an error "
+                                    "(good values: 0)"));
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  // scripts/make_buoy_fixtures.py: swell of Hs 1.0 m at 0.09 Hz from 300 deg (west is minus east:
+  // the wrong sign would give 60 deg), in whole cm.
+  CHECK(angle_error(results["dir_from_deg"].get<double>(), 300.0) < 3.0);
+  CHECK(results["hs_total_m"].get<double>() == Approx(1.0).margin(0.1));
+  CHECK(results["tp_s"].get<double>() == Approx(1 / 0.09).margin(1.0));
+  CHECK(results["record"]["rate_hz"].get<double>() == Approx(1.28));
+}
+
+TEST_CASE("spotter-flt.json: a Spotter's *_FLT.CSV, units in its header names, through spectral", "[e2e][formats]") {
+  TempDir dir;
+  const auto r = run_wavedir("spectral --mode buoy --input " + source_path("tests/fixtures/spotter-flt") + " --format " +
+                             source_path("configs/formats/spotter-flt.json") + " --out " + dir.file("r.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  // scripts/make_buoy_fixtures.py: swell of Hs 0.8 m at 0.08 Hz from 250 deg, wind sea of Hs 0.5 m
+  // at 0.22 Hz from 20 deg; total Hs sqrt(0.8^2 + 0.5^2) = 0.94 m.
+  CHECK(angle_error(results["dir_from_deg"].get<double>(), 250.0) < 3.0);
+  REQUIRE(results["bands"].size() == 2);
+  CHECK(angle_error(results["bands"][1]["dir_from_deg"].get<double>(), 20.0) < 3.0);
+  CHECK(results["hs_total_m"].get<double>() == Approx(0.943).margin(0.07));
+  CHECK(results["record"]["rate_hz"].get<double>() == Approx(2.5));
+}
+
+TEST_CASE("a binary log read without a binary format is refused as not a text file", "[e2e][formats]") {
+  TempDir dir;
+  const auto bin = dir.write("z05.imu.bin", vessel_sbgecom_log().substr(0, 4096));
+  for (const std::string& command : {"clean --input " + bin + " --out " + dir.file("c.csv"),
+                                    "spectral --mode vessel --input " + bin + " --out " + dir.file("r.json")}) {
+    const auto r = run_wavedir(command);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains(bin + ": not a text file; use --format with a binary format"));
+    CHECK_FALSE(wavedir::test::file_exists(dir.file("c.csv")));
+    CHECK_FALSE(wavedir::test::file_exists(dir.file("r.json")));
+  }
+}
+
+TEST_CASE("sbgecom-binary.json: an Ellipse's binary log through spectral and clean; damaged frames counted", "[e2e][formats]") {
+  TempDir dir;
+  const std::string format = source_path("configs/formats/sbgecom-binary.json");
+  const auto bin = dir.write("ellipse.bin", vessel_sbgecom_log());
+  auto r = run_wavedir("spectral --mode vessel --input " + bin + " --format " + format + " --set spectral.segment_s=40 --out " +
+                       dir.file("r.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  // As the same hull's CSV in the spectral tests: waves from the north, Tp 5.82 s.
+  CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
+  CHECK(results["tp_s"].get<double>() == Approx(5.82).margin(0.2));
+  CHECK_THAT(r.err, Catch::Contains("ellipse.bin: 57600 sbgECom frames read; 0 with a CRC error"));
+
+  r = run_wavedir("clean --input " + bin + " --format " + format + " --out " + dir.file("c.csv") + " --report " + dir.file("c.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto report = nlohmann::json::parse(wavedir::test::read_text(dir.file("c.json")));
+  // 240 s on the 40 Hz grid from the first common time: 9600 rows less the last.
+  CHECK(report["metrics"]["rows_in"].get<int>() == Approx(9600).margin(1));
+  CHECK(report["metrics"]["rows_out"].get<int>() > 9000);
+
+  // The same log with one CRC error, stray bytes and a truncated last frame.
+  std::string damaged = vessel_sbgecom_log();
+  damaged[100] ^= 0x40;  // inside the payload of the second frame (EKF_EULER of the first step)
+  damaged.insert(328 * 600, std::string("\x12\x34\x56", 3));  // between two steps of 6 frames (328 bytes)
+  damaged.resize(damaged.size() - 10);
+  const auto broken = dir.write("damaged.bin", damaged);
+  r = run_wavedir("clean --input " + broken + " --format " + format + " --out " + dir.file("d.csv"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // By hand: 57600 frames less the one with the CRC error and the truncated last one; three runs of
+  // bytes skipped (the damaged frame's 41, the 3 stray bytes, the 45 left of the last frame).
+  CHECK_THAT(r.err, Catch::Contains("damaged.bin: 57598 sbgECom frames read; 1 with a CRC error, 0 malformed, 3 resynchronisations "
+                                    "(89 bytes skipped); the last frame is truncated"));
+}
