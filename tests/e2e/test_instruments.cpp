@@ -135,3 +135,44 @@ TEST_CASE("sbgecom-binary.json: an Ellipse's binary log through spectral and cle
   CHECK_THAT(r.err, Catch::Contains("damaged.bin: 57598 sbgECom frames read; 1 with a CRC error, 0 malformed, 3 resynchronisations "
                                     "(89 bytes skipped); the last frame is truncated"));
 }
+
+TEST_CASE("the command lines of docs/formats.md for the instrument formats run as written", "[e2e][formats]") {
+  TempDir dir;
+  const std::string doc = wavedir::test::read_text(source_path("docs/formats.md"));
+  // Each line as the document gives it, run from the source tree's root (its paths are relative
+  // to it) with its outputs in the temporary folder.
+  auto run_line = [&](const std::string& line) {
+    INFO(line);
+    REQUIRE_THAT(doc, Catch::Contains(line));
+    std::string args = line.substr(std::string("wavedir ").size());
+    for (const std::string path : {"tests/fixtures/datawell", "tests/fixtures/spotter-flt", "configs/formats/datawell-raw.json",
+                                   "configs/formats/spotter-flt.json", "configs/formats/sbgecom-binary.json"}) {
+      const auto at = args.find(" " + path);
+      if (at != std::string::npos) args.replace(at + 1, path.size(), source_path(path));
+    }
+    for (const std::string name : {"ellipse.bin", "ellipse.clean.csv", "r.json"}) {
+      const auto at = args.find(" " + name);
+      if (at != std::string::npos) args.replace(at + 1, name.size(), dir.file(name));
+    }
+    const auto r = run_wavedir(args);
+    INFO(r.err);
+    CHECK(r.exit_code == 0);
+    return r;
+  };
+  run_line("wavedir spectral --mode buoy --input tests/fixtures/datawell --format configs/formats/datawell-raw.json --out r.json");
+  run_line("wavedir spectral --mode buoy --input tests/fixtures/spotter-flt --format configs/formats/spotter-flt.json --out r.json");
+  dir.write("ellipse.bin", vessel_sbgecom_log());
+  run_line("wavedir clean --input ellipse.bin --format configs/formats/sbgecom-binary.json --out ellipse.clean.csv");
+  CHECK(wavedir::test::file_exists(dir.file("ellipse.clean.csv")));
+  run_line("wavedir spectral --mode vessel --input ellipse.bin --format configs/formats/sbgecom-binary.json --out r.json");
+  // The format file the document shows is the shipped one, less its name and description.
+  const std::string marker = "`\"reader\": \"sbgecom\"` reads such a file with a built-in reader instead of text sources:";
+  const auto at = doc.find(marker);
+  REQUIRE(at != std::string::npos);
+  const auto open = doc.find("```json\n", at), close = doc.find("```", open + 8);
+  REQUIRE(close != std::string::npos);
+  auto shipped = nlohmann::json::parse(wavedir::test::read_text(source_path("configs/formats/sbgecom-binary.json")));
+  shipped.erase("name");
+  shipped.erase("description");
+  CHECK(nlohmann::json::parse(doc.substr(open + 8, close - open - 8)) == shipped);
+}
