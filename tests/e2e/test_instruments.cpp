@@ -99,7 +99,7 @@ TEST_CASE("a binary log read without a binary format is refused as not a text fi
   }
 }
 
-TEST_CASE("sbgecom-binary.json: an Ellipse's binary log through spectral and clean; damaged frames counted", "[e2e][formats]") {
+TEST_CASE("sbgecom-binary.json: an Ellipse binary log through spectral and clean, damaged frames counted", "[e2e][formats]") {
   TempDir dir;
   const std::string format = source_path("configs/formats/sbgecom-binary.json");
   const auto bin = dir.write("ellipse.bin", vessel_sbgecom_log());

@@ -129,7 +129,7 @@ TEST_CASE("datawell-raw.json: headerless rows, time from the file name at 1.28 H
   CHECK(data_error_of(dir.file("empty"), format) == dir.file("empty") + ": no file matches '*.raw'");
 }
 
-TEST_CASE("time from a rate and a fixed start: joined files continue the count; patterns with seconds", "[io][log]") {
+TEST_CASE("time from a rate and a fixed start: joined files continue the count, patterns with seconds", "[io][log]") {
   TempDir dir;
   dir.write("d/a.txt", "1\n2\n3\n");
   dir.write("d/b.txt", "4\n5\n");
