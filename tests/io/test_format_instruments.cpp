@@ -4,6 +4,7 @@
 // files refused as such.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -210,4 +211,44 @@ TEST_CASE("spotter-flt.json: units in the header names are read and checked, the
   const auto card = read_all(*wavedir::io::open_log(dir.file("card"), format));
   REQUIRE(card.size() == 2);
   CHECK(card[1][0] == Approx(kNoon + 0.8).margin(1e-6));
+}
+
+TEST_CASE("constant columns and yaw_offset_deg: a moored hull's zero speed, a site's declination", "[io][log]") {
+  TempDir dir;
+  // yaw 0.5 rad and the quaternion of yaw 170 deg; 20 deg of declination east.
+  const double q170[4] = {std::cos(85.0 * M_PI / 180), 0, 0, std::sin(85.0 * M_PI / 180)};
+  std::string text = "t,yaw,qw,qx,qy,qz\n0,0.5,";
+  wavedir::io::append_number(text, q170[0]);
+  text += ",0,0,";
+  wavedir::io::append_number(text, q170[3]);
+  const auto log = dir.write("hull.csv", text + "\n");
+  const auto format = dir.write("f.json", R"({"yaw_offset_deg": 20, "constants": {"north_vel": 0, "east_vel": 0.25},
+    "sources": [{"file": "hull.csv", "time": {"column": "t"}, "columns": [{"source": "yaw", "canonical": "yaw"}],
+                 "quaternion": {"columns": ["qw", "qx", "qy", "qz"]}}]})");
+  const auto reader = wavedir::io::open_log(log, format);
+  CHECK(reader->columns() == std::vector<std::string>{"time", "north_vel", "east_vel", "yaw", "w_quat", "x_quat", "y_quat", "z_quat"});
+  const auto rows = read_all(*reader);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0][1] == 0.0);
+  CHECK(rows[0][2] == 0.25);
+  CHECK(rows[0][3] == Approx(0.5 + 20.0 * M_PI / 180));
+  // Yaw 170 + 20 = 190 deg: the quaternion (cos 95 deg, 0, 0, sin 95 deg), the same rotation as -170.
+  CHECK(rows[0][4] == Approx(std::cos(95.0 * M_PI / 180)).margin(1e-12));
+  CHECK(rows[0][5] == Approx(0.0).margin(1e-12));
+  CHECK(rows[0][6] == Approx(0.0).margin(1e-12));
+  CHECK(rows[0][7] == Approx(std::sin(95.0 * M_PI / 180)).margin(1e-12));
+  // A heading pushed past 180 deg wraps: 170 + 20 = 190 = -170 deg.
+  std::string wrap_text = "t,yaw\n0,";
+  wavedir::io::append_number(wrap_text, 170.0 * M_PI / 180);
+  const auto wrap = dir.write("w.csv", wrap_text + "\n");
+  const auto wrap_format = dir.write("g.json", R"({"yaw_offset_deg": 20, "sources": [{"file": "w.csv", "time": {"column": "t"},
+    "columns": [{"source": "yaw", "canonical": "yaw"}]}]})");
+  CHECK(read_all(*wavedir::io::open_log(wrap, wrap_format))[0][1] == Approx(-170.0 * M_PI / 180).margin(1e-12));
+
+  const std::string source = R"("sources": [{"file": "a", "columns": [{"source": "yaw", "canonical": "yaw"}]}])";
+  CHECK(config_error_of(dir, R"({"constants": {"north_vell": 0}, )" + source + "}") ==
+        "/constants/north_vell: 'north_vell' is not a canonical column (did you mean 'north_vel'?)");
+  CHECK(config_error_of(dir, R"({"constants": {"yaw": 0}, )" + source + "}") == "/constants/yaw: 'yaw' is produced by a source too");
+  CHECK(config_error_of(dir, R"({"constants": {"east_vel": "0"}, )" + source + "}") == "/constants/east_vel: expected a number");
+  CHECK(config_error_of(dir, R"({"yaw_offset_deg": "3", )" + source + "}") == "/yaw_offset_deg: expected a number");
 }

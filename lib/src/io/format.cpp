@@ -357,6 +357,25 @@ void read_binary_messages(const Section& top, LogFormat& format) {
   }
 }
 
+// "constants": {"north_vel": 0, ...}: canonical columns that no source or message produces.
+void read_constants(const Section& top, LogFormat& format) {
+  if (!top.has("constants")) return;
+  const Section constants(top.value("constants"), "/constants", format.path);
+  std::set<std::string> produced;
+  for (const auto& spec : format.sources) {
+    for (const auto& map : spec.columns) produced.insert(map.canonical);
+    if (!spec.quaternion_columns.empty()) produced.insert(kQuaternionColumns.begin(), kQuaternionColumns.end());
+  }
+  for (const auto& name : format.messages)
+    for (const auto& field : detail::find_sbgecom_message(name)->fields) produced.insert(field.canonical);
+  for (const auto& item : top.value("constants").items()) {
+    const std::string pointer = constants.at(item.key());
+    check_canonical_name(constants, pointer, item.key());
+    if (produced.count(item.key()) > 0) constants.fail(pointer, "'" + item.key() + "' is produced by a source too");
+    format.constants.emplace_back(item.key(), constants.number(item.key(), 0.0));
+  }
+}
+
 }  // namespace
 
 bool same_unit(const std::string& a, const std::string& b) {
@@ -374,7 +393,7 @@ bool same_unit(const std::string& a, const std::string& b) {
 LogFormat parse_format(const Json& json, const std::string& path) {
   const Section top(json, "", path);
   top.allow_only({"format_version", "name", "description", "frame", "angle_unit", "rate_unit", "rate_hz", "time_base", "max_gap_s",
-                  "defaults", "sources", "reader", "messages"});
+                  "defaults", "sources", "reader", "messages", "constants", "yaw_offset_deg"});
   if (top.has("format_version")) {
     const Json& version = top.value("format_version");
     if (!version.is_number_integer() || version.get<long long>() != kFormatVersion)  // not get<int>: 2^32 + 1 would read as 1
@@ -393,8 +412,10 @@ LogFormat parse_format(const Json& json, const std::string& path) {
   if (format.time_base == TimeBase::Uniform && format.rate_hz <= 0) top.fail("/rate_hz", "required (a positive number) for \"time_base\": \"uniform\"");
   format.max_gap_s = top.positive_number("max_gap_s", format.max_gap_s);
 
+  format.yaw_offset_deg = top.number("yaw_offset_deg", 0.0);
   if (top.choice("reader", "text", {"text", "sbgecom"}) == "sbgecom") {
     read_binary_messages(top, format);
+    read_constants(top, format);
     return format;
   }
   if (top.has("messages")) top.fail("/messages", "only with a binary \"reader\" (\"sbgecom\")");
@@ -410,6 +431,7 @@ LogFormat parse_format(const Json& json, const std::string& path) {
   for (std::size_t i = 0; i < sources.size(); ++i) format.sources.push_back(read_source(sources[i], "/sources/" + std::to_string(i), defaults, path));
   check_unique_outputs(format, top);
   check_angle_units(format, top);
+  read_constants(top, format);
   return format;
 }
 

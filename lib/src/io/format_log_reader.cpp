@@ -188,8 +188,11 @@ class FormatLogReader : public LogReader {
   bool next(std::vector<double>& row) override {
     row.assign(columns_.size(), kNaN);
     const bool found = format_.time_base == TimeBase::Primary ? next_on_primary_grid(row) : next_on_uniform_grid(row);
-    if (found && format_.frame == Frame::ENU) enu_to_ned(row, *slots_);
-    return found;
+    if (!found) return false;
+    if (format_.frame == Frame::ENU) enu_to_ned(row, *slots_);
+    if (format_.yaw_offset_deg != 0.0) turn_heading(row, *slots_, deg_to_rad(format_.yaw_offset_deg));
+    for (const auto& [slot, value] : constant_slots_) row[slot] = value;
+    return true;
   }
 
  private:
@@ -197,8 +200,11 @@ class FormatLogReader : public LogReader {
   void assign_columns() {
     std::vector<std::string> produced;
     for (const auto& track : tracks_) produced.insert(produced.end(), track->stream().outputs().begin(), track->stream().outputs().end());
+    for (const auto& constant : format_.constants) produced.push_back(constant.first);
     for (const auto& name : canonical_log_columns())
       if (name == "time" || std::find(produced.begin(), produced.end(), name) != produced.end()) columns_.push_back(name);
+    for (const auto& [name, value] : format_.constants)
+      constant_slots_.emplace_back(static_cast<std::size_t>(std::find(columns_.begin(), columns_.end(), name) - columns_.begin()), value);
     for (const auto& track : tracks_) {
       std::vector<int> destinations;
       for (const auto& name : track->stream().outputs())
@@ -264,6 +270,7 @@ class FormatLogReader : public LogReader {
   std::vector<std::unique_ptr<Track>> tracks_;
   std::vector<std::vector<int>> destinations_;  // per track: row index of each of its outputs
   std::vector<std::string> columns_;
+  std::vector<std::pair<std::size_t, double>> constant_slots_;  // row index and value of each constant column
   std::unique_ptr<CanonicalSlots> slots_;
   Sample primary_sample_;
   std::int64_t line_ = 0;

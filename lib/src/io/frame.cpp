@@ -1,6 +1,7 @@
 #include "wavedir/io/frame.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "wavedir/core/angles.hpp"
 
@@ -23,6 +24,8 @@ CanonicalSlots::CanonicalSlots(const std::vector<std::string>& columns)
       gyro_z(position(columns, "gyro_z")),
       mag_y(position(columns, "mag_y")),
       mag_z(position(columns, "mag_z")),
+      w_quat(position(columns, "w_quat")),
+      x_quat(position(columns, "x_quat")),
       y_quat(position(columns, "y_quat")),
       z_quat(position(columns, "z_quat")) {}
 
@@ -38,6 +41,25 @@ void enu_to_ned(std::vector<double>& row, const CanonicalSlots& slots) {
     double& yaw = row[static_cast<std::size_t>(slots.yaw)];
     yaw = wrap_pi(kPi / 2 - yaw);  // counter-clockwise from east -> clockwise from north
   }
+}
+
+void turn_heading(std::vector<double>& row, const CanonicalSlots& slots, double offset_rad) {
+  if (slots.yaw >= 0) {
+    double& yaw = row[static_cast<std::size_t>(slots.yaw)];
+    yaw = wrap_pi(yaw + offset_rad);
+  }
+  if (slots.w_quat < 0 || slots.x_quat < 0 || slots.y_quat < 0 || slots.z_quat < 0) return;
+  const double c = std::cos(offset_rad / 2), s = std::sin(offset_rad / 2);
+  double& w = row[static_cast<std::size_t>(slots.w_quat)];
+  double& x = row[static_cast<std::size_t>(slots.x_quat)];
+  double& y = row[static_cast<std::size_t>(slots.y_quat)];
+  double& z = row[static_cast<std::size_t>(slots.z_quat)];
+  // (c, 0, 0, s) * (w, x, y, z), the Hamilton product.
+  const double w2 = c * w - s * z, x2 = c * x - s * y, y2 = c * y + s * x, z2 = c * z + s * w;
+  w = w2;
+  x = x2;
+  y = y2;
+  z = z2;
 }
 
 }  // namespace wavedir::io

@@ -6,6 +6,7 @@
 // different rates are merged onto one time base.
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -102,6 +103,12 @@ struct LogFormat {
   // source; `sources` is then empty.
   BinaryReader reader = BinaryReader::None;
   std::vector<std::string> messages;
+  // Canonical columns of one value on every row, which no source has ("constants": a moored
+  // hull's north_vel and east_vel of 0).
+  std::vector<std::pair<std::string, double>> constants;
+  // Added to the heading after the frame conversion (a site's magnetic declination, east
+  // positive): yaw and the quaternion turn by it about the down axis.
+  double yaw_offset_deg = 0.0;
 };
 
 // Reads and validates a format file. ConfigError "file: /json/pointer: what" for a bad file:
