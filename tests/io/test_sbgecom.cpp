@@ -152,3 +152,26 @@ TEST_CASE("sbgecom format files: unknown messages, duplicates and text settings 
   CHECK(shipped.reader == wavedir::io::BinaryReader::SbgEcom);
   CHECK(shipped.messages == std::vector<std::string>{"IMU_DATA", "EKF_EULER", "EKF_QUAT", "EKF_NAV", "MAG", "SHIP_MOTION"});
 }
+
+TEST_CASE("utc_time: the device clock becomes UTC by the first valid UTC_TIME message", "[io][sbgecom]") {
+  TempDir dir;
+  // An invalid UTC (status 0) first, then 2023-01-05T12:00:00.5Z at the device's 1.025 s: the
+  // offset is 1672920000.5 - 1.025 s. The clock wraps once before the valid message.
+  const std::string log = imu(4294000000u, 0) + t::sbg_utc_time(4294000000u, 0, 1980, 1, 6, 0, 0, 0, 0) + imu(1000000, 1) +
+                          t::sbg_utc_time(1025000, 2, 2023, 1, 5, 12, 0, 0, 500000000) + imu(1025000, 2);
+  const auto bin = dir.write("utc.bin", log);
+  const auto format = dir.write("utc.json", R"({"reader": "sbgecom", "utc_time": true, "messages": ["IMU_DATA"]})");
+  const auto rows = read_all(*wavedir::io::open_log(bin, format));
+  REQUIRE(rows.size() == 3);
+  const double offset = 1672920000.5 - (1025000.0 + 4294967296.0) * 1e-6;
+  CHECK(rows[0][0] == Approx(4294.0 + offset).margin(1e-6));
+  CHECK(rows[1][0] == Approx(1672920000.5 - 0.025).margin(1e-6));
+  CHECK(rows[2][0] == Approx(1672920000.5).margin(1e-6));
+  // Without a valid UTC_TIME the log is refused, naming the file; utc_time is a binary key.
+  const auto no_utc = dir.write("no_utc.bin", imu(1000, 0) + t::sbg_utc_time(2000, 1, 2023, 1, 5, 12, 0, 0, 0));
+  CHECK_THROWS_WITH(wavedir::io::open_log(no_utc, format),
+                    no_utc + ": no UTC_TIME message with a valid UTC (status 2) in 2 good sbgECom frames: \"utc_time\" needs one (or set it "
+                             "false to keep the device's clock)");
+  const auto text = dir.write("t.json", R"({"utc_time": true, "sources": [{"file": "a", "columns": [{"source": "x", "canonical": "accel_x"}]}]})");
+  CHECK_THROWS_WITH(wavedir::io::load_format(text), text + ": /utc_time: only with a binary \"reader\" (\"sbgecom\")");
+}

@@ -103,6 +103,16 @@ std::string sbg_ship_motion(std::uint32_t us, double heave_period, double heave,
   return sbgecom_frame(9, p.bytes());
 }
 
+std::string sbg_utc_time(std::uint32_t us, unsigned utc_status, int year, int month, int day, int hour, int minute, int second, std::int32_t nanosecond) {
+  SbgPayload p;
+  p.u32(us).u16(static_cast<std::uint16_t>(utc_status << 6)).u16(static_cast<std::uint16_t>(year));
+  std::string bytes = p.bytes();
+  for (int field : {month, day, hour, minute, second}) bytes += static_cast<char>(field);
+  SbgPayload rest;
+  rest.i32(nanosecond).u32(0);  // GPS time of week
+  return sbgecom_frame(2, bytes + rest.bytes());
+}
+
 std::string sbg_frames_of(std::uint32_t us, const SbgState& s) {
   return sbg_imu_data(us, s.accel, s.gyro) + sbg_euler(us, s.roll, s.pitch, s.yaw) + sbg_quat(us, s.quat[0], s.quat[1], s.quat[2], s.quat[3]) +
          sbg_nav(us, s.velocity, s.lat, s.lon, s.alt) + sbg_mag(us, s.mag) + sbg_ship_motion(us, s.heave_period, s.heave, s.heave_accel);

@@ -37,6 +37,8 @@ std::string sbg_euler(std::uint32_t us, double roll, double pitch, double yaw);
 std::string sbg_quat(std::uint32_t us, double w, double x, double y, double z);
 std::string sbg_nav(std::uint32_t us, const double velocity_ned[3], double lat, double lon, double alt);
 std::string sbg_ship_motion(std::uint32_t us, double heave_period, double heave, double heave_accel);
+// UTC_TIME: `utc_status` goes into bits 6..9 of the clock status (2: valid).
+std::string sbg_utc_time(std::uint32_t us, unsigned utc_status, int year, int month, int day, int hour, int minute, int second, std::int32_t nanosecond);
 
 // One time step of an INS at `us`: the six messages of configs/formats/sbgecom-binary.json.
 struct SbgState {

@@ -340,6 +340,7 @@ void read_binary_messages(const Section& top, LogFormat& format) {
   const auto names = detail::sbgecom_message_names();
   std::set<std::string> produced;
   format.reader = BinaryReader::SbgEcom;
+  format.utc_time = top.boolean("utc_time", false);
   for (std::size_t i = 0; i < messages.size(); ++i) {
     const std::string pointer = "/messages/" + std::to_string(i);
     if (!messages[i].is_string()) top.fail(pointer, "expected a message name");
@@ -393,7 +394,7 @@ bool same_unit(const std::string& a, const std::string& b) {
 LogFormat parse_format(const Json& json, const std::string& path) {
   const Section top(json, "", path);
   top.allow_only({"format_version", "name", "description", "frame", "angle_unit", "rate_unit", "rate_hz", "time_base", "max_gap_s",
-                  "defaults", "sources", "reader", "messages", "constants", "yaw_offset_deg"});
+                  "defaults", "sources", "reader", "messages", "constants", "yaw_offset_deg", "utc_time"});
   if (top.has("format_version")) {
     const Json& version = top.value("format_version");
     if (!version.is_number_integer() || version.get<long long>() != kFormatVersion)  // not get<int>: 2^32 + 1 would read as 1
@@ -418,7 +419,8 @@ LogFormat parse_format(const Json& json, const std::string& path) {
     read_constants(top, format);
     return format;
   }
-  if (top.has("messages")) top.fail("/messages", "only with a binary \"reader\" (\"sbgecom\")");
+  for (const char* binary_only : {"messages", "utc_time"})
+    if (top.has(binary_only)) top.fail(std::string("/") + binary_only, "only with a binary \"reader\" (\"sbgecom\")");
   SourceSpec defaults;
   if (top.has("defaults")) {
     const Section section(top.value("defaults"), "/defaults", path);

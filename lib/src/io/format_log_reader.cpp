@@ -161,8 +161,9 @@ std::vector<std::unique_ptr<SampleStream>> open_streams(const std::string& input
   std::vector<std::unique_ptr<SampleStream>> streams;
   if (format.reader == BinaryReader::SbgEcom) {
     const auto reported = std::make_shared<bool>(false);
+    const double offset = format.utc_time ? sbgecom_utc_offset(input) : 0.0;
     for (std::size_t i = 0; i < format.messages.size(); ++i)
-      streams.push_back(std::make_unique<SbgMessageStream>(input, format.messages[i], !(primary_grid && i == 0), reported));
+      streams.push_back(std::make_unique<SbgMessageStream>(input, format.messages[i], !(primary_grid && i == 0), reported, offset));
     return streams;
   }
   for (std::size_t i = 0; i < format.sources.size(); ++i)

@@ -5,6 +5,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "utc_time.hpp"
 #include "wavedir/core/error.hpp"
 
 namespace wavedir::io::detail {
@@ -43,8 +44,12 @@ double value_at(const std::uint8_t* payload, const SbgField& field) {
 }  // namespace
 
 SbgMessageStream::SbgMessageStream(const std::string& path, const std::string& message, bool strictly_increasing,
-                                   std::shared_ptr<bool> reported)
-    : frames_(path), message_(*find_sbgecom_message(message)), strictly_increasing_(strictly_increasing), reported_(std::move(reported)) {
+                                   std::shared_ptr<bool> reported, double time_offset_s)
+    : frames_(path),
+      message_(*find_sbgecom_message(message)),
+      strictly_increasing_(strictly_increasing),
+      reported_(std::move(reported)),
+      time_offset_s_(time_offset_s) {
   for (const auto& field : message_.fields) outputs_.emplace_back(field.canonical);
 }
 
@@ -63,7 +68,7 @@ bool SbgMessageStream::read(Sample& sample) {
     const double raw = static_cast<double>(u32_at(frame.payload));
     if (have_time_ && raw < last_raw_ - kTimestampWrap / 2) wraps_ += 1;
     last_raw_ = raw;
-    const double time = (raw + wraps_ * kTimestampWrap) * 1e-6;
+    const double time = (raw + wraps_ * kTimestampWrap) * 1e-6 + time_offset_s_;
     if (strictly_increasing_ && have_time_ && time <= last_time_) continue;
     have_time_ = true;
     last_time_ = time;
@@ -80,6 +85,35 @@ bool SbgMessageStream::read(Sample& sample) {
   if (!*reported_) report_counts();
   *reported_ = true;
   return false;
+}
+
+double sbgecom_utc_offset(const std::string& path) {
+  constexpr std::uint8_t kUtcTime = 2;
+  constexpr std::size_t kUtcPayloadBytes = 21;  // timestamp u32, status u16, year u16, month .. second u8, ns i32, GPS time of week u32
+  SbgFrameReader frames(path);
+  SbgFrame frame;
+  bool have_raw = false;
+  double last_raw = 0.0, wraps = 0.0;
+  while (frames.next(frame)) {
+    if (frame.message_class != 0 || frame.size < 4) continue;
+    const double raw = static_cast<double>(u32_at(frame.payload));
+    if (have_raw && raw < last_raw - kTimestampWrap / 2) wraps += 1;
+    have_raw = true;
+    last_raw = raw;
+    if (frame.message != kUtcTime || frame.size < kUtcPayloadBytes) continue;
+    const std::uint8_t* p = frame.payload;
+    const unsigned status = static_cast<unsigned>(p[4] | (p[5] << 8));
+    if (((status >> 6) & 0xFu) != 2) continue;
+    const double fields[6] = {static_cast<double>(p[6] | (p[7] << 8)), static_cast<double>(p[8]), static_cast<double>(p[9]),
+                              static_cast<double>(p[10]), static_cast<double>(p[11]), static_cast<double>(p[12])};
+    if (!(fields[1] >= 1 && fields[1] <= 12 && fields[2] >= 1 && fields[2] <= 31 && fields[3] <= 23 && fields[4] <= 59 && fields[5] <= 60))
+      continue;
+    const double utc = days_since_epoch(fields[0], fields[1], fields[2]) * 86400.0 + fields[3] * 3600.0 + fields[4] * 60.0 + fields[5] +
+                       static_cast<double>(static_cast<std::int32_t>(u32_at(p + 13))) * 1e-9;
+    return utc - (raw + wraps * kTimestampWrap) * 1e-6;
+  }
+  throw DataError(located(path, 0, 0, "no UTC_TIME message with a valid UTC (status 2) in " + std::to_string(frames.counts().frames) +
+                                          " good sbgECom frames: \"utc_time\" needs one (or set it false to keep the device's clock)"));
 }
 
 void SbgMessageStream::report_counts() const {

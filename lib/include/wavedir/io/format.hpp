@@ -103,6 +103,9 @@ struct LogFormat {
   // source; `sources` is then empty.
   BinaryReader reader = BinaryReader::None;
   std::vector<std::string> messages;
+  // "utc_time": true: times in UTC (seconds since 1970) instead of the device's clock, by the
+  // offset of the first UTC_TIME message whose UTC is valid (sbgECom's UTC status 2).
+  bool utc_time = false;
   // Canonical columns of one value on every row, which no source has ("constants": a moored
   // hull's north_vel and east_vel of 0).
   std::vector<std::pair<std::string, double>> constants;
