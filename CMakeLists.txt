@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.71 REQUIRED)  # header-only: boost/crc.hpp (the sbgECom frame CRC)
 
 add_library(wavedir_warnings INTERFACE)
 target_compile_options(wavedir_warnings INTERFACE -Wall -Wextra)

@@ -28,7 +28,7 @@ endif()
 configure_file(src/core/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 
 wavedir_area(core DEPS Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
-wavedir_area(io DEPS wavedir_core)
+wavedir_area(io DEPS wavedir_core Boost::headers)
 wavedir_area(metrics DEPS wavedir_io)
 wavedir_area(data DEPS wavedir_io)
 wavedir_area(sim DEPS wavedir_io)
