@@ -1,9 +1,11 @@
 // The instruments' own files read as they are (docs/formats.md), end to end through the real
-// CLI: Datawell raw files and a Spotter's *_FLT.CSV through `spectral`, an sbgECom binary log
-// through `spectral` and `clean`, and binary input without a binary format refused.
+// CLI: Datawell raw files and a Spotter's *_FLT.CSV through `spectral`, an sbgECom binary log and
+// the three sbgBasicLogger text exports through `spectral` and `clean`, the canonical format
+// through `spectral`, and binary input without a binary format refused.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +15,7 @@
 #include "sbgecom_log.hpp"
 #include "temp_dir.hpp"
 #include "wavedir/core/angles.hpp"
+#include "wavedir/io/csv.hpp"
 
 using Catch::Detail::Approx;
 using wavedir::test::run_wavedir;
@@ -23,13 +26,12 @@ namespace {
 
 double angle_error(double a, double b) { return std::abs(wavedir::wrap180(a - b)); }
 
-// A 240 s log at 40 Hz of a hull in head seas (the vessel record of the spectral tests: waves
-// from the north near 0.2 Hz encounter frequency, heading 30 deg, 1.5 m/s north) as the six
-// sbgECom messages of configs/formats/sbgecom-binary.json.
-std::string vessel_sbgecom_log() {
+// 240 s at 40 Hz of a hull in head seas (the vessel record of the spectral tests: waves from the
+// north near 0.2 Hz encounter frequency, heading 30 deg, 1.5 m/s north): time (s) and the INS state.
+std::vector<std::pair<double, wavedir::test::SbgState>> vessel_states() {
   using namespace wavedir::spectral::test;
   const auto rows = vessel_rows({{0.2, 0.0, 0.25, 0.3}, {0.205, 0.0, 0.25, 2.1}, {0.195, 0.0, 0.25, 4.0}}, 30.0, 40.0, 240.0);
-  std::string log;
+  std::vector<std::pair<double, wavedir::test::SbgState>> states;
   for (const auto& r : rows) {  // time, heave_accel, heave_motion, pitch, roll, yaw, north_vel, east_vel
     wavedir::test::SbgState s{};
     s.accel[2] = -9.81;
@@ -46,9 +48,68 @@ std::string vessel_sbgecom_log() {
     s.heave_period = 5.0;
     s.heave = r[2];
     s.heave_accel = r[1];
-    log += wavedir::test::sbg_frames_of(static_cast<std::uint32_t>(std::lround(r[0] * 1e6)) + 5000000u, s);
+    states.emplace_back(r[0], s);
   }
+  return states;
+}
+
+std::uint32_t device_us(double t) { return static_cast<std::uint32_t>(std::lround(t * 1e6)) + 5000000u; }
+
+// The vessel record as the six sbgECom messages of configs/formats/sbgecom-binary.json.
+std::string vessel_sbgecom_log() {
+  std::string log;
+  for (const auto& [t, state] : vessel_states()) log += wavedir::test::sbg_frames_of(device_us(t), state);
   return log;
+}
+
+// The vessel record as sbgBasicLogger's text export (tab-separated, a units row, one file per
+// message): Euler angles in degrees (sbgECom 5.x) or radians (4.0), the IMU file named `imu_file`.
+std::string write_basic_logger_folder(const TempDir& dir, const std::string& name, bool euler_in_degrees, const std::string& imu_file) {
+  using State = wavedir::test::SbgState;
+  struct Column {
+    const char* name;
+    const char* unit;
+    std::function<double(const State&)> value;
+  };
+  const char* angle_unit = euler_in_degrees ? "(deg)" : "(rad)";
+  const double angle_scale = euler_in_degrees ? 180.0 / M_PI : 1.0;
+  const std::vector<std::pair<std::string, std::vector<Column>>> files = {
+      {imu_file, {{"accelX", "(m.s^-2)", [](const State& s) { return s.accel[0]; }}, {"accelY", "(m.s^-2)", [](const State& s) { return s.accel[1]; }},
+                  {"accelZ", "(m.s^-2)", [](const State& s) { return s.accel[2]; }}, {"gyroX", "(deg.s^-1)", [](const State& s) { return s.gyro[0]; }},
+                  {"gyroY", "(deg.s^-1)", [](const State& s) { return s.gyro[1]; }}, {"gyroZ", "(deg.s^-1)", [](const State& s) { return s.gyro[2]; }}}},
+      {"euler.txt", {{"roll", angle_unit, [angle_scale](const State& s) { return s.roll * angle_scale; }},
+                     {"pitch", angle_unit, [angle_scale](const State& s) { return s.pitch * angle_scale; }},
+                     {"yaw", angle_unit, [angle_scale](const State& s) { return s.yaw * angle_scale; }}}},
+      {"quat.txt", {{"qW", "(au)", [](const State& s) { return s.quat[0]; }}, {"qX", "(au)", [](const State& s) { return s.quat[1]; }},
+                    {"qY", "(au)", [](const State& s) { return s.quat[2]; }}, {"qZ", "(au)", [](const State& s) { return s.quat[3]; }}}},
+      {"nav.txt", {{"velN", "(m.s^-1)", [](const State& s) { return s.velocity[0]; }}, {"velE", "(m.s^-1)", [](const State& s) { return s.velocity[1]; }},
+                   {"velD", "(m.s^-1)", [](const State& s) { return s.velocity[2]; }}, {"latitude", "(deg)", [](const State& s) { return s.lat; }},
+                   {"longitude", "(deg)", [](const State& s) { return s.lon; }}, {"altitude", "(m)", [](const State& s) { return s.alt; }}}},
+      {"mag.txt", {{"magX", "(au)", [](const State& s) { return s.mag[0]; }}, {"magY", "(au)", [](const State& s) { return s.mag[1]; }},
+                   {"magZ", "(au)", [](const State& s) { return s.mag[2]; }}}},
+      {"shipMotion.txt", {{"heavePeriod", "(s)", [](const State& s) { return s.heave_period; }},
+                          {"heave", "(m)", [](const State& s) { return s.heave; }},
+                          {"heaveAccel", "(m.s^-2)", [](const State& s) { return s.heave_accel; }}}},
+  };
+  const auto states = vessel_states();
+  for (const auto& [file, columns] : files) {
+    std::string text = "timestamp\tstatus", units = "(us)\t(na)";
+    for (const auto& c : columns) {
+      text += std::string("\t") + c.name;
+      units += std::string("\t") + c.unit;
+    }
+    text += "\n" + units + "\n";
+    for (const auto& [t, state] : states) {
+      text += std::to_string(device_us(t)) + "\t0";
+      for (const auto& c : columns) {
+        text += '\t';
+        wavedir::io::append_number(text, c.value(state));
+      }
+      text += '\n';
+    }
+    dir.write(name + "/" + file, text);
+  }
+  return dir.file(name);
 }
 
 }  // namespace
@@ -175,4 +236,48 @@ TEST_CASE("the command lines of docs/formats.md for the instrument formats run a
   shipped.erase("name");
   shipped.erase("description");
   CHECK(nlohmann::json::parse(doc.substr(open + 8, close - open - 8)) == shipped);
+}
+
+TEST_CASE("the sbgBasicLogger text formats (5.x, 4.0, IMU short) through clean and spectral", "[e2e][formats]") {
+  TempDir dir;
+  struct Case {
+    const char* format;
+    bool degrees;
+    const char* imu_file;
+  };
+  for (const Case& c : {Case{"sbg-basic-logger", true, "imuData.txt"}, Case{"sbg-basic-logger-4", false, "imuData.txt"},
+                        Case{"sbg-basic-logger-imushort", true, "imuShort.txt"}}) {
+    INFO(c.format);
+    const auto folder = write_basic_logger_folder(dir, c.format, c.degrees, c.imu_file);
+    const std::string format = source_path(std::string("configs/formats/") + c.format + ".json");
+    auto r = run_wavedir("spectral --mode vessel --input " + folder + " --format " + format + " --set spectral.segment_s=40 --out " +
+                         dir.file(std::string(c.format) + ".json"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto results = nlohmann::json::parse(r.out)["results"];
+    // As the same hull's sbgECom log above: waves from the north, Tp 5.82 s.
+    CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
+    CHECK(results["tp_s"].get<double>() == Approx(5.82).margin(0.2));
+    r = run_wavedir("clean --input " + folder + " --format " + format + " --out " + dir.file(std::string(c.format) + ".csv"));
+    INFO(r.err);
+    CHECK(r.exit_code == 0);
+  }
+  // The canonical format on the same record as a canonical CSV, through spectral.
+  std::string csv = "time,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x,mag_y,mag_z,north_vel,east_vel,down_vel,alt,roll,pitch,yaw,"
+                    "w_quat,x_quat,y_quat,z_quat,heave_period,heave_motion,heave_accel\n";
+  for (const auto& [t, s] : vessel_states()) {
+    for (const double v : {t, s.accel[0], s.accel[1], s.accel[2], s.gyro[0], s.gyro[1], s.gyro[2], s.mag[0], s.mag[1], s.mag[2],
+                           s.velocity[0], s.velocity[1], s.velocity[2], s.alt, s.roll, s.pitch, s.yaw, s.quat[0], s.quat[1], s.quat[2],
+                           s.quat[3], s.heave_period, s.heave, s.heave_accel}) {
+      wavedir::io::append_number(csv, v);
+      csv += ',';
+    }
+    csv.back() = '\n';
+  }
+  const auto log = dir.write("vessel.csv", csv);
+  const auto r = run_wavedir("spectral --mode vessel --input " + log + " --format " + source_path("configs/formats/canonical.json") +
+                             " --set spectral.segment_s=40 --out " + dir.file("canonical.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(angle_error(nlohmann::json::parse(r.out)["results"]["dir_from_deg"].get<double>(), 0.0) < 2.0);
 }
