@@ -1,0 +1,283 @@
+// The instruments' own files read as they are (docs/formats.md), end to end through the real
+// CLI: Datawell raw files and a Spotter's *_FLT.CSV through `spectral`, an sbgECom binary log and
+// the three sbgBasicLogger text exports through `spectral` and `clean`, the canonical format
+// through `spectral`, and binary input without a binary format refused.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "../spectral/synthetic.hpp"
+#include "run_command.hpp"
+#include "sbgecom_log.hpp"
+#include "temp_dir.hpp"
+#include "wavedir/core/angles.hpp"
+#include "wavedir/io/csv.hpp"
+
+using Catch::Detail::Approx;
+using wavedir::test::run_wavedir;
+using wavedir::test::source_path;
+using wavedir::test::TempDir;
+
+namespace {
+
+double angle_error(double a, double b) { return std::abs(wavedir::wrap180(a - b)); }
+
+// 240 s at 40 Hz of a hull in head seas (the vessel record of the spectral tests: waves from the
+// north near 0.2 Hz encounter frequency, heading 30 deg, 1.5 m/s north): time (s) and the INS state.
+std::vector<std::pair<double, wavedir::test::SbgState>> vessel_states() {
+  using namespace wavedir::spectral::test;
+  const auto rows = vessel_rows({{0.2, 0.0, 0.25, 0.3}, {0.205, 0.0, 0.25, 2.1}, {0.195, 0.0, 0.25, 4.0}}, 30.0, 40.0, 240.0);
+  std::vector<std::pair<double, wavedir::test::SbgState>> states;
+  for (const auto& r : rows) {  // time, heave_accel, heave_motion, pitch, roll, yaw, north_vel, east_vel
+    wavedir::test::SbgState s{};
+    s.accel[2] = -9.81;
+    s.mag[0] = std::cos(r[5]);
+    s.mag[1] = -std::sin(r[5]);
+    s.roll = r[4];
+    s.pitch = r[3];
+    s.yaw = r[5];
+    s.quat[0] = std::cos(r[5] / 2);
+    s.quat[3] = std::sin(r[5] / 2);
+    s.velocity[0] = 1.5;
+    s.lat = 48.0;
+    s.lon = -4.0;
+    s.heave_period = 5.0;
+    s.heave = r[2];
+    s.heave_accel = r[1];
+    states.emplace_back(r[0], s);
+  }
+  return states;
+}
+
+std::uint32_t device_us(double t) { return static_cast<std::uint32_t>(std::lround(t * 1e6)) + 5000000u; }
+
+// The vessel record as the six sbgECom messages of configs/formats/sbgecom-binary.json.
+std::string vessel_sbgecom_log() {
+  std::string log;
+  for (const auto& [t, state] : vessel_states()) log += wavedir::test::sbg_frames_of(device_us(t), state);
+  return log;
+}
+
+// The vessel record as sbgBasicLogger's text export (tab-separated, a units row, one file per
+// message): Euler angles in degrees (sbgECom 5.x) or radians (4.0), the IMU file named `imu_file`.
+std::string write_basic_logger_folder(const TempDir& dir, const std::string& name, bool euler_in_degrees, const std::string& imu_file) {
+  using State = wavedir::test::SbgState;
+  struct Column {
+    const char* name;
+    const char* unit;
+    std::function<double(const State&)> value;
+  };
+  const char* angle_unit = euler_in_degrees ? "(deg)" : "(rad)";
+  const double angle_scale = euler_in_degrees ? 180.0 / M_PI : 1.0;
+  const std::vector<std::pair<std::string, std::vector<Column>>> files = {
+      {imu_file, {{"accelX", "(m.s^-2)", [](const State& s) { return s.accel[0]; }}, {"accelY", "(m.s^-2)", [](const State& s) { return s.accel[1]; }},
+                  {"accelZ", "(m.s^-2)", [](const State& s) { return s.accel[2]; }}, {"gyroX", "(deg.s^-1)", [](const State& s) { return s.gyro[0]; }},
+                  {"gyroY", "(deg.s^-1)", [](const State& s) { return s.gyro[1]; }}, {"gyroZ", "(deg.s^-1)", [](const State& s) { return s.gyro[2]; }}}},
+      {"euler.txt", {{"roll", angle_unit, [angle_scale](const State& s) { return s.roll * angle_scale; }},
+                     {"pitch", angle_unit, [angle_scale](const State& s) { return s.pitch * angle_scale; }},
+                     {"yaw", angle_unit, [angle_scale](const State& s) { return s.yaw * angle_scale; }}}},
+      {"quat.txt", {{"qW", "(au)", [](const State& s) { return s.quat[0]; }}, {"qX", "(au)", [](const State& s) { return s.quat[1]; }},
+                    {"qY", "(au)", [](const State& s) { return s.quat[2]; }}, {"qZ", "(au)", [](const State& s) { return s.quat[3]; }}}},
+      {"nav.txt", {{"velN", "(m.s^-1)", [](const State& s) { return s.velocity[0]; }}, {"velE", "(m.s^-1)", [](const State& s) { return s.velocity[1]; }},
+                   {"velD", "(m.s^-1)", [](const State& s) { return s.velocity[2]; }}, {"latitude", "(deg)", [](const State& s) { return s.lat; }},
+                   {"longitude", "(deg)", [](const State& s) { return s.lon; }}, {"altitude", "(m)", [](const State& s) { return s.alt; }}}},
+      {"mag.txt", {{"magX", "(au)", [](const State& s) { return s.mag[0]; }}, {"magY", "(au)", [](const State& s) { return s.mag[1]; }},
+                   {"magZ", "(au)", [](const State& s) { return s.mag[2]; }}}},
+      {"shipMotion.txt", {{"heavePeriod", "(s)", [](const State& s) { return s.heave_period; }},
+                          {"heave", "(m)", [](const State& s) { return s.heave; }},
+                          {"heaveAccel", "(m.s^-2)", [](const State& s) { return s.heave_accel; }}}},
+  };
+  const auto states = vessel_states();
+  for (const auto& [file, columns] : files) {
+    std::string text = "timestamp\tstatus", units = "(us)\t(na)";
+    for (const auto& c : columns) {
+      text += std::string("\t") + c.name;
+      units += std::string("\t") + c.unit;
+    }
+    text += "\n" + units + "\n";
+    for (const auto& [t, state] : states) {
+      text += std::to_string(device_us(t)) + "\t0";
+      for (const auto& c : columns) {
+        text += '\t';
+        wavedir::io::append_number(text, c.value(state));
+      }
+      text += '\n';
+    }
+    dir.write(name + "/" + file, text);
+  }
+  return dir.file(name);
+}
+
+}  // namespace
+
+TEST_CASE("datawell-raw.json: two consecutive raw files through spectral, the error rows dropped and counted", "[e2e][formats]") {
+  TempDir dir;
+  const auto r = run_wavedir("spectral --mode buoy --input " + source_path("tests/fixtures/datawell") + " --format " +
+                             source_path("configs/formats/datawell-raw.json") + " --out " + dir.file("r.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("wr_2023-01-05T12h00Z.raw and 1 more file: 2 of 1536 rows dropped: column 'status' marks an error "
+                                    "(good values: 0)"));
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  // scripts/make_buoy_fixtures.py: swell of Hs 1.0 m at 0.09 Hz from 300 deg (west is minus east:
+  // the wrong sign would give 60 deg), in whole cm.
+  CHECK(angle_error(results["dir_from_deg"].get<double>(), 300.0) < 3.0);
+  CHECK(results["hs_total_m"].get<double>() == Approx(1.0).margin(0.1));
+  CHECK(results["tp_s"].get<double>() == Approx(1 / 0.09).margin(1.0));
+  CHECK(results["record"]["rate_hz"].get<double>() == Approx(1.28));
+}
+
+TEST_CASE("spotter-flt.json: a Spotter's *_FLT.CSV, units in its header names, through spectral", "[e2e][formats]") {
+  TempDir dir;
+  const auto r = run_wavedir("spectral --mode buoy --input " + source_path("tests/fixtures/spotter-flt") + " --format " +
+                             source_path("configs/formats/spotter-flt.json") + " --out " + dir.file("r.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  // scripts/make_buoy_fixtures.py: swell of Hs 0.8 m at 0.08 Hz from 250 deg, wind sea of Hs 0.5 m
+  // at 0.22 Hz from 20 deg; total Hs sqrt(0.8^2 + 0.5^2) = 0.94 m.
+  CHECK(angle_error(results["dir_from_deg"].get<double>(), 250.0) < 3.0);
+  REQUIRE(results["bands"].size() == 2);
+  CHECK(angle_error(results["bands"][1]["dir_from_deg"].get<double>(), 20.0) < 3.0);
+  CHECK(results["hs_total_m"].get<double>() == Approx(0.943).margin(0.07));
+  CHECK(results["record"]["rate_hz"].get<double>() == Approx(2.5));
+}
+
+TEST_CASE("a binary log read without a binary format is refused as not a text file", "[e2e][formats]") {
+  TempDir dir;
+  const auto bin = dir.write("z05.imu.bin", vessel_sbgecom_log().substr(0, 4096));
+  for (const std::string& command : {"clean --input " + bin + " --out " + dir.file("c.csv"),
+                                    "spectral --mode vessel --input " + bin + " --out " + dir.file("r.json")}) {
+    const auto r = run_wavedir(command);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains(bin + ": not a text file; use --format with a binary format"));
+    CHECK_FALSE(wavedir::test::file_exists(dir.file("c.csv")));
+    CHECK_FALSE(wavedir::test::file_exists(dir.file("r.json")));
+  }
+}
+
+TEST_CASE("sbgecom-binary.json: an Ellipse binary log through spectral and clean, damaged frames counted", "[e2e][formats]") {
+  TempDir dir;
+  const std::string format = source_path("configs/formats/sbgecom-binary.json");
+  const auto bin = dir.write("ellipse.bin", vessel_sbgecom_log());
+  auto r = run_wavedir("spectral --mode vessel --input " + bin + " --format " + format + " --set spectral.segment_s=40 --out " +
+                       dir.file("r.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  // As the same hull's CSV in the spectral tests: waves from the north, Tp 5.82 s.
+  CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
+  CHECK(results["tp_s"].get<double>() == Approx(5.82).margin(0.2));
+  CHECK_THAT(r.err, Catch::Contains("ellipse.bin: 57600 sbgECom frames read; 0 with a CRC error"));
+
+  r = run_wavedir("clean --input " + bin + " --format " + format + " --out " + dir.file("c.csv") + " --report " + dir.file("c.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto report = nlohmann::json::parse(wavedir::test::read_text(dir.file("c.json")));
+  // 240 s on the 40 Hz grid from the first common time: 9600 rows less the last.
+  CHECK(report["metrics"]["rows_in"].get<int>() == Approx(9600).margin(1));
+  CHECK(report["metrics"]["rows_out"].get<int>() > 9000);
+
+  // The same log with one CRC error, stray bytes and a truncated last frame.
+  std::string damaged = vessel_sbgecom_log();
+  damaged[100] ^= 0x40;  // inside the payload of the second frame (EKF_EULER of the first step)
+  damaged.insert(328 * 600, std::string("\x12\x34\x56", 3));  // between two steps of 6 frames (328 bytes)
+  damaged.resize(damaged.size() - 10);
+  const auto broken = dir.write("damaged.bin", damaged);
+  r = run_wavedir("clean --input " + broken + " --format " + format + " --out " + dir.file("d.csv"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // By hand: 57600 frames less the one with the CRC error and the truncated last one; three runs of
+  // bytes skipped (the damaged frame's 41, the 3 stray bytes, the 45 left of the last frame).
+  CHECK_THAT(r.err, Catch::Contains("damaged.bin: 57598 sbgECom frames read; 1 with a CRC error, 0 malformed, 3 resynchronisations "
+                                    "(89 bytes skipped); the last frame is truncated"));
+}
+
+TEST_CASE("the command lines of docs/formats.md for the instrument formats run as written", "[e2e][formats]") {
+  TempDir dir;
+  const std::string doc = wavedir::test::read_text(source_path("docs/formats.md"));
+  // Each line as the document gives it, run from the source tree's root (its paths are relative
+  // to it) with its outputs in the temporary folder.
+  auto run_line = [&](const std::string& line) {
+    INFO(line);
+    REQUIRE_THAT(doc, Catch::Contains(line));
+    std::string args = line.substr(std::string("wavedir ").size());
+    for (const std::string path : {"tests/fixtures/datawell", "tests/fixtures/spotter-flt", "configs/formats/datawell-raw.json",
+                                   "configs/formats/spotter-flt.json", "configs/formats/sbgecom-binary.json"}) {
+      const auto at = args.find(" " + path);
+      if (at != std::string::npos) args.replace(at + 1, path.size(), source_path(path));
+    }
+    for (const std::string name : {"ellipse.bin", "ellipse.clean.csv", "r.json"}) {
+      const auto at = args.find(" " + name);
+      if (at != std::string::npos) args.replace(at + 1, name.size(), dir.file(name));
+    }
+    const auto r = run_wavedir(args);
+    INFO(r.err);
+    CHECK(r.exit_code == 0);
+    return r;
+  };
+  run_line("wavedir spectral --mode buoy --input tests/fixtures/datawell --format configs/formats/datawell-raw.json --out r.json");
+  run_line("wavedir spectral --mode buoy --input tests/fixtures/spotter-flt --format configs/formats/spotter-flt.json --out r.json");
+  dir.write("ellipse.bin", vessel_sbgecom_log());
+  run_line("wavedir clean --input ellipse.bin --format configs/formats/sbgecom-binary.json --out ellipse.clean.csv");
+  CHECK(wavedir::test::file_exists(dir.file("ellipse.clean.csv")));
+  run_line("wavedir spectral --mode vessel --input ellipse.bin --format configs/formats/sbgecom-binary.json --out r.json");
+  // The format file the document shows is the shipped one, less its name and description.
+  const std::string marker = "`\"reader\": \"sbgecom\"` reads such a file with a built-in reader instead of text sources:";
+  const auto at = doc.find(marker);
+  REQUIRE(at != std::string::npos);
+  const auto open = doc.find("```json\n", at), close = doc.find("```", open + 8);
+  REQUIRE(close != std::string::npos);
+  auto shipped = nlohmann::json::parse(wavedir::test::read_text(source_path("configs/formats/sbgecom-binary.json")));
+  shipped.erase("name");
+  shipped.erase("description");
+  CHECK(nlohmann::json::parse(doc.substr(open + 8, close - open - 8)) == shipped);
+}
+
+TEST_CASE("the sbgBasicLogger text formats (5.x, 4.0, IMU short) through clean and spectral", "[e2e][formats]") {
+  TempDir dir;
+  struct Case {
+    const char* format;
+    bool degrees;
+    const char* imu_file;
+  };
+  for (const Case& c : {Case{"sbg-basic-logger", true, "imuData.txt"}, Case{"sbg-basic-logger-4", false, "imuData.txt"},
+                        Case{"sbg-basic-logger-imushort", true, "imuShort.txt"}}) {
+    INFO(c.format);
+    const auto folder = write_basic_logger_folder(dir, c.format, c.degrees, c.imu_file);
+    const std::string format = source_path(std::string("configs/formats/") + c.format + ".json");
+    auto r = run_wavedir("spectral --mode vessel --input " + folder + " --format " + format + " --set spectral.segment_s=40 --out " +
+                         dir.file(std::string(c.format) + ".json"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto results = nlohmann::json::parse(r.out)["results"];
+    // As the same hull's sbgECom log above: waves from the north, Tp 5.82 s.
+    CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
+    CHECK(results["tp_s"].get<double>() == Approx(5.82).margin(0.2));
+    r = run_wavedir("clean --input " + folder + " --format " + format + " --out " + dir.file(std::string(c.format) + ".csv"));
+    INFO(r.err);
+    CHECK(r.exit_code == 0);
+  }
+  // The canonical format on the same record as a canonical CSV, through spectral.
+  std::string csv = "time,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x,mag_y,mag_z,north_vel,east_vel,down_vel,alt,roll,pitch,yaw,"
+                    "w_quat,x_quat,y_quat,z_quat,heave_period,heave_motion,heave_accel\n";
+  for (const auto& [t, s] : vessel_states()) {
+    for (const double v : {t, s.accel[0], s.accel[1], s.accel[2], s.gyro[0], s.gyro[1], s.gyro[2], s.mag[0], s.mag[1], s.mag[2],
+                           s.velocity[0], s.velocity[1], s.velocity[2], s.alt, s.roll, s.pitch, s.yaw, s.quat[0], s.quat[1], s.quat[2],
+                           s.quat[3], s.heave_period, s.heave, s.heave_accel}) {
+      wavedir::io::append_number(csv, v);
+      csv += ',';
+    }
+    csv.back() = '\n';
+  }
+  const auto log = dir.write("vessel.csv", csv);
+  const auto r = run_wavedir("spectral --mode vessel --input " + log + " --format " + source_path("configs/formats/canonical.json") +
+                             " --set spectral.segment_s=40 --out " + dir.file("canonical.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(angle_error(nlohmann::json::parse(r.out)["results"]["dir_from_deg"].get<double>(), 0.0) < 2.0);
+}
