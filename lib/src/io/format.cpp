@@ -4,9 +4,10 @@
 #include <cmath>
 #include <set>
 
-#include "wavedir/core/suggest.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
+#include "wavedir/core/suggest.hpp"
+#include "wavedir/core/text_file.hpp"
 #include "sbgecom_messages.hpp"
 #include "utc_time.hpp"
 #include "wavedir/io/atomic_file.hpp"
@@ -438,12 +439,8 @@ LogFormat parse_format(const Json& json, const std::string& path) {
 }
 
 LogFormat load_format(const std::string& path) {
-  std::string text;
-  try {
-    text = read_file(path);
-  } catch (const DataError& error) {
-    throw ConfigError(error.what());  // a missing format file is a usage error (exit 2)
-  }
+  // A format file is configuration (exit 2 when missing or not text), bounded like a config.
+  const std::string text = read_text_file(path, kConfigTextMaxBytes, "format file", TextFileRole::Config);
   return parse_format(parse_json_text(text, path), path);
 }
 
