@@ -19,16 +19,7 @@ using wavedir::spectral::test::Component;
 
 namespace {
 
-// A small deterministic generator, so the seas are the same everywhere.
-struct SplitMix {
-  std::uint64_t state;
-  double uniform() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) / 9007199254740992.0;
-  }
-};
+using wavedir::spectral::test::SplitMix;
 
 double angle_error(double a_deg, double b_deg) { return std::abs(wrap180(a_deg - b_deg)); }
 
@@ -152,27 +143,7 @@ TEST_CASE("a cos-2s sea (s = 10) recovers its mean direction and its first-momen
   // 1200 components, frequencies spread over 0.12 to 0.30 Hz, each direction a quantile of
   // D(theta) ~ cos^(2s)(theta / 2) (shuffled), so the sea's true m1 is s / (s + 1).
   const double s = 10.0, mean_from = 17.0;
-  std::vector<double> cdf(3601);
-  double sum = 0.0;
-  for (int i = 0; i <= 3600; ++i) {
-    const double theta = deg_to_rad(-180.0 + 0.1 * i);
-    sum += std::pow(std::cos(theta / 2.0), 2.0 * s);
-    cdf[static_cast<std::size_t>(i)] = sum;
-  }
-  for (auto& v : cdf) v /= sum;
-  SplitMix rng{11};
-  const int n = 1200;
-  std::vector<int> order(n);
-  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
-  for (int i = n - 1; i > 0; --i) std::swap(order[static_cast<std::size_t>(i)], order[static_cast<std::size_t>(rng.uniform() * (i + 1))]);
-  std::vector<Component> sea;
-  for (int i = 0; i < n; ++i) {
-    const double q = (order[static_cast<std::size_t>(i)] + 0.5) / n;
-    const auto at = std::lower_bound(cdf.begin(), cdf.end(), q) - cdf.begin();
-    const double f = 0.12 + 0.18 * (i + rng.uniform()) / n;
-    const double shape = std::exp(-std::pow((f - 0.2) / 0.04, 2));
-    sea.push_back({f, mean_from - 180.0 + 0.1 * static_cast<double>(at), 0.05 * std::sqrt(shape), 2 * kPi * rng.uniform()});
-  }
+  const auto sea = test::cos2s_sea(0.12, 0.30, [](double f) { return std::exp(-std::pow((f - 0.2) / 0.04, 2)); }, 0.05, s, mean_from, 1200, 11);
   auto c = config(Mode::Buoy);
   c.band_given = true;
   c.band_low_hz = 0.12;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
@@ -48,41 +50,77 @@ double peak_frequency_hz(const CrossSpectra& spectra, double low_hz, double high
   return f_best;
 }
 
+namespace {
+
+// Sums of the cross-spectra over bins, from which the band's moments are formed.
+struct BinSums {
+  double zz = 0.0, quad_n = 0.0, quad_e = 0.0, norm = 0.0, nn_minus_ee = 0.0, ne = 0.0, horizontal = 0.0;
+  double coherence = 0.0;  // S_zz-weighted
+  int bins = 0;
+  void add(const Matrix3c& s) {
+    const double e = s(0, 0).real(), h = s(1, 1).real() + s(2, 2).real();
+    zz += e;
+    quad_n += s(0, 1).imag();
+    quad_e += s(0, 2).imag();
+    norm += std::sqrt(std::max(0.0, e) * std::max(0.0, h));
+    nn_minus_ee += s(1, 1).real() - s(2, 2).real();
+    ne += s(1, 2).real();
+    horizontal += h;
+    coherence += e * moments_at(s).coherence;
+    ++bins;
+  }
+  // The first moments of the sums: the quad-spectra summed over the bins, normalized by the
+  // sum of the per-bin norms sqrt(S_zz (S_nn + S_ee)), not by the norm of the sums: slopes (a
+  // vessel) scale with k, and the norm of the sums would shrink m1 by mean(k) / rms(k) over
+  // the band even at rest, where each bin's norm is exact.
+  std::pair<double, double> first_moments() const {
+    if (!(norm > 0)) return {0.0, 0.0};
+    return {quad_n / norm, quad_e / norm};
+  }
+};
+
+}  // namespace
+
 BandEstimate estimate_band(const CrossSpectra& spectra, double low_hz, double high_hz) {
   BandEstimate b;
   b.low_hz = low_hz;
   b.high_hz = high_hz;
-  double weight = 0.0, a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0, coherence = 0.0, peak = -1.0;
+  // The cross-spectra are summed over the band before they are normalized: at speed one
+  // encounter frequency holds waves of different wave numbers from different directions, and
+  // a per-bin normalization by their slopes' rms weights the steeper (following-sea) side up
+  // (docs/spectral.md "Vessel at speed").
+  BinSums sums;
+  double peak = -1.0;
   std::size_t k_peak = 0;
   for (std::size_t k = 0; k < spectra.s.size(); ++k) {
     if (!in_band(spectra.freq_hz[k], low_hz, high_hz)) continue;
-    const double e = spectra.s[k](0, 0).real();
-    const Moments m = moments_at(spectra.s[k]);
-    weight += e;
-    a1 += e * m.a1;
-    b1 += e * m.b1;
-    a2 += e * m.a2;
-    b2 += e * m.b2;
-    coherence += e * m.coherence;
-    ++b.bins;
-    if (e > peak) {
-      peak = e;
+    sums.add(spectra.s[k]);
+    if (spectra.s[k](0, 0).real() > peak) {
+      peak = spectra.s[k](0, 0).real();
       k_peak = k;
     }
   }
+  b.bins = sums.bins;
   if (b.bins == 0)
     throw DataError("no spectral bin lies in the band [" + std::to_string(low_hz) + ", " + std::to_string(high_hz) +
                     "] Hz (bins are " + std::to_string(spectra.df_hz()) + " Hz apart)");
-  if (!(weight > 0)) throw DataError("the band [" + std::to_string(low_hz) + ", " + std::to_string(high_hz) + "] Hz holds no energy");
-  b.a1 = a1 / weight;
-  b.b1 = b1 / weight;
-  b.a2 = a2 / weight;
-  b.b2 = b2 / weight;
-  b.confidence = coherence / weight;
+  if (!(sums.zz > 0)) throw DataError("the band [" + std::to_string(low_hz) + ", " + std::to_string(high_hz) + "] Hz holds no energy");
+  std::tie(b.a1, b.b1) = sums.first_moments();
+  if (sums.horizontal > 0) {
+    b.a2 = sums.nn_minus_ee / sums.horizontal;
+    b.b2 = 2.0 * sums.ne / sums.horizontal;
+  }
+  b.confidence = sums.coherence / sums.zz;
   b.dir_from_deg = direction_from_deg(b.a1, b.b1);
   b.spread_deg = first_moment_spread_deg(b.a1, b.b1);
-  b.energy = weight * spectra.df_hz();
+  b.energy = sums.zz * spectra.df_hz();
   b.hs_m = 4.0 * std::sqrt(b.energy);
+  // The peak direction: the moments of the peak bin and its neighbours within the band.
+  BinSums at_peak;
+  for (std::size_t k = (k_peak == 0 ? 0 : k_peak - 1); k <= std::min(spectra.s.size() - 1, k_peak + 1); ++k)
+    if (in_band(spectra.freq_hz[k], low_hz, high_hz)) at_peak.add(spectra.s[k]);
+  const auto [a1_peak, b1_peak] = at_peak.first_moments();
+  b.dir_peak_deg = direction_from_deg(a1_peak, b1_peak);
   // The peak between bins: the vertex of the parabola through the peak bin and its neighbours.
   double f_peak = spectra.freq_hz[k_peak];
   if (k_peak > 0 && k_peak + 1 < spectra.s.size()) {

@@ -27,15 +27,20 @@ double direction_from_deg(double a1, double b1);
 // degrees (for a cos^2s((theta - theta0) / 2) distribution m1 = s / (s + 1): s = 10 gives 24.43).
 double first_moment_spread_deg(double a1, double b1);
 
-// The estimate over the bins whose frequency lies in [low_hz, high_hz].
+// The estimate over the bins whose frequency lies in [low_hz, high_hz]. The first moments are
+// those of the band's sums: a1 = sum Im S_zn / sum sqrt(S_zz (S_nn + S_ee)), b1 likewise with
+// S_ze (equal to the S_zz-weighted per-bin a1, b1 when each bin holds one wave number; not
+// biased by the mix of wave numbers an encounter bin holds at speed); a2 = sum (S_nn - S_ee) /
+// sum (S_nn + S_ee), b2 = 2 sum Re S_ne / (same).
 struct BandEstimate {
   double low_hz = 0.0, high_hz = 0.0;
-  double dir_from_deg = 0.0;  // energy-weighted mean direction (of the S_zz-weighted a1, b1)
-  double spread_deg = 0.0;    // first-moment spread of the weighted a1, b1
+  double dir_from_deg = 0.0;  // mean direction Dm: atan2(b1, a1) of the band
+  double dir_peak_deg = 0.0;  // peak direction Dp: the same of the peak bin and its two neighbours
+  double spread_deg = 0.0;    // first-moment spread of the band's a1, b1
   double tp_s = 0.0;          // 1 / frequency of the S_zz peak in the band (parabolic refinement)
   double hs_m = 0.0;          // 4 sqrt(m0) of S_zz over the band
   double confidence = 0.0;    // S_zz-weighted coherence
-  double a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0;  // S_zz-weighted moments
+  double a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0;  // the band's moments
   double energy = 0.0;        // m0 over the band, channel 0's units squared
   int bins = 0;
 };
