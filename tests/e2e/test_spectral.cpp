@@ -81,7 +81,7 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
     REQUIRE(r.exit_code == 0);
     const auto results = nlohmann::json::parse(r.out)["results"];
     CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
-    CHECK(angle_error(results["vessel"]["rel_dir_deg"].get<double>(), -30.0) < 2.0);  // heading 30: waves 30 deg to port
+    CHECK(angle_error(results["vessel"]["rel_dir_deg"].get<double>(), 30.0) < 2.0);  // rel = yaw - dir = 30 - 0: waves 30 deg to port
     CHECK(results["flag"] == "");
     CHECK(results["tp_kind"] == "wave");
     // w_e = w + w^2 U / g at 0.2 Hz: w = (sqrt(1 + 4 U w_e / g) - 1) g / (2 U) = 1.0788 rad/s, T = 5.82 s.
@@ -96,11 +96,12 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
     REQUIRE(r.exit_code == 0);
     const auto results = nlohmann::json::parse(r.out)["results"];
     // f* = g / (4 pi 1.5) = 0.520 Hz, below 2 x the peak's wave frequency (0.270 Hz).
-    CHECK(results["flag"] == "doppler");
+    CHECK(results["flag"] == "doppler_fold");
+    CHECK(results["vessel"]["segments_flagged"] == results["segments"]);
     CHECK(results["tp_kind"] == "encounter");
     CHECK(results["vessel"]["turning_wave_hz"].get<double>() == Approx(0.5203).margin(1e-3));
     const auto series = wavedir::test::read_text(dir.file("s.csv"));
-    CHECK_THAT(series, Catch::Contains("\n0,,,,,,doppler\n"));
+    CHECK_THAT(series, Catch::Contains("\n0,,,,,,doppler_fold\n"));
   }
 }
 

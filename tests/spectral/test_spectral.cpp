@@ -127,8 +127,8 @@ TEST_CASE("buoy and vessel: single seas from each quadrant and across 0/360 with
       c.segment_s = 64.0;
       const Estimate vessel = whole(test::kVesselColumns, test::vessel_rows(sea, heading, rate, duration), c);
       CHECK(angle_error(vessel.band.dir_from_deg, from) < 2.0);
-      CHECK(angle_error(vessel.rel_dir_deg, from - heading) < 2.0);
-      CHECK(vessel.flag.empty());
+      CHECK(angle_error(vessel.rel_dir_deg, heading - from) < 2.0);  // rel = yaw - dir
+      CHECK(vessel.flags.empty());
       CHECK(vessel.band.hs_m == Approx(hs).epsilon(0.08));  // from the acceleration / w^4 at the bins
     }
   }
@@ -173,8 +173,12 @@ TEST_CASE("a bimodal sea (swell plus wind sea) is reported per band", "[spectral
   // Energy shares as in (1.0^2, 0.8^2) / (1.0^2 + 0.8^2) = 0.61, 0.39.
   CHECK(e.bands[0].energy_fraction == Approx(0.61).margin(0.05));
   CHECK(e.bands[1].energy_fraction == Approx(0.39).margin(0.05));
-  // The headline band is the one around the highest peak: not an average of the two.
+  // The headline band is the one around the most energetic peak (here also the highest): not an
+  // average of the two.
   CHECK(angle_error(e.band.dir_from_deg, 250.0) < 2.0);
+  CHECK(angle_error(e.band.dir_peak_deg, 250.0) < 2.0);
+  CHECK(e.bands[0].leads);
+  CHECK_FALSE(e.bands[1].leads);
   // A single sea has a single band, and no band list.
   CHECK(whole(test::kBuoyColumns, test::buoy_rows(narrow_sea(0.2, 90.0, 1.0, 9), 2.0, 600.0), config(Mode::Buoy)).bands.empty());
 }
@@ -222,4 +226,69 @@ TEST_CASE("Doppler: encounter frequency, its inversion and the turning point", "
   // Waves slower than the vessel (f > 2 f*) have a negative encounter frequency.
   CHECK(encounter_hz(1.1, 1.5) < 0.0);
   CHECK(std::isinf(turning_wave_hz(-1.0)));
+}
+
+TEST_CASE("vessel.rel_dir_deg is docs/design.md §3's rel = yaw - dir: waves from port positive", "[spectral]") {
+  // By hand: heading 30, waves from 0 (north, 30 deg to port of the bow): rel = 30 - 0 = +30.
+  // Heading 0, waves from 90 (east, on the starboard beam): rel = 0 - 90 = -90.
+  // Heading 300, waves from 250: rel = 50. Heading 10, waves from 200: rel = -190 -> 170.
+  auto c = config(Mode::Vessel);
+  c.segment_s = 64.0;
+  struct Case {
+    double heading, from, rel;
+  };
+  for (const Case& k : {Case{30, 0, 30}, Case{0, 90, -90}, Case{300, 250, 50}, Case{10, 200, 170}}) {
+    CAPTURE(k.heading, k.from);
+    const Estimate e = whole(test::kVesselColumns, test::vessel_rows(narrow_sea(0.2, k.from, 1.0, 21), k.heading, 2.0, 600.0), c);
+    CHECK(angle_error(e.rel_dir_deg, k.rel) < 1.0);
+  }
+}
+
+TEST_CASE("the headline follows the energy, not the highest peak, and never an incoherent band", "[spectral]") {
+  // A narrow swell (20 components in 0.068 to 0.072 Hz, Hs 0.6 m, from 250) under a broad wind
+  // sea (Gaussian around 0.28 Hz, width 0.07 Hz, Hs 1.0 m, from 20). With 64 s segments the swell
+  // sits in about one bin 0.0156 Hz wide: its peak density is about 0.0225 / 0.0156 = 1.4 m^2/Hz
+  // against 0.0625 / (0.07 sqrt(pi)) = 0.50 m^2/Hz for the wind sea, but it holds only
+  // 0.6^2 / (0.6^2 + 1.0^2) = 0.26 of the energy: the wind sea leads.
+  SplitMix rng{41};
+  std::vector<Component> sea;
+  for (int i = 0; i < 20; ++i) sea.push_back({0.068 + 0.004 * (i + rng.uniform()) / 20, 250.0, 0.15 * std::sqrt(2.0 / 20), 2 * kPi * rng.uniform()});
+  const auto wind = test::cos2s_sea(0.12, 0.45, [](double f) { return std::exp(-std::pow((f - 0.28) / 0.07, 2)); }, 1.0, 200.0, 20.0, 400, 43);
+  double variance = 0.0;
+  for (const auto& c : wind) variance += 0.5 * c.amplitude_m * c.amplitude_m;
+  for (auto c : wind) sea.push_back({c.f_hz, c.from_deg, c.amplitude_m * 0.25 / std::sqrt(variance), c.phase_rad});
+  auto rows = test::buoy_rows(sea, 2.0, 1800.0);
+  const Estimate e = whole(test::kBuoyColumns, rows, config(Mode::Buoy));
+  REQUIRE(e.bands.size() == 2);
+  CHECK(e.bands[0].energy_fraction == Approx(0.26).margin(0.04));
+  CHECK_FALSE(e.bands[0].leads);
+  CHECK(e.bands[1].leads);
+  CHECK(angle_error(e.band.dir_from_deg, 20.0) < 2.0);
+  CHECK(angle_error(e.band.dir_peak_deg, 20.0) < 2.0);
+  CHECK(e.tp_s == Approx(1.0 / 0.28).margin(0.3));
+  CHECK(e.flags.empty());
+
+  // Add 1.2 m of incoherent motion at 0.60 to 0.64 Hz: a vertical and two horizontal series with
+  // independent phases (coherence near zero). It holds the most energy, 1.2^2 / (1.2^2 + 0.6^2 +
+  // 1.0^2) = 0.51, yet a band below spectral.bands.min_confidence never leads.
+  // (200 components: about 50 per bin, whose cross-spectra add with random phases, coherence ~ 1 / 50).
+  for (int i = 0; i < 200; ++i) {
+    const double f = 0.60 + 0.04 * (i + rng.uniform()) / 200, a = 0.3 * std::sqrt(2.0 / 200);
+    const double pz = 2 * kPi * rng.uniform(), pn = 2 * kPi * rng.uniform(), pe = 2 * kPi * rng.uniform();
+    for (auto& r : rows) {
+      r[1] += a * std::cos(2 * kPi * f * r[0] + pz);
+      r[2] += a * std::cos(2 * kPi * f * r[0] + pn);
+      r[3] += a * std::cos(2 * kPi * f * r[0] + pe);
+    }
+  }
+  const Estimate noisy = whole(test::kBuoyColumns, rows, config(Mode::Buoy));
+  REQUIRE(noisy.bands.size() == 3);
+  double best_energy = 0.0;
+  std::size_t most_energetic = 0;
+  for (std::size_t i = 0; i < noisy.bands.size(); ++i)
+    if (noisy.bands[i].energy_fraction > best_energy) best_energy = noisy.bands[most_energetic = i].energy_fraction;
+  CHECK(noisy.bands[most_energetic].confidence < 0.25);
+  CHECK_FALSE(noisy.bands[most_energetic].leads);
+  CHECK(angle_error(noisy.band.dir_from_deg, 20.0) < 2.0);
+  CHECK(noisy.band.confidence > 0.9);
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <memory>
 
+#include <spdlog/spdlog.h>
+
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/io/atomic_file.hpp"
@@ -28,14 +30,14 @@ std::string series_text(const spectral::Analysis& analysis) {
   for (const auto& w : analysis.windows) {
     const auto& e = w.estimate;
     io::append_number(text, w.start_s);
-    if (e.flag.empty()) {
+    if (e.flags.empty()) {
       for (double v : {e.band.dir_from_deg, e.band.spread_deg, e.tp_s, e.band.hs_m, e.band.confidence}) {
         text += ',';
         io::append_number(text, v);
       }
       text += ",\n";
     } else {
-      text += ",,,,,," + e.flag + "\n";
+      text += ",,,,,," + e.flag_text() + "\n";
     }
   }
   return text;
@@ -58,6 +60,8 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
   const auto& a = result.analysis;
 
   nlohmann::json results = a.whole.to_json();
+  results["warnings"] = a.whole.warnings;
+  for (const auto& w : a.whole.warnings) spdlog::warn("{}: {}", input, w);
   results["mode"] = c.mode == spectral::Mode::Buoy ? "buoy" : "vessel";
   results["record"] = {{"rate_hz", record.rate_hz}, {"rows", record.rows}, {"rows_unused", record.rows_unused},
                        {"pieces", record.pieces.size()}, {"start_s", record.start_time}, {"end_s", record.end_time},
@@ -77,7 +81,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
   }
   if (c.window_s > 0) {
     int flagged = 0;
-    for (const auto& w : a.windows) flagged += w.estimate.flag.empty() ? 0 : 1;
+    for (const auto& w : a.windows) flagged += w.estimate.flags.empty() ? 0 : 1;
     results["windows"] = {{"kept", a.windows.size()}, {"dropped", a.windows_dropped}, {"flagged", flagged}};
   }
   report.results() = results;
@@ -90,7 +94,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
       std::vector<double> errors, unflagged;
       for (const auto& [id, e] : a.transects) {
         errors.push_back(error(e.band.dir_from_deg));
-        if (e.flag.empty()) unflagged.push_back(error(e.band.dir_from_deg));
+        if (e.flags.empty()) unflagged.push_back(error(e.band.dir_from_deg));
       }
       m["transect_abs_error"] = error_summary(errors);
       m["transect_abs_error_unflagged"] = error_summary(unflagged);
@@ -99,7 +103,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
       std::vector<double> errors, all;
       for (const auto& w : a.windows) {
         all.push_back(error(w.estimate.band.dir_from_deg));
-        if (w.estimate.flag.empty()) errors.push_back(error(w.estimate.band.dir_from_deg));
+        if (w.estimate.flags.empty()) errors.push_back(error(w.estimate.band.dir_from_deg));
       }
       m["window_abs_error"] = error_summary(errors);              // the windows the series reports
       m["window_abs_error_including_flagged"] = error_summary(all);

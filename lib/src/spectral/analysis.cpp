@@ -12,6 +12,12 @@
 namespace wavedir::spectral {
 namespace {
 
+constexpr double kAtRestMps = 0.2;  // below: vessel mode says the hull is at rest
+
+struct SegmentMotion {
+  double vel_north = 0.0, vel_east = 0.0, yaw = 0.0;  // m/s, m/s, rad
+};
+
 int segment_samples(const Record& record, const SpectralConfig& config) {
   return static_cast<int>(std::lround(config.segment_s * record.rate_hz));
 }
@@ -22,7 +28,73 @@ double max_hz(const Record& record, const SpectralConfig& config) {
   return std::min(wanted, nyquist);
 }
 
+// Mean velocity over ground and circular mean yaw of samples [s, s + n) of a vessel piece.
+SegmentMotion segment_motion(const Piece& p, long s, int n) {
+  SegmentMotion m;
+  double c = 0.0, sn = 0.0;
+  for (long i = s; i < s + n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    m.vel_north += p.vel_north[k];
+    m.vel_east += p.vel_east[k];
+    c += std::cos(p.yaw[k]);
+    sn += std::sin(p.yaw[k]);
+  }
+  m.vel_north /= n;
+  m.vel_east /= n;
+  m.yaw = std::atan2(sn, c);
+  return m;
+}
+
+// The vessel's part of an estimate, segment by segment: a window of a flower holds legs ~150
+// degrees apart whose mean velocity is a fraction of the speed, so the Doppler check, the wave
+// period and the relative direction are taken per segment (one straight stretch), and the
+// estimate is flagged when any segment is.
+void check_vessel(Estimate& e, const std::vector<SegmentMotion>& motions, const SpectralConfig& config, double low_hz, double high_hz) {
+  e.vessel = true;
+  const double from = deg_to_rad(e.band.dir_from_deg);
+  const double fe_peak = 1.0 / e.band.tp_s;
+  double speed = 0.0, a_sum = 0.0, a_max = -1e300, rel_c = 0.0, rel_s = 0.0, period = 0.0;
+  std::vector<std::string> hazards;
+  for (const auto& m : motions) {
+    speed += std::hypot(m.vel_north, m.vel_east);
+    const double a = -(m.vel_north * std::cos(from) + m.vel_east * std::sin(from));  // along the propagation (towards)
+    a_sum += a;
+    a_max = std::max(a_max, a);
+    // docs/design.md §3's rel = yaw - dir (+90: waves from port), the learned models' target.
+    const double rel = relative_direction(m.yaw, from);
+    rel_c += std::cos(rel);
+    rel_s += std::sin(rel);
+    const DopplerCheck check = doppler_check(fe_peak, a, low_hz, high_hz, config.doppler_factor);
+    if (!check.hazards.empty()) ++e.segments_flagged;
+    for (const auto& h : check.hazards)
+      if (std::find(hazards.begin(), hazards.end(), h) == hazards.end()) hazards.push_back(h);
+    if (check.wave_peak_hz) period += 1.0 / *check.wave_peak_hz;
+  }
+  const auto count = static_cast<double>(motions.size());
+  e.speed_mps = speed / count;
+  e.u_cos_mu = a_sum / count;
+  e.turning_wave_hz = turning_wave_hz(a_max);
+  e.rel_dir_deg = rad_to_deg(std::atan2(rel_s, rel_c));
+  for (const char* name : {"doppler_fold", "doppler_reversed", "doppler_hidden"})  // a fixed order
+    if (std::find(hazards.begin(), hazards.end(), name) != hazards.end()) e.flags.push_back(name);
+  if (hazards.empty()) {
+    e.tp_s = period / count;  // the mean of the segments' wave periods
+  } else {
+    e.tp_is_encounter = true;
+  }
+  if (e.speed_mps < kAtRestMps)
+    e.warnings.push_back("vessel mode on a hull at rest (mean speed " + std::to_string(e.speed_mps) +
+                         " m/s): there is no Doppler shift to handle, and the buoy-like spectral.segment_s=64 and "
+                         "spectral.min_hz=0.04 see swell that the vessel defaults (16 s, 0.1 Hz) cut off");
+}
+
 }  // namespace
+
+std::string Estimate::flag_text() const {
+  std::string text;
+  for (const auto& f : flags) text += (text.empty() ? "" : ";") + f;
+  return text;
+}
 
 nlohmann::json Estimate::to_json() const {
   nlohmann::json j = {{"dir_from_deg", band.dir_from_deg},
@@ -37,14 +109,17 @@ nlohmann::json Estimate::to_json() const {
                       {"moments", {{"a1", band.a1}, {"b1", band.b1}, {"a2", band.a2}, {"b2", band.b2}}},
                       {"segments", segments},
                       {"df_hz", df_hz},
-                      {"flag", flag}};
+                      {"dir_peak_deg", band.dir_peak_deg},
+                      {"flag", flag_text()}};
   nlohmann::json list = nlohmann::json::array();
   for (const auto& b : bands)
-    list.push_back({{"band_hz", {b.low_hz, b.high_hz}}, {"dir_from_deg", b.dir_from_deg}, {"spread_deg", b.spread_deg},
-                    {"energy_fraction", b.energy_fraction}});
+    list.push_back({{"band_hz", {b.low_hz, b.high_hz}}, {"dir_from_deg", b.dir_from_deg}, {"dir_peak_deg", b.dir_peak_deg},
+                    {"spread_deg", b.spread_deg}, {"energy_fraction", b.energy_fraction}, {"confidence", b.confidence},
+                    {"leads", b.leads}});
   j["bands"] = list;
   if (vessel) {
     j["vessel"] = {{"speed_mps", speed_mps}, {"u_cos_mu_mps", u_cos_mu}, {"rel_dir_deg", rel_dir_deg},
+                   {"segments_flagged", segments_flagged},
                    {"tp_encounter_s", band.tp_s},
                    {"turning_wave_hz", std::isfinite(turning_wave_hz) ? nlohmann::json(turning_wave_hz) : nlohmann::json()}};
   }
@@ -57,8 +132,7 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
     throw ConfigError("spectral.segment_s: " + std::to_string(config.segment_s) + " s is fewer than 8 samples at " +
                       std::to_string(record.rate_hz) + " Hz");
   WelchAccumulator welch(n, record.rate_hz);
-  double vn = 0.0, ve = 0.0, yaw_c = 0.0, yaw_s = 0.0;
-  long samples = 0;
+  std::vector<SegmentMotion> motions;  // vessel mode: one per segment
   long longest = 0;
   for (const auto& in : intervals) {
     const Piece& p = record.pieces[in.piece];
@@ -66,15 +140,7 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
     for (long s : segment_starts(in.begin, in.end, n)) {
       throw_if_interrupted();  // one check per segment: a long record has thousands
       welch.add(p.z.data() + s, p.north.data() + s, p.east.data() + s);
-      if (record.mode == Mode::Vessel) {
-        for (long i = s; i < s + n; ++i) {
-          vn += p.vel_north[static_cast<std::size_t>(i)];
-          ve += p.vel_east[static_cast<std::size_t>(i)];
-          yaw_c += std::cos(p.yaw[static_cast<std::size_t>(i)]);
-          yaw_s += std::sin(p.yaw[static_cast<std::size_t>(i)]);
-        }
-        samples += n;
-      }
+      if (record.mode == Mode::Vessel) motions.push_back(segment_motion(p, s, n));
     }
   }
   if (welch.segments() == 0)
@@ -94,38 +160,49 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
   Estimate e;
   e.segments = welch.segments();
   e.df_hz = spectra.df_hz();
+  // The separate peaks; the headline is the band of the one that holds the most energy among
+  // those coherent enough to carry a direction (docs/spectral.md "Several peaks"), never
+  // the highest peak alone, nor an average of swell and wind sea.
+  const auto peaks = peak_bands(spectra, low, high, config.bands_min_fraction);
+  std::vector<BandEstimate> peak_estimates;
+  for (const auto& p : peaks) peak_estimates.push_back(estimate_band(spectra, p.low_hz, p.high_hz));
+  std::size_t lead = 0;
+  bool coherent = false;
+  for (std::size_t i = 0; i < peaks.size(); ++i) {
+    const bool ok = peak_estimates[i].confidence >= config.bands_min_confidence;
+    if ((ok && !coherent) || (ok == coherent && peaks[i].energy_fraction > peaks[lead].energy_fraction)) lead = i;
+    coherent = coherent || ok;
+  }
   if (config.band_given) {
     e.band = estimate_band(spectra, config.band_low_hz, config.band_high_hz);
   } else {
-    const double fp = peak_frequency_hz(spectra, low, high);
-    e.band = estimate_band(spectra, std::max(low, 0.5 * fp), std::min(high, 2.0 * fp));
+    const double fp = peak_frequency_hz(spectra, peaks[lead].low_hz, peaks[lead].high_hz);
+    e.band = estimate_band(spectra, std::max(peaks[lead].low_hz, 0.5 * fp), std::min(peaks[lead].high_hz, 2.0 * fp));
+    // A peak in the first or last bin searched is where the search stopped, not the sea's peak.
+    const double df = spectra.df_hz();
+    if (fp - df < low - 1e-12) {
+      e.flags.push_back("peak_at_min_hz");
+      e.warnings.push_back("the spectral peak lies in the lowest bin searched (" + std::to_string(fp) + " Hz, spectral.min_hz = " +
+                           std::to_string(low) + " Hz): the sea's peak may be lower; lower spectral.min_hz (and lengthen "
+                           "spectral.segment_s, now " + std::to_string(config.segment_s) + " s, to resolve it)");
+    }
+    if (fp + df > high + 1e-12) {
+      e.flags.push_back("peak_at_max_hz");
+      e.warnings.push_back("the spectral peak lies in the highest bin searched (" + std::to_string(fp) + " Hz, spectral.max_hz = " +
+                           std::to_string(high) + " Hz): the sea's peak may be higher; raise spectral.max_hz");
+    }
   }
+  if (e.band.confidence < config.bands_min_confidence) e.flags.push_back("low_confidence");
   e.hs_total_m = estimate_band(spectra, low, high).hs_m;
   e.tp_s = e.band.tp_s;
-  const auto peaks = peak_bands(spectra, low, high, config.bands_min_fraction);
   if (peaks.size() > 1) {
-    for (const auto& p : peaks) {
-      const BandEstimate b = estimate_band(spectra, p.low_hz, p.high_hz);
-      e.bands.push_back({p.low_hz, p.high_hz, b.dir_from_deg, b.spread_deg, p.energy_fraction});
+    for (std::size_t i = 0; i < peaks.size(); ++i) {
+      const BandEstimate& b = peak_estimates[i];
+      e.bands.push_back({peaks[i].low_hz, peaks[i].high_hz, b.dir_from_deg, b.dir_peak_deg, b.spread_deg, peaks[i].energy_fraction,
+                         b.confidence, !config.band_given && i == lead});
     }
   }
-  if (record.mode == Mode::Vessel && samples > 0) {
-    e.vessel = true;
-    vn /= static_cast<double>(samples);
-    ve /= static_cast<double>(samples);
-    e.speed_mps = std::hypot(vn, ve);
-    const double from = deg_to_rad(e.band.dir_from_deg);
-    e.u_cos_mu = -(vn * std::cos(from) + ve * std::sin(from));  // along the propagation (towards)
-    e.turning_wave_hz = turning_wave_hz(e.u_cos_mu);
-    e.rel_dir_deg = wrap180(e.band.dir_from_deg - rad_to_deg(std::atan2(yaw_s, yaw_c)));
-    const auto f_wave = wave_hz(1.0 / e.band.tp_s, e.u_cos_mu);
-    if (!f_wave || e.turning_wave_hz < config.doppler_factor * *f_wave) {
-      e.flag = "doppler";
-      e.tp_is_encounter = true;
-    } else {
-      e.tp_s = 1.0 / *f_wave;
-    }
-  }
+  if (record.mode == Mode::Vessel) check_vessel(e, motions, config, low, high);
   return e;
 }
 

@@ -1,5 +1,6 @@
 #include "wavedir/spectral/doppler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -31,6 +32,20 @@ std::optional<double> wave_hz(double fe_hz, double a_mps) {
 double turning_wave_hz(double a_mps) {
   if (a_mps <= 0) return std::numeric_limits<double>::infinity();
   return kGravity / (4.0 * kPi * a_mps);
+}
+
+DopplerCheck doppler_check(double fe_peak_hz, double a_mps, double min_hz, double max_hz, double factor) {
+  DopplerCheck check;
+  check.wave_peak_hz = wave_hz(fe_peak_hz, a_mps);
+  if (a_mps <= 0) return check;
+  const double f_star = turning_wave_hz(a_mps);
+  if (!check.wave_peak_hz || f_star < factor * *check.wave_peak_hz) check.hazards.push_back("doppler_fold");
+  if (2.0 * f_star < max_hz) check.hazards.push_back("doppler_reversed");
+  if (check.wave_peak_hz) {
+    const double low_edge = std::max(*check.wave_peak_hz / factor, min_hz);
+    if (encounter_hz(low_edge, a_mps) < min_hz) check.hazards.push_back("doppler_hidden");
+  }
+  return check;
 }
 
 }  // namespace wavedir::spectral

@@ -50,6 +50,10 @@ const params::Section& spectral_section() {
            "a longer time step breaks the record (no segment spans it); shorter ones are interpolated", {}},
           {"bands.min_fraction", Type::Number, 0.1, 0.0, 1.0, {},
            "a separate spectral peak is reported as its own band when it holds at least this share of the energy", {}},
+          {"bands.min_confidence", Type::Number, 0.25, 0.0, 1.0, {},
+           "the headline is the band of the most energetic peak whose confidence (energy-weighted coherence of the "
+           "vertical with the horizontal channels) reaches this; a headline below it is flagged `low_confidence`",
+           {}},
           {"vessel.heave", Type::String, "accel", {}, {}, {"accel", "heave"},
            "vessel mode's vertical channel: heave_accel (no phase lead from the INS's heave filter) or heave_motion",
            {}},
@@ -90,6 +94,7 @@ SpectralConfig spectral_config_from_json(const Json& j) {
   if (c.max_hz > 0 && c.max_hz <= c.min_hz) throw ConfigError("spectral.max_hz: must be above spectral.min_hz");
   c.max_gap_s = j.at("max_gap_s").get<double>();
   c.bands_min_fraction = params::at(j, "bands.min_fraction").get<double>();
+  c.bands_min_confidence = params::at(j, "bands.min_confidence").get<double>();
   c.vessel_heave = params::at(j, "vessel.heave").get<std::string>() == "heave" ? VesselHeave::Heave : VesselHeave::Accel;
   c.doppler_factor = params::at(j, "vessel.doppler_factor").get<double>();
   if (!j.at("reference_dir_deg").is_null()) {

@@ -1,7 +1,8 @@
 #pragma once
 // The estimate of a record (docs/spectral.md): Welch cross-spectra of the chosen samples, the
-// band (configured, or half to twice the peak), the band's direction, spread, period and
-// height, the separate peaks' bands, and in vessel mode the Doppler check. Whole record, per
+// separate peaks' bands, the headline band (configured, or half to twice the peak of the most
+// energetic coherent peak band), its direction, spread, period and height, and in vessel mode
+// the Doppler check. Whole record, per
 // transect (segmented vessel logs) and per sliding window.
 #include <string>
 #include <vector>
@@ -20,7 +21,9 @@ struct Interval {
 };
 
 struct BandResult {
-  double low_hz = 0.0, high_hz = 0.0, dir_from_deg = 0.0, spread_deg = 0.0, energy_fraction = 0.0;
+  double low_hz = 0.0, high_hz = 0.0, dir_from_deg = 0.0, dir_peak_deg = 0.0, spread_deg = 0.0, energy_fraction = 0.0;
+  double confidence = 0.0;
+  bool leads = false;  // the headline band lies in this one
 };
 
 struct Estimate {
@@ -33,11 +36,16 @@ struct Estimate {
   std::vector<BandResult> bands;  // the separate peaks when there are more than one
   // vessel mode
   bool vessel = false;
-  double speed_mps = 0.0;     // of the mean velocity over ground
-  double u_cos_mu = 0.0;      // mean velocity along the waves' propagation (> 0: following seas)
-  double turning_wave_hz = 0.0;
-  double rel_dir_deg = 0.0;   // direction from, relative to the bow (clockwise, (-180, 180])
-  std::string flag;           // "" or "doppler"
+  // Per Welch segment (one straight stretch), then averaged over the segments:
+  double speed_mps = 0.0;     // the mean of the segments' speeds over ground
+  double u_cos_mu = 0.0;      // the mean of the segments' velocities along the propagation (> 0: following seas)
+  double turning_wave_hz = 0.0;  // f* of the most following segment
+  int segments_flagged = 0;   // segments with a Doppler hazard
+  double rel_dir_deg = 0.0;   // circular mean of the segments' rel = yaw - dir of docs/design.md §3, (-180, 180]: +90 waves from port
+  // Why the direction is not to be trusted, by name (docs/spectral.md "Flags"); empty: none.
+  std::vector<std::string> flags;
+  std::string flag_text() const;  // the names joined by ';'
+  std::vector<std::string> warnings;  // what the user should change, naming the key
   nlohmann::json to_json() const;
 };
 

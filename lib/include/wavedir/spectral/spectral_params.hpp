@@ -22,6 +22,7 @@ struct SpectralConfig {
   double max_hz = 0.0;       // 0: per mode (Nyquist for a buoy, 0.6 Hz for a vessel)
   double max_gap_s = 1.0;
   double bands_min_fraction = 0.1;
+  double bands_min_confidence = 0.25;
   VesselHeave vessel_heave = VesselHeave::Accel;
   double doppler_factor = 2.0;
   bool has_reference = false;
