@@ -40,7 +40,50 @@ std::string write_vessel_log(const TempDir& dir, const std::string& name, double
   return dir.write(name, text);
 }
 
+// A canonical vessel CSV of `rows` (kVesselColumns).
+std::string write_rows(const TempDir& dir, const std::string& name, const std::vector<std::vector<double>>& rows) {
+  std::string text;
+  for (const auto& c : wavedir::spectral::test::kVesselColumns) text += (text.empty() ? "" : ",") + c;
+  text += "\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i) text += ',';
+      wavedir::io::append_number(text, r[i]);
+    }
+    text += '\n';
+  }
+  return dir.write(name, text);
+}
+
 }  // namespace
+
+TEST_CASE("spectral --mode vessel on a moored hull in long swell: the edge flag and the warnings name the keys", "[e2e][spectral]") {
+  // 16 s swell (0.0625 Hz, 20 components within 0.002 Hz, amplitude 0.3 m each ~ Hs 3.8 m) and a
+  // small wind sea at 0.25 Hz, speed 0: the vessel defaults search from 0.1 Hz in 16 s segments,
+  // so the peak is the lowest bin searched, 0.125 Hz.
+  std::vector<wavedir::spectral::test::Component> sea;
+  for (int i = 0; i < 20; ++i) sea.push_back({0.0615 + 0.0001 * i, 250.0, 0.3, 0.7 * i});
+  sea.push_back({0.25, 20.0, 0.05, 0.3});
+  TempDir dir;
+  const auto log = write_rows(dir, "moored.csv", wavedir::spectral::test::vessel_rows(sea, 100.0, 2.0, 900.0));
+  const auto r = run_wavedir("spectral --mode vessel --input " + log + " --out " + dir.file("r.json"));
+  REQUIRE(r.exit_code == 0);
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  CHECK(results["flag"] == "peak_at_min_hz");
+  CHECK(results["tp_s"].get<double>() == Approx(8.0).margin(0.3));
+  REQUIRE(results["warnings"].size() == 2);
+  CHECK_THAT(results["warnings"][0].get<std::string>(), Catch::Contains("spectral.min_hz") && Catch::Contains("spectral.segment_s"));
+  CHECK_THAT(results["warnings"][1].get<std::string>(), Catch::Contains("at rest"));
+  CHECK_THAT(r.err, Catch::Contains("spectral.min_hz") && Catch::Contains("at rest"));
+  // With the keys the warning names: the swell, and no warning left but the hull at rest.
+  const auto fixed = run_wavedir("spectral --mode vessel --input " + log + " --set spectral.min_hz=0.04 --set spectral.segment_s=64 --out " +
+                                 dir.file("r2.json"));
+  REQUIRE(fixed.exit_code == 0);
+  const auto f = nlohmann::json::parse(fixed.out)["results"];
+  CHECK(f["flag"] == "");
+  CHECK(f["tp_s"].get<double>() == Approx(16.0).margin(1.5));
+  CHECK(f["warnings"].size() == 1);
+}
 
 TEST_CASE("spectral --mode buoy on a Spotter displacement export: per-band directions, the report and the series", "[e2e][spectral]") {
   TempDir dir;
