@@ -172,7 +172,7 @@ TEST_CASE("spectral errors: too short a record, --series without a window, a bad
 
 TEST_CASE("spectral --mode vessel on the simulated sea scenario: per transect and per window against the truth", "[e2e][spectral][slow]") {
   // The first trajectory of configs/sim/sea.json (waves from 335 deg, 360 s), cleaned and
-  // segmented with the sea presets. Measured: whole record -0.74 deg; the bounds leave room.
+  // segmented with the sea presets. Measured: whole record -2.79 deg (docs/sea.md); the bounds leave room.
   TempDir dir;
   auto sim = nlohmann::json::parse(wavedir::test::read_text(source_path("configs/sim/sea.json")));
   sim["simulate"]["trajectories"] = nlohmann::json::array({sim["simulate"]["trajectories"][0]});

@@ -103,22 +103,23 @@ std::vector<test::Component> narrow(double f0, double from_deg, double hs_m, std
 TEST_CASE("Doppler hazards by name, against hand-computed roots", "[spectral]") {
   // a = 1.5 m/s following, encounter peak 0.2 Hz: w_e = 1.25664, c = 4 a w_e / g = 0.76884,
   // w = 2 w_e / (1 + sqrt(1 - c)) = 1.69726 rad/s, f_p = 0.27013 Hz; f* = g / (4 pi a) = 0.52026
-  // < 2 f_p = 0.54026: fold. 2 f* = 1.0405 > max_hz 0.6: nothing reversed. The band's low edge
-  // f_p / 2 = 0.13507 Hz is seen at 0.13507 - 2 pi 0.13507^2 1.5 / g = 0.11753 Hz.
+  // < 2 f_p = 0.54026: fold. 2 f* = 1.0405 > max_hz 0.6: nothing reversed. The low edge of the
+  // band's lower half, f_p / sqrt(2) = 0.19101 Hz, is seen at 0.19101 - 2 pi 0.19101^2 1.5 / g =
+  // 0.15595 Hz.
   DopplerCheck c = doppler_check(0.2, 1.5, 0.1, 0.6, 2.0);
   REQUIRE(c.wave_peak_hz);
   CHECK(*c.wave_peak_hz == Approx(0.27013).epsilon(1e-4));
   CHECK(c.hazards == std::vector<std::string>{"doppler_fold"});
-  CHECK(encounter_hz(0.135065, 1.5) == Approx(0.117533).epsilon(1e-4));
-  // ... which is below min_hz 0.12: part of the sea is hidden below the search.
-  CHECK(doppler_check(0.2, 1.5, 0.12, 0.6, 2.0).hazards == std::vector<std::string>{"doppler_fold", "doppler_hidden"});
+  CHECK(encounter_hz(0.191011, 1.5) == Approx(0.155946).epsilon(1e-4));
+  // ... which is below min_hz 0.16: part of the sea is hidden below the search.
+  CHECK(doppler_check(0.2, 1.5, 0.16, 0.6, 2.0).hazards == std::vector<std::string>{"doppler_fold", "doppler_hidden"});
   // a = 3 m/s: c = 1.5377 > 1, no root (fold); 2 f* = 0.52026 < 0.6: waves the method reads at
   // rest come back reversed.
   c = doppler_check(0.2, 3.0, 0.1, 0.6, 2.0);
   CHECK_FALSE(c.wave_peak_hz);
   CHECK(c.hazards == std::vector<std::string>{"doppler_fold", "doppler_reversed"});
   // a = 0.5 m/s: f_p = 2 w_e / (1 + sqrt(1 - 0.25628)) / 2 pi = 0.21478 Hz, f* = 1.5608: no fold;
-  // the low edge 0.10739 Hz is seen at 0.10370 Hz, above min_hz: no hazard.
+  // the low edge 0.15187 Hz is seen at 0.14448 Hz, above min_hz: no hazard.
   c = doppler_check(0.2, 0.5, 0.1, 0.6, 2.0);
   CHECK(*c.wave_peak_hz == Approx(0.21478).epsilon(1e-4));
   CHECK(c.hazards.empty());

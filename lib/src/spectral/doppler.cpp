@@ -42,7 +42,10 @@ DopplerCheck doppler_check(double fe_peak_hz, double a_mps, double min_hz, doubl
   if (!check.wave_peak_hz || f_star < factor * *check.wave_peak_hz) check.hazards.push_back("doppler_fold");
   if (2.0 * f_star < max_hz) check.hazards.push_back("doppler_reversed");
   if (check.wave_peak_hz) {
-    const double low_edge = std::max(*check.wave_peak_hz / factor, min_hz);
+    // The lower half of the band in log frequency: below f_p / sqrt(factor) a peaked sea holds
+    // little energy (flagging from f_p / factor blanked windows on the sea scenario whose error
+    // was that of the unflagged ones, docs/spectral.md "Flags").
+    const double low_edge = std::max(*check.wave_peak_hz / std::sqrt(factor), min_hz);
     if (encounter_hz(low_edge, a_mps) < min_hz) check.hazards.push_back("doppler_hidden");
   }
   return check;

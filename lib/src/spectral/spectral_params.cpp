@@ -58,8 +58,9 @@ const params::Section& spectral_section() {
            "vessel mode's vertical channel: heave_accel (no phase lead from the INS's heave filter) or heave_motion",
            {}},
           {"vessel.doppler_factor", Type::Number, 2.0, 0.0, {}, {},
-           "in following seas a window is flagged `doppler` when the wave frequency g / (4 pi U cos mu), above which "
-           "encounter frequencies are ambiguous, lies below this factor x the peak's wave frequency",
+           "F: in following seas a segment is flagged `doppler_fold` when the wave frequency g / (4 pi U cos mu), above "
+           "which encounter frequencies are ambiguous, lies below F x the peak's wave frequency f_p, and `doppler_hidden` "
+           "when f_p / sqrt(F) is seen below min_hz (docs/spectral.md \"Flags\")",
            {}},
           {"reference_dir_deg", Type::Number, Json(), 0.0, 359.999999, {},
            "known direction the waves come from, deg (a simulation's truth): the report's metrics then hold the "

@@ -30,8 +30,9 @@ double turning_wave_hz(double a_mps);
 //   doppler_reversed  2 f* = g / (2 pi a) < max_hz: waves the method reads at rest have negative
 //                     encounter frequencies and come back 180 degrees off (their slopes, which
 //                     scale with k, are not small);
-//   doppler_hidden    the band's low edge max(f_p / factor, min_hz) has an encounter frequency
-//                     below min_hz: the Doppler shift hides part of the sea below the search.
+//   doppler_hidden    max(f_p / sqrt(factor), min_hz), the low edge of the band's lower half in
+//                     log frequency, has an encounter frequency below min_hz: the Doppler shift
+//                     hides an energetic part of the sea below the search.
 // Head and beam seas (a <= 0) have none.
 struct DopplerCheck {
   std::optional<double> wave_peak_hz;  // f_p: the lower-branch root of fe_peak_hz
