@@ -148,6 +148,40 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
   }
 }
 
+TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layout, each system's directions; refusals", "[e2e][spectral]") {
+  TempDir dir;
+  const auto input = source_path("tests/fixtures/spotter/displacement.csv");
+  const auto format = " --format " + source_path("configs/formats/spotter-displacement.json");
+  const auto r = run_wavedir("spectral --input " + input + format + " --method mem --out " + dir.file("r.json") + " --spectrum " +
+                             dir.file("s.csv"));
+  REQUIRE(r.exit_code == 0);
+  const auto spectrum = nlohmann::json::parse(r.out)["results"]["spectrum"];
+  CHECK(spectrum["method"] == "mem");
+  REQUIRE(spectrum["systems"].size() == 2);
+  // The fixture's systems are single directions (250 and 20): MEM puts each in one grid direction.
+  CHECK(angle_error(spectrum["systems"][0]["dir_peak_deg"].get<double>(), 250.0) < 2.0);
+  CHECK(angle_error(spectrum["systems"][1]["dir_peak_deg"].get<double>(), 20.0) < 2.0);
+  CHECK(angle_error(spectrum["systems"][1]["dir_mean_deg"].get<double>(), 20.0) < 2.0);
+  const auto text = wavedir::test::read_text(dir.file("s.csv"));
+  CHECK(text.rfind("freq_hz,dir_from_deg,density_m2_per_hz_per_deg\n", 0) == 0);
+  // Bins 0.0469 .. 1.25 Hz of 64 s segments at 2.5 Hz (bins 3 .. 80, from min_hz 0.04): 78 x 180 directions.
+  CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 78 * 180);
+  // An unknown method: did you mean, exit 2, nothing written.
+  auto bad = run_wavedir("spectral --input " + input + format + " --method memm --out " + dir.file("r2.json") + " --spectrum " +
+                         dir.file("s2.csv"));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("spectral.method") && Catch::Contains("did you mean \"mem\""));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("r2.json")));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("s2.csv")));
+  // The spectrum onto the input: refused, exit 2, the input untouched.
+  const auto copy = dir.write("in.csv", wavedir::test::read_text(input));
+  bad = run_wavedir("spectral --input " + copy + format + " --out " + dir.file("r3.json") + " --spectrum " + copy);
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--spectrum") && Catch::Contains("--input"));
+  CHECK(wavedir::test::read_text(copy) == wavedir::test::read_text(input));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("r3.json")));
+}
+
 TEST_CASE("spectral errors: too short a record, --series without a window, a bad mode, and nothing written", "[e2e][spectral]") {
   TempDir dir;
   std::string text = "time,disp_up,disp_north,disp_east\n";

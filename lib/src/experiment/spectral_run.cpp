@@ -10,6 +10,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/csv.hpp"
+#include "wavedir/spectral/directional.hpp"
 
 namespace wavedir::experiment {
 namespace {
@@ -84,6 +85,19 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
     for (const auto& w : a.windows) flagged += w.estimate.flags.empty() ? 0 : 1;
     results["windows"] = {{"kept", a.windows.size()}, {"dropped", a.windows_dropped}, {"flagged", flagged}};
   }
+  // The directional spectrum: the headline band's and each system's peak and mean directions.
+  const auto spectrum = spectral::directional_spectrum(a.whole_spectra, a.min_hz, a.max_hz, c.method);
+  nlohmann::json directions = {{"method", spectral::method_name(c.method)}, {"dir_step_deg", spectral::kDirStepDeg}};
+  const auto headline = spectral::system_directions(spectrum, a.whole.band.low_hz, a.whole.band.high_hz);
+  directions["dir_peak_deg"] = headline.dir_peak_deg;
+  directions["dir_mean_deg"] = headline.dir_mean_deg;
+  nlohmann::json systems = nlohmann::json::array();
+  for (const auto& b : a.whole.bands) {
+    const auto d = spectral::system_directions(spectrum, b.low_hz, b.high_hz);
+    systems.push_back({{"band_hz", {b.low_hz, b.high_hz}}, {"dir_peak_deg", d.dir_peak_deg}, {"dir_mean_deg", d.dir_mean_deg}});
+  }
+  directions["systems"] = systems;
+  results["spectrum"] = directions;
   report.results() = results;
 
   if (c.has_reference) {
@@ -111,14 +125,19 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
     report.metrics() = m;
   }
 
-  // Both files or neither: the series is committed only once the report is ready.
-  std::unique_ptr<io::AtomicFile> series;
+  // All files or none: the series and the spectrum are committed only once the report is ready.
+  std::unique_ptr<io::AtomicFile> series, spectrum_file;
   if (!outputs.series.empty()) {
     series = std::make_unique<io::AtomicFile>(outputs.series);
     series->write(series_text(a));
   }
+  if (!outputs.spectrum.empty()) {
+    spectrum_file = std::make_unique<io::AtomicFile>(outputs.spectrum);
+    spectrum_file->write(spectral::directional_spectrum_csv(spectrum));
+  }
   report.finish();
   if (series) series->commit();
+  if (spectrum_file) spectrum_file->commit();
   if (!outputs.report.empty()) report.write(outputs.report);
   return result;
 }

@@ -126,7 +126,8 @@ nlohmann::json Estimate::to_json() const {
   return j;
 }
 
-Estimate estimate_intervals(const Record& record, const std::vector<Interval>& intervals, const SpectralConfig& config) {
+Estimate estimate_intervals(const Record& record, const std::vector<Interval>& intervals, const SpectralConfig& config,
+                            CrossSpectra* spectra_out) {
   const int n = segment_samples(record, config);
   if (n < 8)
     throw ConfigError("spectral.segment_s: " + std::to_string(config.segment_s) + " s is fewer than 8 samples at " +
@@ -203,6 +204,7 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
     }
   }
   if (record.mode == Mode::Vessel) check_vessel(e, motions, config, low, high);
+  if (spectra_out) *spectra_out = std::move(spectra);
   return e;
 }
 
@@ -210,7 +212,9 @@ Analysis analyse(const Record& record, const SpectralConfig& config) {
   Analysis a;
   std::vector<Interval> all;
   for (std::size_t i = 0; i < record.pieces.size(); ++i) all.push_back({i, 0, record.pieces[i].size()});
-  a.whole = estimate_intervals(record, all, config);
+  a.whole = estimate_intervals(record, all, config, &a.whole_spectra);
+  a.min_hz = config.min_hz;
+  a.max_hz = max_hz(record, config);
 
   const int n = segment_samples(record, config);
   if (record.segmented) {

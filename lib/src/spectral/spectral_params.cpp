@@ -62,6 +62,11 @@ const params::Section& spectral_section() {
            "which encounter frequencies are ambiguous, lies below F x the peak's wave frequency f_p, and `doppler_hidden` "
            "when f_p / sqrt(F) is seen below min_hz (docs/spectral.md \"Flags\")",
            {}},
+          {"method", Type::String, "moments", {}, {}, {"moments", "mem"},
+           "directional spectrum S(f, theta) of --spectrum and the systems' peak and mean directions: moments (the "
+           "truncated Fourier series of a1 b1 a2 b2, negative lobes cut) or mem (maximum entropy, Lygre and Krogstad "
+           "1986); the headline dir_from_deg is the band's moments either way",
+           {}},
           {"reference_dir_deg", Type::Number, Json(), 0.0, 359.999999, {},
            "known direction the waves come from, deg (a simulation's truth): the report's metrics then hold the "
            "errors of the whole record, the transects and the windows; null: no metrics",
@@ -98,6 +103,7 @@ SpectralConfig spectral_config_from_json(const Json& j) {
   c.bands_min_confidence = params::at(j, "bands.min_confidence").get<double>();
   c.vessel_heave = params::at(j, "vessel.heave").get<std::string>() == "heave" ? VesselHeave::Heave : VesselHeave::Accel;
   c.doppler_factor = params::at(j, "vessel.doppler_factor").get<double>();
+  c.method = method_from_name(j.at("method").get<std::string>());
   if (!j.at("reference_dir_deg").is_null()) {
     c.has_reference = true;
     c.reference_dir_deg = j.at("reference_dir_deg").get<double>();

@@ -12,7 +12,7 @@
 namespace wavedir::experiment {
 
 struct SpectralOutputs {
-  std::string report, series;  // series: "" = not written
+  std::string report, series, spectrum;  // series, spectrum: "" = not written
 };
 
 struct SpectralCommandResult {
@@ -23,8 +23,8 @@ struct SpectralCommandResult {
 
 // Reads `input` (through `format_path` when given) with the resolved `spectral` section of
 // `config`, writes outputs.series (one row per kept window: time, dir_from_deg, spread_deg,
-// tp_s, hs_m, confidence, flag; a flagged window's numbers empty) and outputs.report, each
-// atomically. ConfigError for a bad section or --series without spectral.window_s; DataError
+// tp_s, hs_m, confidence, flag; a flagged window's numbers empty), outputs.spectrum (the whole
+// record's S(f, theta) by spectral.method, docs/spectral.md) and outputs.report, each atomically. ConfigError for a bad section or --series without spectral.window_s; DataError
 // for a log without the mode's columns or shorter than one segment.
 SpectralCommandResult run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                                            const SpectralOutputs& outputs);

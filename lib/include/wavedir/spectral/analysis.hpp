@@ -50,7 +50,9 @@ struct Estimate {
 };
 
 // The estimate over `intervals`. DataError naming the shortfall when they hold no segment.
-Estimate estimate_intervals(const Record& record, const std::vector<Interval>& intervals, const SpectralConfig& config);
+// `spectra`, when given, receives the cross-spectra (the vertical channel as elevation).
+Estimate estimate_intervals(const Record& record, const std::vector<Interval>& intervals, const SpectralConfig& config,
+                            CrossSpectra* spectra = nullptr);
 
 struct WindowEstimate {
   double start_s = 0.0;
@@ -60,6 +62,8 @@ struct WindowEstimate {
 
 struct Analysis {
   Estimate whole;
+  CrossSpectra whole_spectra;           // of the whole record
+  double min_hz = 0.0, max_hz = 0.0;    // the range searched
   std::vector<std::pair<int, Estimate>> transects;  // segmented vessel logs: per transect id
   int transects_too_short = 0;
   std::vector<WindowEstimate> windows;               // kept windows (config.window_s > 0)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/core/params.hpp"
+#include "wavedir/spectral/directional.hpp"
 
 namespace wavedir::spectral {
 
@@ -27,6 +28,7 @@ struct SpectralConfig {
   double doppler_factor = 2.0;
   bool has_reference = false;
   double reference_dir_deg = 0.0;
+  Method method = Method::Moments;  // of the directional spectrum (--spectrum) and its systems' directions
 };
 
 // Per-mode defaults of the null keys.
