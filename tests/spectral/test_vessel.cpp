@@ -185,8 +185,8 @@ TEST_CASE("a peak at the edge of the search is flagged, and vessel mode at rest 
 
 // The table of docs/spectral.md "Vessel at speed": per relative sector, the bias at 1.5 m/s
 // (minus the same sea's estimate at rest, which removes each realization's own error) and the
-// spread, averaged over four realizations; printed, not checked (the checks are above).
-TEST_CASE("the bias per relative sector at 1.5 m/s (prints the table of docs/spectral.md)", "[.sectors]") {
+// spread, averaged over four realizations; printed (WARN) and bounded.
+TEST_CASE("the bias per relative sector at 1.5 m/s (prints the table of docs/spectral.md)", "[spectral][slow][sectors]") {
   const auto c = vessel_defaults();
   for (double rel : {0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0, -30.0, -60.0, -90.0, -120.0, -150.0}) {
     double bias = 0.0, spread = 0.0, rest_spread = 0.0;
@@ -198,5 +198,8 @@ TEST_CASE("the bias per relative sector at 1.5 m/s (prints the table of docs/spe
       rest_spread += rest.band.spread_deg / kSeeds.size();
     }
     WARN("| " << rel << " | " << std::fixed << std::setprecision(2) << bias << " | " << spread << " | " << rest_spread << " |");
+    CHECK(std::abs(bias) < 3.0);  // measured at most 2.71 (at -120); the per-bin moments reached 7.44
+    CHECK(rest_spread == Approx(kTrueSpread).margin(1.0));
+    CHECK(spread < kTrueSpread + 5.0);  // still high at speed, by up to 4.5 (docs/spectral.md)
   }
 }
