@@ -148,7 +148,7 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
   }
 }
 
-TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layout, each system's directions; refusals", "[e2e][spectral]") {
+TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layout, each system's directions, and the refusals", "[e2e][spectral]") {
   TempDir dir;
   const auto input = source_path("tests/fixtures/spotter/displacement.csv");
   const auto format = " --format " + source_path("configs/formats/spotter-displacement.json");
