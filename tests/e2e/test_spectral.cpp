@@ -111,7 +111,8 @@ TEST_CASE("spectral --mode buoy on a Spotter displacement export: per-band direc
   CHECK(results["record"]["rate_hz"].get<double>() == Approx(2.5));
   CHECK(results["windows"]["kept"] == 8);  // 640 s, windows of 128 s every 64 s: starts 0 .. 448
   const auto series = wavedir::test::read_text(dir.file("s.csv"));
-  CHECK(series.rfind("time,dir_from_deg,spread_deg,tp_s,hs_m,confidence,flag\n1672920000,", 0) == 0);
+  CHECK(series.rfind("time,dir_from_deg,dir_peak_deg,spread_deg,tp_s,hs_m,hs_total_m,band_low_hz,band_high_hz,confidence,flag\n1672920000,",
+                     0) == 0);
   CHECK(std::count(series.begin(), series.end(), '\n') == 9);
 }
 
@@ -144,7 +145,7 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
     CHECK(results["tp_kind"] == "encounter");
     CHECK(results["vessel"]["turning_wave_hz"].get<double>() == Approx(0.5203).margin(1e-3));
     const auto series = wavedir::test::read_text(dir.file("s.csv"));
-    CHECK_THAT(series, Catch::Contains("\n0,,,,,,doppler_fold\n"));
+    CHECK_THAT(series, Catch::Contains("\n0,,,,,,,,,,doppler_fold\n"));
   }
 }
 

@@ -27,19 +27,17 @@ nlohmann::json error_summary(std::vector<double> errors) {
 }
 
 std::string series_text(const spectral::Analysis& analysis) {
-  std::string text = "time,dir_from_deg,spread_deg,tp_s,hs_m,confidence,flag\n";
+  std::string text = "time,dir_from_deg,dir_peak_deg,spread_deg,tp_s,hs_m,hs_total_m,band_low_hz,band_high_hz,confidence,flag\n";
   for (const auto& w : analysis.windows) {
     const auto& e = w.estimate;
     io::append_number(text, w.start_s);
-    if (e.flags.empty()) {
-      for (double v : {e.band.dir_from_deg, e.band.spread_deg, e.tp_s, e.band.hs_m, e.band.confidence}) {
-        text += ',';
-        io::append_number(text, v);
-      }
-      text += ",\n";
-    } else {
-      text += ",,,,,," + e.flag_text() + "\n";
+    const double numbers[] = {e.band.dir_from_deg, e.band.dir_peak_deg, e.band.spread_deg, e.tp_s, e.band.hs_m,
+                              e.hs_total_m, e.band.low_hz, e.band.high_hz, e.band.confidence};
+    for (double v : numbers) {
+      text += ',';
+      if (e.flags.empty()) io::append_number(text, v);  // a flagged window's numbers are left empty
     }
+    text += ',' + e.flag_text() + '\n';
   }
   return text;
 }

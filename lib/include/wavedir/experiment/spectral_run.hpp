@@ -22,8 +22,9 @@ struct SpectralCommandResult {
 };
 
 // Reads `input` (through `format_path` when given) with the resolved `spectral` section of
-// `config`, writes outputs.series (one row per kept window: time, dir_from_deg, spread_deg,
-// tp_s, hs_m, confidence, flag; a flagged window's numbers empty), outputs.spectrum (the whole
+// `config`, writes outputs.series (one row per kept window: time, dir_from_deg, dir_peak_deg,
+// spread_deg, tp_s, hs_m, hs_total_m, band_low_hz, band_high_hz, confidence, flag; a flagged
+// window's numbers empty), outputs.spectrum (the whole
 // record's S(f, theta) by spectral.method, docs/spectral.md) and outputs.report, each atomically. ConfigError for a bad section or --series without spectral.window_s; DataError
 // for a log without the mode's columns or shorter than one segment.
 SpectralCommandResult run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
