@@ -167,6 +167,13 @@ TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layou
   CHECK(text.rfind("freq_hz,dir_from_deg,density_m2_per_hz_per_deg\n", 0) == 0);
   // Bins 0.0469 .. 1.25 Hz of 64 s segments at 2.5 Hz (bins 3 .. 80, from min_hz 0.04): 78 x 180 directions.
   CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 78 * 180);
+  // EMEP the same (exit 0, the same systems).
+  const auto e = run_wavedir("spectral --input " + input + format + " --method emep --out " + dir.file("re.json"));
+  REQUIRE(e.exit_code == 0);
+  const auto emep = nlohmann::json::parse(e.out)["results"]["spectrum"];
+  CHECK(emep["method"] == "emep");
+  CHECK(angle_error(emep["systems"][0]["dir_peak_deg"].get<double>(), 250.0) < 2.0);
+  CHECK(angle_error(emep["systems"][1]["dir_peak_deg"].get<double>(), 20.0) < 2.0);
   // An unknown method: did you mean, exit 2, nothing written.
   auto bad = run_wavedir("spectral --input " + input + format + " --method memm --out " + dir.file("r2.json") + " --spectrum " +
                          dir.file("s2.csv"));

@@ -45,7 +45,7 @@ TEST_CASE("MEM and the truncated series on a cos-2s distribution's exact moments
   // c2 = m2 e^(i 80), m2 = s (s - 1) / ((s + 1) (s + 2)) = 90 / 132 = 0.681818.
   const double m1 = 10.0 / 11.0, m2 = 90.0 / 132.0, t0 = deg_to_rad(40.0);
   const double a1 = m1 * std::cos(t0), b1 = m1 * std::sin(t0), a2 = m2 * std::cos(2 * t0), b2 = m2 * std::sin(2 * t0);
-  for (Method method : {Method::Mem, Method::Moments}) {
+  for (Method method : {Method::Mem, Method::Moments, Method::Emep}) {
     CAPTURE(method_name(method));
     const auto d = directional_distribution(a1, b1, a2, b2, method);
     REQUIRE(d.size() == 180);
@@ -54,8 +54,9 @@ TEST_CASE("MEM and the truncated series on a cos-2s distribution's exact moments
     CHECK(sum == Approx(1.0));
     const auto [c1, c2] = fourier(d);
     CHECK(rad_to_deg(std::arg(c1)) == Approx(40.0).margin(0.01));
-    // MEM reproduces the two moments it was given (the maximum entropy distribution that does).
-    if (method == Method::Mem) {
+    // MEM and EMEP reproduce the two moments they were given (each the maximum entropy
+    // distribution, of its entropy, that does).
+    if (method != Method::Moments) {
       CHECK(std::abs(c1) == Approx(m1).margin(1e-3));
       CHECK(std::abs(c2) == Approx(m2).margin(1e-3));
     }
@@ -68,7 +69,9 @@ TEST_CASE("MEM and the truncated series on a cos-2s distribution's exact moments
   // whose maxima lie at cos(theta - 40) = -phi1 (1 - phi2) / (4 phi2) = 0.91667: 40 -+ 23.56 deg,
   // the grid directions 16 and 64 (a known failing of MEM with broad unimodal spreading, docs/spectral.md).
   CHECK(lobes(directional_distribution(a1, b1, a2, b2, Method::Mem), 0.5) == std::vector<double>{16.0, 64.0});
-  CHECK_THROWS_AS(method_from_name("emep"), std::invalid_argument);
+  // EMEP's exponential form does not split it: one lobe at 40, none behind above 5 %.
+  CHECK(lobes(directional_distribution(a1, b1, a2, b2, Method::Emep), 0.05) == std::vector<double>{40.0});
+  CHECK_THROWS_AS(method_from_name("mlm"), std::invalid_argument);
 }
 
 TEST_CASE("two systems at one frequency: MEM resolves both, the truncated series averages them", "[spectral]") {
@@ -89,6 +92,11 @@ TEST_CASE("two systems at one frequency: MEM resolves both, the truncated series
   REQUIRE(peaks.size() == 2);
   CHECK(angle_error(peaks[0], 60.0) < 4.0);  // measured 58 and 152
   CHECK(angle_error(peaks[1], 150.0) < 4.0);
+  const auto emep_peaks = lobes(directional_distribution(c1.real(), c1.imag(), c2.real(), c2.imag(), Method::Emep), 0.5);
+  CAPTURE(emep_peaks);
+  REQUIRE(emep_peaks.size() == 2);
+  CHECK(angle_error(emep_peaks[0], 60.0) < 8.0);
+  CHECK(angle_error(emep_peaks[1], 150.0) < 8.0);
 }
 
 TEST_CASE("a two-system sea: each system's peak and mean direction from S(f, theta)", "[spectral]") {
@@ -100,7 +108,7 @@ TEST_CASE("a two-system sea: each system's peak and mean direction from S(f, the
   auto c = spectral_config_from_json(params::with_defaults(spectral_section(), {}));
   const Analysis a = analyse(build_record(test::kBuoyColumns, test::buoy_rows(sea, 2.0, 1800.0), c), c);
   REQUIRE(a.whole.bands.size() == 2);
-  for (Method method : {Method::Mem, Method::Moments}) {
+  for (Method method : {Method::Mem, Method::Moments, Method::Emep}) {
     CAPTURE(method_name(method));
     const auto spectrum = directional_spectrum(a.whole_spectra, a.min_hz, a.max_hz, method);
     const auto swell = system_directions(spectrum, a.whole.bands[0].low_hz, a.whole.bands[0].high_hz);
@@ -108,9 +116,11 @@ TEST_CASE("a two-system sea: each system's peak and mean direction from S(f, the
     CAPTURE(swell.dir_peak_deg, swell.dir_mean_deg, wind_sea.dir_peak_deg, wind_sea.dir_mean_deg);
     CHECK(angle_error(swell.dir_mean_deg, 250.0) < 3.0);
     CHECK(angle_error(wind_sea.dir_mean_deg, 20.0) < 3.0);
-    // The series peaks at the systems' directions; MEM splits each cos-2s (s = 20) system into
-    // two lobes about 18 degrees either side (see above), so its peak is one of them.
-    const double peak_tolerance = method == Method::Mem ? 22.0 : 4.0;
+    // The series peaks at the systems' directions (measured 252 and 20); MEM splits each cos-2s
+    // (s = 20) system into two lobes about 18 degrees either side (see above), so its peak is one
+    // of them (232 and 4); EMEP follows the swell's two or three bins, whose moments this finite
+    // sea realizes two-lobed, to a lobe 18 degrees off (232; the wind sea at 18).
+    const double peak_tolerance = method == Method::Moments ? 4.0 : 22.0;
     CHECK(angle_error(swell.dir_peak_deg, 250.0) < peak_tolerance);
     CHECK(angle_error(wind_sea.dir_peak_deg, 20.0) < peak_tolerance);
   }

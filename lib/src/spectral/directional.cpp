@@ -5,6 +5,8 @@
 #include <complex>
 #include <stdexcept>
 
+#include <Eigen/Dense>
+
 #include "wavedir/core/angles.hpp"
 #include "wavedir/io/csv.hpp"
 #include "wavedir/spectral/moments.hpp"
@@ -24,15 +26,67 @@ void normalize(std::vector<double>& d) {
     for (double& v : d) v /= sum * kDirStepDeg;
 }
 
+// EMEP's exponential form fitted exactly to the four moments: the maximum (Shannon) entropy
+// distribution D = exp(l0 + l1 cos + l2 sin + l3 cos 2 + l4 sin 2) whose moments are m. Newton's
+// method on the convex dual F(l) = log sum exp(l.g) - l.m (gradient E[g] - m, Hessian Cov[g]),
+// with backtracking; moments outside the realizable set make l grow, so the iterations are capped.
+std::vector<double> emep(const Eigen::Vector4d& m) {
+  std::vector<Eigen::Vector4d> g(static_cast<std::size_t>(kDirections));
+  for (int i = 0; i < kDirections; ++i) {
+    const double t = deg_to_rad(i * kDirStepDeg);
+    g[static_cast<std::size_t>(i)] << std::cos(t), std::sin(t), std::cos(2 * t), std::sin(2 * t);
+  }
+  auto weights = [&](const Eigen::Vector4d& l, double& log_z) {
+    std::vector<double> w(g.size());
+    double top = -1e300;
+    for (std::size_t i = 0; i < g.size(); ++i) top = std::max(top, l.dot(g[i]));
+    double z = 0.0;
+    for (std::size_t i = 0; i < g.size(); ++i) z += (w[i] = std::exp(l.dot(g[i]) - top));
+    for (double& v : w) v /= z;
+    log_z = top + std::log(z);
+    return w;
+  };
+  Eigen::Vector4d l = Eigen::Vector4d::Zero();
+  double log_z = 0.0;
+  std::vector<double> p = weights(l, log_z);
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    Eigen::Vector4d mean = Eigen::Vector4d::Zero();
+    for (std::size_t i = 0; i < g.size(); ++i) mean += p[i] * g[i];
+    Eigen::Matrix4d cov = -mean * mean.transpose();
+    for (std::size_t i = 0; i < g.size(); ++i) cov += p[i] * g[i] * g[i].transpose();
+    const Eigen::Vector4d gradient = mean - m;
+    if (gradient.lpNorm<Eigen::Infinity>() < 1e-10) break;
+    const Eigen::Vector4d step = (cov + 1e-12 * Eigen::Matrix4d::Identity()).ldlt().solve(gradient);
+    const double f = log_z - l.dot(m);
+    double t = 1.0, log_z_new = 0.0;
+    std::vector<double> p_new;
+    for (int k = 0; k < 40; ++k, t *= 0.5) {
+      p_new = weights(l - t * step, log_z_new);
+      if (log_z_new - (l - t * step).dot(m) <= f - 0.25 * t * gradient.dot(step)) break;
+    }
+    l -= t * step;
+    p = std::move(p_new);
+    log_z = log_z_new;
+  }
+  return p;
+}
+
 }  // namespace
 
 Method method_from_name(const std::string& name) {
   if (name == "moments") return Method::Moments;
   if (name == "mem") return Method::Mem;
+  if (name == "emep") return Method::Emep;
   throw std::invalid_argument("unknown directional method '" + name + "'");
 }
 
-const char* method_name(Method method) { return method == Method::Mem ? "mem" : "moments"; }
+const char* method_name(Method method) {
+  switch (method) {
+    case Method::Mem: return "mem";
+    case Method::Emep: return "emep";
+    default: return "moments";
+  }
+}
 
 std::vector<double> directional_distribution(double a1, double b1, double a2, double b2, Method method) {
   std::vector<double> d(static_cast<std::size_t>(kDirections), 0.0);
@@ -41,6 +95,12 @@ std::vector<double> directional_distribution(double a1, double b1, double a2, do
       const double t = deg_to_rad(i * kDirStepDeg);
       d[static_cast<std::size_t>(i)] =
           std::max(0.0, 1.0 + 2.0 * (a1 * std::cos(t) + b1 * std::sin(t) + a2 * std::cos(2 * t) + b2 * std::sin(2 * t)));
+    }
+  } else if (method == Method::Emep) {
+    if (1.0 - (a1 * a1 + b1 * b1) < 1e-9) {  // a single direction: all of it in the nearest grid direction
+      d[static_cast<std::size_t>(std::lround(direction_from_deg(a1, b1) / kDirStepDeg)) % d.size()] = 1.0;
+    } else {
+      d = emep(Eigen::Vector4d(a1, b1, a2, b2));
     }
   } else {
     const std::complex<double> c1(a1, b1), c2(a2, b2);

@@ -62,10 +62,11 @@ const params::Section& spectral_section() {
            "which encounter frequencies are ambiguous, lies below F x the peak's wave frequency f_p, and `doppler_hidden` "
            "when f_p / sqrt(F) is seen below min_hz (docs/spectral.md \"Flags\")",
            {}},
-          {"method", Type::String, "moments", {}, {}, {"moments", "mem"},
+          {"method", Type::String, "moments", {}, {}, {"moments", "mem", "emep"},
            "directional spectrum S(f, theta) of --spectrum and the systems' peak and mean directions: moments (the "
-           "truncated Fourier series of a1 b1 a2 b2, negative lobes cut) or mem (maximum entropy, Lygre and Krogstad "
-           "1986); the headline dir_from_deg is the band's moments either way",
+           "truncated Fourier series of a1 b1 a2 b2, negative lobes cut), mem (maximum entropy, Lygre and Krogstad "
+           "1986) or emep (the exponential form of Hashimoto's extended maximum entropy, fitted to the four moments); "
+           "the headline dir_from_deg is the band's moments whatever the method",
            {}},
           {"reference_dir_deg", Type::Number, Json(), 0.0, 359.999999, {},
            "known direction the waves come from, deg (a simulation's truth): the report's metrics then hold the "

@@ -7,6 +7,10 @@
 //   mem      the maximum entropy estimate of Lygre and Krogstad (1986): with c1 = a1 + i b1,
 //            c2 = a2 + i b2, phi1 = (c1 - c2 conj(c1)) / (1 - |c1|^2), phi2 = c2 - c1 phi1,
 //            D = (1 / 2 pi) (1 - phi1 conj(c1) - phi2 conj(c2)) / |1 - phi1 e^-i theta - phi2 e^-2i theta|^2.
+//   emep     the exponential form of the extended maximum entropy method (Hashimoto 1997) at
+//            order 2, fitted exactly to the four moments: D = exp(l0 + l1 cos + l2 sin + l3 cos 2 +
+//            l4 sin 2), the distribution of largest Shannon entropy with those moments (Newton
+//            iterations; Hashimoto's error model and its order selection by AIC are not included).
 // D is evaluated on a grid of kDirStepDeg and renormalized there to sum to 1 / kDirStepDeg per degree.
 #include <string>
 #include <vector>
@@ -15,8 +19,8 @@
 
 namespace wavedir::spectral {
 
-enum class Method { Moments, Mem };
-Method method_from_name(const std::string& name);  // "moments" or "mem"; std::invalid_argument otherwise
+enum class Method { Moments, Mem, Emep };
+Method method_from_name(const std::string& name);  // "moments", "mem" or "emep"; std::invalid_argument otherwise
 const char* method_name(Method method);
 
 constexpr double kDirStepDeg = 2.0;  // 180 directions: 0, 2, ..., 358
