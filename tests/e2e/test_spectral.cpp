@@ -40,7 +40,50 @@ std::string write_vessel_log(const TempDir& dir, const std::string& name, double
   return dir.write(name, text);
 }
 
+// A canonical vessel CSV of `rows` (kVesselColumns).
+std::string write_rows(const TempDir& dir, const std::string& name, const std::vector<std::vector<double>>& rows) {
+  std::string text;
+  for (const auto& c : wavedir::spectral::test::kVesselColumns) text += (text.empty() ? "" : ",") + c;
+  text += "\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i) text += ',';
+      wavedir::io::append_number(text, r[i]);
+    }
+    text += '\n';
+  }
+  return dir.write(name, text);
+}
+
 }  // namespace
+
+TEST_CASE("spectral --mode vessel on a moored hull in long swell: the edge flag and the warnings name the keys", "[e2e][spectral]") {
+  // 16 s swell (0.0625 Hz, 20 components within 0.002 Hz, amplitude 0.3 m each ~ Hs 3.8 m) and a
+  // small wind sea at 0.25 Hz, speed 0: the vessel defaults search from 0.1 Hz in 16 s segments,
+  // so the peak is the lowest bin searched, 0.125 Hz.
+  std::vector<wavedir::spectral::test::Component> sea;
+  for (int i = 0; i < 20; ++i) sea.push_back({0.0615 + 0.0001 * i, 250.0, 0.3, 0.7 * i});
+  sea.push_back({0.25, 20.0, 0.05, 0.3});
+  TempDir dir;
+  const auto log = write_rows(dir, "moored.csv", wavedir::spectral::test::vessel_rows(sea, 100.0, 2.0, 900.0));
+  const auto r = run_wavedir("spectral --mode vessel --input " + log + " --out " + dir.file("r.json"));
+  REQUIRE(r.exit_code == 0);
+  const auto results = nlohmann::json::parse(r.out)["results"];
+  CHECK(results["flag"] == "peak_at_min_hz");
+  CHECK(results["tp_s"].get<double>() == Approx(8.0).margin(0.3));
+  REQUIRE(results["warnings"].size() == 2);
+  CHECK_THAT(results["warnings"][0].get<std::string>(), Catch::Contains("spectral.min_hz") && Catch::Contains("spectral.segment_s"));
+  CHECK_THAT(results["warnings"][1].get<std::string>(), Catch::Contains("at rest"));
+  CHECK_THAT(r.err, Catch::Contains("spectral.min_hz") && Catch::Contains("at rest"));
+  // With the keys the warning names: the swell, and no warning left but the hull at rest.
+  const auto fixed = run_wavedir("spectral --mode vessel --input " + log + " --set spectral.min_hz=0.04 --set spectral.segment_s=64 --out " +
+                                 dir.file("r2.json"));
+  REQUIRE(fixed.exit_code == 0);
+  const auto f = nlohmann::json::parse(fixed.out)["results"];
+  CHECK(f["flag"] == "");
+  CHECK(f["tp_s"].get<double>() == Approx(16.0).margin(1.5));
+  CHECK(f["warnings"].size() == 1);
+}
 
 TEST_CASE("spectral --mode buoy on a Spotter displacement export: per-band directions, the report and the series", "[e2e][spectral]") {
   TempDir dir;
@@ -68,7 +111,8 @@ TEST_CASE("spectral --mode buoy on a Spotter displacement export: per-band direc
   CHECK(results["record"]["rate_hz"].get<double>() == Approx(2.5));
   CHECK(results["windows"]["kept"] == 8);  // 640 s, windows of 128 s every 64 s: starts 0 .. 448
   const auto series = wavedir::test::read_text(dir.file("s.csv"));
-  CHECK(series.rfind("time,dir_from_deg,spread_deg,tp_s,hs_m,confidence,flag\n1672920000,", 0) == 0);
+  CHECK(series.rfind("time,dir_from_deg,dir_peak_deg,spread_deg,tp_s,hs_m,hs_total_m,band_low_hz,band_high_hz,confidence,flag\n1672920000,",
+                     0) == 0);
   CHECK(std::count(series.begin(), series.end(), '\n') == 9);
 }
 
@@ -81,7 +125,7 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
     REQUIRE(r.exit_code == 0);
     const auto results = nlohmann::json::parse(r.out)["results"];
     CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
-    CHECK(angle_error(results["vessel"]["rel_dir_deg"].get<double>(), -30.0) < 2.0);  // heading 30: waves 30 deg to port
+    CHECK(angle_error(results["vessel"]["rel_dir_deg"].get<double>(), 30.0) < 2.0);  // rel = yaw - dir = 30 - 0: waves 30 deg to port
     CHECK(results["flag"] == "");
     CHECK(results["tp_kind"] == "wave");
     // w_e = w + w^2 U / g at 0.2 Hz: w = (sqrt(1 + 4 U w_e / g) - 1) g / (2 U) = 1.0788 rad/s, T = 5.82 s.
@@ -96,12 +140,54 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
     REQUIRE(r.exit_code == 0);
     const auto results = nlohmann::json::parse(r.out)["results"];
     // f* = g / (4 pi 1.5) = 0.520 Hz, below 2 x the peak's wave frequency (0.270 Hz).
-    CHECK(results["flag"] == "doppler");
+    CHECK(results["flag"] == "doppler_fold");
+    CHECK(results["vessel"]["segments_flagged"] == results["segments"]);
     CHECK(results["tp_kind"] == "encounter");
     CHECK(results["vessel"]["turning_wave_hz"].get<double>() == Approx(0.5203).margin(1e-3));
     const auto series = wavedir::test::read_text(dir.file("s.csv"));
-    CHECK_THAT(series, Catch::Contains("\n0,,,,,,doppler\n"));
+    CHECK_THAT(series, Catch::Contains("\n0,,,,,,,,,,doppler_fold\n"));
   }
+}
+
+TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layout, each system's directions, and the refusals", "[e2e][spectral]") {
+  TempDir dir;
+  const auto input = source_path("tests/fixtures/spotter/displacement.csv");
+  const auto format = " --format " + source_path("configs/formats/spotter-displacement.json");
+  const auto r = run_wavedir("spectral --input " + input + format + " --method mem --out " + dir.file("r.json") + " --spectrum " +
+                             dir.file("s.csv"));
+  REQUIRE(r.exit_code == 0);
+  const auto spectrum = nlohmann::json::parse(r.out)["results"]["spectrum"];
+  CHECK(spectrum["method"] == "mem");
+  REQUIRE(spectrum["systems"].size() == 2);
+  // The fixture's systems are single directions (250 and 20): MEM puts each in one grid direction.
+  CHECK(angle_error(spectrum["systems"][0]["dir_peak_deg"].get<double>(), 250.0) < 2.0);
+  CHECK(angle_error(spectrum["systems"][1]["dir_peak_deg"].get<double>(), 20.0) < 2.0);
+  CHECK(angle_error(spectrum["systems"][1]["dir_mean_deg"].get<double>(), 20.0) < 2.0);
+  const auto text = wavedir::test::read_text(dir.file("s.csv"));
+  CHECK(text.rfind("freq_hz,dir_from_deg,density_m2_per_hz_per_deg\n", 0) == 0);
+  // Bins 0.0469 .. 1.25 Hz of 64 s segments at 2.5 Hz (bins 3 .. 80, from min_hz 0.04): 78 x 180 directions.
+  CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 78 * 180);
+  // EMEP the same (exit 0, the same systems).
+  const auto e = run_wavedir("spectral --input " + input + format + " --method emep --out " + dir.file("re.json"));
+  REQUIRE(e.exit_code == 0);
+  const auto emep = nlohmann::json::parse(e.out)["results"]["spectrum"];
+  CHECK(emep["method"] == "emep");
+  CHECK(angle_error(emep["systems"][0]["dir_peak_deg"].get<double>(), 250.0) < 2.0);
+  CHECK(angle_error(emep["systems"][1]["dir_peak_deg"].get<double>(), 20.0) < 2.0);
+  // An unknown method: did you mean, exit 2, nothing written.
+  auto bad = run_wavedir("spectral --input " + input + format + " --method memm --out " + dir.file("r2.json") + " --spectrum " +
+                         dir.file("s2.csv"));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("spectral.method") && Catch::Contains("did you mean \"mem\""));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("r2.json")));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("s2.csv")));
+  // The spectrum onto the input: refused, exit 2, the input untouched.
+  const auto copy = dir.write("in.csv", wavedir::test::read_text(input));
+  bad = run_wavedir("spectral --input " + copy + format + " --out " + dir.file("r3.json") + " --spectrum " + copy);
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--spectrum") && Catch::Contains("--input"));
+  CHECK(wavedir::test::read_text(copy) == wavedir::test::read_text(input));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("r3.json")));
 }
 
 TEST_CASE("spectral errors: too short a record, --series without a window, a bad mode, and nothing written", "[e2e][spectral]") {
@@ -128,7 +214,7 @@ TEST_CASE("spectral errors: too short a record, --series without a window, a bad
 
 TEST_CASE("spectral --mode vessel on the simulated sea scenario: per transect and per window against the truth", "[e2e][spectral][slow]") {
   // The first trajectory of configs/sim/sea.json (waves from 335 deg, 360 s), cleaned and
-  // segmented with the sea presets. Measured: whole record -0.74 deg; the bounds leave room.
+  // segmented with the sea presets. Measured: whole record -2.79 deg (docs/sea.md); the bounds leave room.
   TempDir dir;
   auto sim = nlohmann::json::parse(wavedir::test::read_text(source_path("configs/sim/sea.json")));
   sim["simulate"]["trajectories"] = nlohmann::json::array({sim["simulate"]["trajectories"][0]});

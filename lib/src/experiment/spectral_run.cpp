@@ -4,10 +4,13 @@
 #include <cmath>
 #include <memory>
 
+#include <spdlog/spdlog.h>
+
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/csv.hpp"
+#include "wavedir/spectral/directional.hpp"
 
 namespace wavedir::experiment {
 namespace {
@@ -24,19 +27,17 @@ nlohmann::json error_summary(std::vector<double> errors) {
 }
 
 std::string series_text(const spectral::Analysis& analysis) {
-  std::string text = "time,dir_from_deg,spread_deg,tp_s,hs_m,confidence,flag\n";
+  std::string text = "time,dir_from_deg,dir_peak_deg,spread_deg,tp_s,hs_m,hs_total_m,band_low_hz,band_high_hz,confidence,flag\n";
   for (const auto& w : analysis.windows) {
     const auto& e = w.estimate;
     io::append_number(text, w.start_s);
-    if (e.flag.empty()) {
-      for (double v : {e.band.dir_from_deg, e.band.spread_deg, e.tp_s, e.band.hs_m, e.band.confidence}) {
-        text += ',';
-        io::append_number(text, v);
-      }
-      text += ",\n";
-    } else {
-      text += ",,,,,," + e.flag + "\n";
+    const double numbers[] = {e.band.dir_from_deg, e.band.dir_peak_deg, e.band.spread_deg, e.tp_s, e.band.hs_m,
+                              e.hs_total_m, e.band.low_hz, e.band.high_hz, e.band.confidence};
+    for (double v : numbers) {
+      text += ',';
+      if (e.flags.empty()) io::append_number(text, v);  // a flagged window's numbers are left empty
     }
+    text += ',' + e.flag_text() + '\n';
   }
   return text;
 }
@@ -58,6 +59,8 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
   const auto& a = result.analysis;
 
   nlohmann::json results = a.whole.to_json();
+  results["warnings"] = a.whole.warnings;
+  for (const auto& w : a.whole.warnings) spdlog::warn("{}: {}", input, w);
   results["mode"] = c.mode == spectral::Mode::Buoy ? "buoy" : "vessel";
   results["record"] = {{"rate_hz", record.rate_hz}, {"rows", record.rows}, {"rows_unused", record.rows_unused},
                        {"pieces", record.pieces.size()}, {"start_s", record.start_time}, {"end_s", record.end_time},
@@ -77,9 +80,22 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
   }
   if (c.window_s > 0) {
     int flagged = 0;
-    for (const auto& w : a.windows) flagged += w.estimate.flag.empty() ? 0 : 1;
+    for (const auto& w : a.windows) flagged += w.estimate.flags.empty() ? 0 : 1;
     results["windows"] = {{"kept", a.windows.size()}, {"dropped", a.windows_dropped}, {"flagged", flagged}};
   }
+  // The directional spectrum: the headline band's and each system's peak and mean directions.
+  const auto spectrum = spectral::directional_spectrum(a.whole_spectra, a.min_hz, a.max_hz, c.method);
+  nlohmann::json directions = {{"method", spectral::method_name(c.method)}, {"dir_step_deg", spectral::kDirStepDeg}};
+  const auto headline = spectral::system_directions(spectrum, a.whole.band.low_hz, a.whole.band.high_hz);
+  directions["dir_peak_deg"] = headline.dir_peak_deg;
+  directions["dir_mean_deg"] = headline.dir_mean_deg;
+  nlohmann::json systems = nlohmann::json::array();
+  for (const auto& b : a.whole.bands) {
+    const auto d = spectral::system_directions(spectrum, b.low_hz, b.high_hz);
+    systems.push_back({{"band_hz", {b.low_hz, b.high_hz}}, {"dir_peak_deg", d.dir_peak_deg}, {"dir_mean_deg", d.dir_mean_deg}});
+  }
+  directions["systems"] = systems;
+  results["spectrum"] = directions;
   report.results() = results;
 
   if (c.has_reference) {
@@ -90,7 +106,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
       std::vector<double> errors, unflagged;
       for (const auto& [id, e] : a.transects) {
         errors.push_back(error(e.band.dir_from_deg));
-        if (e.flag.empty()) unflagged.push_back(error(e.band.dir_from_deg));
+        if (e.flags.empty()) unflagged.push_back(error(e.band.dir_from_deg));
       }
       m["transect_abs_error"] = error_summary(errors);
       m["transect_abs_error_unflagged"] = error_summary(unflagged);
@@ -99,7 +115,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
       std::vector<double> errors, all;
       for (const auto& w : a.windows) {
         all.push_back(error(w.estimate.band.dir_from_deg));
-        if (w.estimate.flag.empty()) errors.push_back(error(w.estimate.band.dir_from_deg));
+        if (w.estimate.flags.empty()) errors.push_back(error(w.estimate.band.dir_from_deg));
       }
       m["window_abs_error"] = error_summary(errors);              // the windows the series reports
       m["window_abs_error_including_flagged"] = error_summary(all);
@@ -107,14 +123,19 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
     report.metrics() = m;
   }
 
-  // Both files or neither: the series is committed only once the report is ready.
-  std::unique_ptr<io::AtomicFile> series;
+  // All files or none: the series and the spectrum are committed only once the report is ready.
+  std::unique_ptr<io::AtomicFile> series, spectrum_file;
   if (!outputs.series.empty()) {
     series = std::make_unique<io::AtomicFile>(outputs.series);
     series->write(series_text(a));
   }
+  if (!outputs.spectrum.empty()) {
+    spectrum_file = std::make_unique<io::AtomicFile>(outputs.spectrum);
+    spectrum_file->write(spectral::directional_spectrum_csv(spectrum));
+  }
   report.finish();
   if (series) series->commit();
+  if (spectrum_file) spectrum_file->commit();
   if (!outputs.report.empty()) report.write(outputs.report);
   return result;
 }

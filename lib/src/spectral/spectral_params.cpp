@@ -50,12 +50,23 @@ const params::Section& spectral_section() {
            "a longer time step breaks the record (no segment spans it); shorter ones are interpolated", {}},
           {"bands.min_fraction", Type::Number, 0.1, 0.0, 1.0, {},
            "a separate spectral peak is reported as its own band when it holds at least this share of the energy", {}},
+          {"bands.min_confidence", Type::Number, 0.25, 0.0, 1.0, {},
+           "the headline is the band of the most energetic peak whose confidence (energy-weighted coherence of the "
+           "vertical with the horizontal channels) reaches this; a headline below it is flagged `low_confidence`",
+           {}},
           {"vessel.heave", Type::String, "accel", {}, {}, {"accel", "heave"},
            "vessel mode's vertical channel: heave_accel (no phase lead from the INS's heave filter) or heave_motion",
            {}},
           {"vessel.doppler_factor", Type::Number, 2.0, 0.0, {}, {},
-           "in following seas a window is flagged `doppler` when the wave frequency g / (4 pi U cos mu), above which "
-           "encounter frequencies are ambiguous, lies below this factor x the peak's wave frequency",
+           "F: in following seas a segment is flagged `doppler_fold` when the wave frequency g / (4 pi U cos mu), above "
+           "which encounter frequencies are ambiguous, lies below F x the peak's wave frequency f_p, and `doppler_hidden` "
+           "when f_p / sqrt(F) is seen below min_hz (docs/spectral.md \"Flags\")",
+           {}},
+          {"method", Type::String, "moments", {}, {}, {"moments", "mem", "emep"},
+           "directional spectrum S(f, theta) of --spectrum and the systems' peak and mean directions: moments (the "
+           "truncated Fourier series of a1 b1 a2 b2, negative lobes cut), mem (maximum entropy, Lygre and Krogstad "
+           "1986) or emep (the exponential form of Hashimoto's extended maximum entropy, fitted to the four moments); "
+           "the headline dir_from_deg is the band's moments whatever the method",
            {}},
           {"reference_dir_deg", Type::Number, Json(), 0.0, 359.999999, {},
            "known direction the waves come from, deg (a simulation's truth): the report's metrics then hold the "
@@ -90,8 +101,10 @@ SpectralConfig spectral_config_from_json(const Json& j) {
   if (c.max_hz > 0 && c.max_hz <= c.min_hz) throw ConfigError("spectral.max_hz: must be above spectral.min_hz");
   c.max_gap_s = j.at("max_gap_s").get<double>();
   c.bands_min_fraction = params::at(j, "bands.min_fraction").get<double>();
+  c.bands_min_confidence = params::at(j, "bands.min_confidence").get<double>();
   c.vessel_heave = params::at(j, "vessel.heave").get<std::string>() == "heave" ? VesselHeave::Heave : VesselHeave::Accel;
   c.doppler_factor = params::at(j, "vessel.doppler_factor").get<double>();
+  c.method = method_from_name(j.at("method").get<std::string>());
   if (!j.at("reference_dir_deg").is_null()) {
     c.has_reference = true;
     c.reference_dir_deg = j.at("reference_dir_deg").get<double>();
