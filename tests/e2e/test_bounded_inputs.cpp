@@ -94,3 +94,32 @@ TEST_CASE("a sweep shard whose report is a sparse file fails sweep merge in a se
     CHECK_FALSE(wavedir::test::file_exists(dir.file("merged")));
   }
 }
+
+TEST_CASE("/dev/zero, a sparse gigabyte and a file with no line break as a log fail in a second, flat memory",
+          "[e2e][bounded]") {
+  TempDir dir, logs;
+  const std::string sparse = dir.write("sparse.bin", "");
+  REQUIRE(::truncate(sparse.c_str(), 1L << 30) == 0);
+  // Text, but one "line" of 17 MiB: no log has such a line (the readers stop at 16 MiB).
+  const std::string unbroken = dir.write("unbroken.csv", std::string(17u << 20, 'a'));
+  const std::string model = source_path("tests/bad-inputs/checkpoint-other-n/m.safetensors");
+  const std::string out = dir.file("out.csv"), report = dir.file("out.json");
+  const std::string transects = logs.write("transects.json", "[[0, 10]]");
+  const std::vector<Case> cases = {
+      {"clean --input", {"clean", "--input", "BAD", "--out", out}, 1, "not a text file", "not a text file"},
+      // With manual transects segment reads its input once, as it reads a device or a FIFO.
+      {"segment --input", {"segment", "--input", "BAD", "--transects", transects, "--out", out}, 1, "not a text file",
+       "not a text file"},
+      {"spectral --input", {"spectral", "--input", "BAD", "--out", report}, 1, "not a text file", "not a text file"},
+      {"predict --input", {"predict", "--model", model, "--input", "BAD", "--out", out}, 1, "not a text file",
+       "not a text file"},
+      {"eval --data", {"eval", "--model", model, "--data", "BAD", "--out", report}, 1, "not a text file", "not a text file"},
+  };
+  for (const auto& c : cases) {
+    check_fails_fast(c, "/dev/zero", c.zero_message, logs);
+    check_fails_fast(c, sparse, c.sparse_message, logs);
+    check_fails_fast(c, unbroken, "a line longer than 16 MiB", logs);
+  }
+  CHECK_FALSE(wavedir::test::file_exists(out));
+  CHECK_FALSE(wavedir::test::file_exists(report));
+}

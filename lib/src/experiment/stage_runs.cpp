@@ -58,10 +58,11 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   check_not_an_input(output, {input});
   io::Report report("clean");
   const auto start = std::chrono::steady_clock::now();
-  // Hashed before the output is committed (the hash checks for Ctrl-C): an interrupt at any
-  // point before the commit leaves no output.
-  const auto input_index = report.add_input(input);
   const auto result = data::clean_log(input, format_path, output, clean);
+  // Hashed once the log has been read, so that a file that is no log (a sparse gigabyte) is
+  // refused by its first block instead of hashed whole first. The output is still staged in
+  // the command's transaction: an interrupt while hashing leaves none.
+  const auto input_index = report.add_input(input);
   // Beside the log, how it was cleaned: segment, window and train carry it on to the checkpoint.
   data::write_provenance(output, {{"clean", config["clean"]}});
   report.set_config(config);
@@ -78,10 +79,10 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
   nlohmann::json stages = data::read_provenance(input);  // how the input was cleaned, if it says
   stages["segment"] = config["segment"];
   io::Report report("segment");
-  // Hashed before the output is committed, as in clean. The transects file after segment_log
-  // has read it, within its bound: a gigabyte given as transects is refused at once, unhashed.
-  const auto input_index = report.add_input(input);
   const auto result = data::segment_log(input, transects_path, output, seg);
+  // Hashed once read, as in clean: the input and the transects file (within its bound), so
+  // that neither a gigabyte given as a log nor one given as transects is hashed before refused.
+  const auto input_index = report.add_input(input);
   data::write_provenance(output, stages);
   if (!transects_path.empty()) report.add_input(transects_path, static_cast<std::int64_t>(result.transects.size()));
   report.set_config(config);

@@ -70,7 +70,11 @@ struct CsvReader::Impl {
     if (begin > 0 && unread > 0) std::memmove(buffer.data(), buffer.data() + begin, unread);
     begin = 0;
     end = unread;
-    if (end == buffer.size()) buffer.resize(buffer.size() * 2);
+    if (end == buffer.size()) {
+      if (buffer.size() >= kMaxLineBytes)
+        throw DataError(located(path, line_number + 1, 0, "a line longer than 16 MiB: not a text log (no line breaks?)"));
+      buffer.resize(buffer.size() * 2);
+    }
     // read(2), not fread: a FIFO or pipe that waits for data must still see Ctrl-C.
     const ssize_t got = read_interruptible(fd, buffer.data() + end, buffer.size() - end);
     if (got < 0) throw DataError(located(path, line_number + 1, 0, std::string("read error: ") + std::strerror(errno)));

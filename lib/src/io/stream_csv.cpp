@@ -12,6 +12,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
+#include "wavedir/io/csv.hpp"
 
 namespace wavedir::io {
 namespace {
@@ -90,12 +91,21 @@ bool StreamCsvReader::next_line(std::string& line) {
       begin_ = 0;
       end_ = available;
     }
-    if (end_ == buf_.size()) buf_.resize(2 * buf_.size());
+    if (end_ == buf_.size()) {
+      if (buf_.size() >= kMaxLineBytes)
+        throw DataError(path_ + ":" + std::to_string(line_ + 1) + ": a line longer than 16 MiB: not a text log (no line breaks?)");
+      buf_.resize(2 * buf_.size());
+    }
     const ssize_t got = read_interruptible(fd_, buf_.data() + end_, buf_.size() - end_);  // Ctrl-C while waiting for a line
     if (got < 0) {
       throw DataError(path_ + ":" + std::to_string(line_ + 1) + ": read error: " + std::strerror(errno));
     }
     if (got == 0) eof_ = true;
+    // A text log holds no NUL byte: a binary stream (/dev/zero, sbgECom frames) is refused at
+    // its first block instead of being split into lines of any length.
+    if (got > 0 && std::memchr(buf_.data() + end_, '\0', static_cast<std::size_t>(got)) != nullptr)
+      throw DataError(path_ + ":" + std::to_string(line_ + 1) + ": not a text file; use --format with a binary format " +
+                      "(docs/formats.md)");
     end_ += static_cast<std::size_t>(got);
   }
 }

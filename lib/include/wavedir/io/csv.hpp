@@ -2,6 +2,7 @@
 // Streaming CSV: memory depends on the longest line, not on the file's length.
 // Every error is a DataError located as "file:line:column: what" (1-based line and column;
 // column = field number).
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -11,6 +12,11 @@
 #include "wavedir/io/atomic_file.hpp"
 
 namespace wavedir::io {
+
+// The longest line a text log may have: a row of a few hundred numbers is a few kilobytes (a
+// cell of several MiB is still read), so a longer "line" is a file that is not a log (no line
+// breaks) and is refused, never read into memory whole.
+inline constexpr std::size_t kMaxLineBytes = std::size_t{16} << 20;
 
 struct CsvOptions {
   char separator = ',';
