@@ -213,6 +213,34 @@ TEST_CASE("windows: at least two segments each, gaps break the record and window
                       Catch::Contains("spectral.window_s"));
 }
 
+TEST_CASE("max_gap_s: by default relative to the sample rate, one dropped sample bridged at 1.28 Hz, 1 s at 40 Hz", "[spectral]") {
+  const auto c = config(Mode::Buoy);
+  const auto sea = narrow_sea(0.2, 300.0, 1.0, 2);
+  // A Datawell's 1.28 Hz: 2.5 intervals = 2.5 / 1.28 = 1.953 s.
+  auto slow = test::buoy_rows(sea, 1.28, 600.0);
+  slow.erase(slow.begin() + 300);  // one dropped sample: a step of 2 / 1.28 = 1.5625 s
+  Record one = build_record(test::kBuoyColumns, slow, c);
+  CHECK(one.max_gap_s == Approx(1.953125));
+  CHECK(one.pieces.size() == 1);
+  slow.erase(slow.begin() + 300);  // two in a row: 3 / 1.28 = 2.34 s, broken
+  CHECK(build_record(test::kBuoyColumns, slow, c).pieces.size() == 2);
+  // Given, the key is used as it is: 1 s breaks at the single dropped sample.
+  auto given = spectral_config_from_json(params::with_defaults(spectral_section(), {{"max_gap_s", 1.0}}));
+  auto single = test::buoy_rows(sea, 1.28, 600.0);
+  single.erase(single.begin() + 300);
+  CHECK(build_record(test::kBuoyColumns, single, given).pieces.size() == 2);
+  // 40 Hz: 2.5 intervals is 0.0625 s, so the floor of 1 s holds, as before the relative default.
+  auto fast = test::buoy_rows(sea, 40.0, 120.0);
+  fast.erase(fast.begin() + 2001, fast.begin() + 2039);  // a step of 39 / 40 = 0.975 s: bridged
+  Record bridged = build_record(test::kBuoyColumns, fast, c);
+  CHECK(bridged.max_gap_s == Approx(1.0));
+  CHECK(bridged.pieces.size() == 1);
+  fast.erase(fast.begin() + 2001, fast.begin() + 2004);  // 42 / 40 = 1.05 s: broken
+  CHECK(build_record(test::kBuoyColumns, fast, c).pieces.size() == 2);
+  REQUIRE_THROWS_WITH(spectral_config_from_json(params::with_defaults(spectral_section(), {{"max_gap_s", 0.0}})),
+                      Catch::Contains("spectral.max_gap_s"));
+}
+
 TEST_CASE("Doppler: encounter frequency, its inversion and the turning point", "[spectral]") {
   // a = U cos mu = 1.5 m/s following: f* = g / (4 pi a) = 9.80665 / 18.8496 = 0.52026 Hz, where
   // the encounter frequency peaks at g / (8 pi a) = 0.26013 Hz.

@@ -67,7 +67,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
                        {"segmented", record.segmented}};
   results["parameters"] = {{"segment_s", c.segment_s}, {"window_s", c.window_s > 0 ? nlohmann::json(c.window_s) : nlohmann::json()},
                            {"step_s", c.window_s > 0 ? nlohmann::json(c.step_s) : nlohmann::json()},
-                           {"overlap", 0.5}, {"window_function", "hann"}};
+                           {"overlap", 0.5}, {"window_function", "hann"}, {"max_gap_s", record.max_gap_s}};
   if (record.segmented) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& [id, e] : a.transects) {

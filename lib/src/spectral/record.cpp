@@ -131,6 +131,7 @@ Record build_record(const std::vector<std::string>& columns, const std::vector<s
   const double step = median_step(clean);
   if (!(step > 0)) throw DataError(source + ": time does not advance");
   record.rate_hz = 1.0 / step;
+  record.max_gap_s = resolved_max_gap_s(config, record.rate_hz);
 
   std::size_t begin = 0;
   auto close = [&](std::size_t end) {
@@ -144,7 +145,7 @@ Record build_record(const std::vector<std::string>& columns, const std::vector<s
   };
   for (std::size_t i = 1; i < clean.size(); ++i) {
     const double dt = clean[i].t - clean[i - 1].t;
-    if (broken[i] || clean[i].key != clean[i - 1].key || !(dt > 0) || dt > config.max_gap_s) close(i);
+    if (broken[i] || clean[i].key != clean[i - 1].key || !(dt > 0) || dt > record.max_gap_s) close(i);
   }
   close(clean.size());
   return record;

@@ -1,6 +1,8 @@
 // The `spectral` section: each parameter declared once (docs/design.md §2, §5).
 #include "wavedir/spectral/spectral_params.hpp"
 
+#include <algorithm>
+
 #include "wavedir/core/error.hpp"
 
 namespace wavedir::spectral {
@@ -46,8 +48,11 @@ const params::Section& spectral_section() {
            "highest frequency searched, Hz; null: the Nyquist frequency (buoy) or 0.6 Hz (vessel: below the "
            "simulated hull's natural frequencies, 0.9 to 1.1 Hz, where its phases turn)",
            {}},
-          {"max_gap_s", Type::Number, 1.0, 0.0, {}, {},
-           "a longer time step breaks the record (no segment spans it); shorter ones are interpolated", {}},
+          {"max_gap_s", Type::Number, Json(), 0.0, {}, {},
+           "a longer time step, s, breaks the record (no segment spans it); shorter ones are interpolated; null: "
+           "max(1 s, 2.5 sample intervals), so one dropped sample (a step of two intervals) is bridged at any rate "
+           "(1.95 s at 1.28 Hz) and a 40 Hz log breaks above 1 s",
+           {}},
           {"bands.min_fraction", Type::Number, 0.1, 0.0, 1.0, {},
            "a separate spectral peak is reported as its own band when it holds at least this share of the energy", {}},
           {"bands.min_confidence", Type::Number, 0.25, 0.0, 1.0, {},
@@ -99,7 +104,9 @@ SpectralConfig spectral_config_from_json(const Json& j) {
   c.min_hz = j.at("min_hz").is_null() ? (c.mode == Mode::Buoy ? kBuoyMinHz : kVesselMinHz) : j.at("min_hz").get<double>();
   c.max_hz = j.at("max_hz").is_null() ? 0.0 : j.at("max_hz").get<double>();
   if (c.max_hz > 0 && c.max_hz <= c.min_hz) throw ConfigError("spectral.max_hz: must be above spectral.min_hz");
-  c.max_gap_s = j.at("max_gap_s").get<double>();
+  c.max_gap_s = j.at("max_gap_s").is_null() ? 0.0 : j.at("max_gap_s").get<double>();
+  if (!j.at("max_gap_s").is_null() && !(c.max_gap_s > 0))
+    throw ConfigError("spectral.max_gap_s: must be above 0 s (null: relative to the sample rate)");
   c.bands_min_fraction = params::at(j, "bands.min_fraction").get<double>();
   c.bands_min_confidence = params::at(j, "bands.min_confidence").get<double>();
   c.vessel_heave = params::at(j, "vessel.heave").get<std::string>() == "heave" ? VesselHeave::Heave : VesselHeave::Accel;
@@ -110,6 +117,11 @@ SpectralConfig spectral_config_from_json(const Json& j) {
     c.reference_dir_deg = j.at("reference_dir_deg").get<double>();
   }
   return c;
+}
+
+double resolved_max_gap_s(const SpectralConfig& config, double rate_hz) {
+  if (config.max_gap_s > 0) return config.max_gap_s;
+  return std::max(kMaxGapFloorS, kMaxGapSteps / rate_hz);
 }
 
 }  // namespace wavedir::spectral

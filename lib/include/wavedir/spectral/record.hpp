@@ -24,6 +24,7 @@ struct Piece {
 struct Record {
   Mode mode = Mode::Buoy;
   double rate_hz = 0.0;  // of the uniform grid: 1 / the median time step of the log
+  double max_gap_s = 0.0;  // the longest step bridged: resolved_max_gap_s of the config and rate_hz
   std::vector<Piece> pieces;
   long rows = 0;             // rows read
   long rows_unused = 0;      // rows with a missing value, outside a transect or alone between gaps
@@ -34,7 +35,7 @@ struct Record {
 // Rows of a log (named columns, values in canonical units) to a record. Requires the columns of
 // the mode (DataError naming the first missing one); a `transect` column (vessel mode) cuts the
 // record at its changes and drops rows with transect < 0; a `piece` column cuts it too. Steps
-// longer than max_gap_s break it; shorter ones are linearly interpolated onto the grid.
+// longer than resolved_max_gap_s (of the config and the median step's rate) break it; shorter ones are linearly interpolated onto the grid.
 Record build_record(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows,
                     const SpectralConfig& config, const std::string& source = "log");
 

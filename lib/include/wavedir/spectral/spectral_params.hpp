@@ -21,7 +21,7 @@ struct SpectralConfig {
   double band_low_hz = 0.0, band_high_hz = 0.0;
   double min_hz = 0.04;      // resolved: the per-mode default when the key is null
   double max_hz = 0.0;       // 0: per mode (Nyquist for a buoy, 0.6 Hz for a vessel)
-  double max_gap_s = 1.0;
+  double max_gap_s = 0.0;    // 0 (the key null): relative to the record's rate, resolved_max_gap_s
   double bands_min_fraction = 0.1;
   double bands_min_confidence = 0.25;
   VesselHeave vessel_heave = VesselHeave::Accel;
@@ -37,6 +37,14 @@ constexpr double kVesselSegmentS = 16.0;
 constexpr double kVesselMaxHz = 0.6;
 constexpr double kBuoyMinHz = 0.04;
 constexpr double kVesselMinHz = 0.1;
+// The default record break: a step longer than 2.5 sample intervals (one dropped sample leaves
+// two), and never below 1 s (the gap a 40 Hz log has always been allowed).
+constexpr double kMaxGapSteps = 2.5;
+constexpr double kMaxGapFloorS = 1.0;
+
+// The longest time step a record bridges by interpolation: spectral.max_gap_s when given, else
+// max(kMaxGapFloorS, kMaxGapSteps / rate_hz).
+double resolved_max_gap_s(const SpectralConfig& config, double rate_hz);
 
 const params::Section& spectral_section();
 // From a resolved `spectral` section. ConfigError naming the key for inconsistent values
