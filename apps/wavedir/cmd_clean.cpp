@@ -1,6 +1,7 @@
 // clean: the first stage of the data pipeline (docs/design.md §4).
 #include "commands.hpp"
 #include "common.hpp"
+#include "wavedir/io/format_params.hpp"
 #include "wavedir/data/clean.hpp"
 #include "wavedir/data/provenance.hpp"
 #include "wavedir/experiment/stage_runs.hpp"
@@ -13,7 +14,7 @@ void add_clean_command(CLI::App& app) {
     std::string input, format, out, report;
   };
   auto o = std::make_shared<Options>();
-  const Sections sections = {&data::clean_section()};
+  const Sections sections = {&data::clean_section(), &io::format_section()};
   auto* cmd = app.add_subcommand("clean", "drop bad rows and stationary periods, add sin/cos of the Euler angles");
   add_config_options(cmd, o->common, sections);
   cmd->add_option("--input,-i", o->input, "raw log: canonical CSV, or an export read through --format")

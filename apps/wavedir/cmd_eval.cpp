@@ -1,6 +1,7 @@
 // eval: a checkpoint scored on windows or raw logs (docs/design.md §8).
 #include "commands.hpp"
 #include "common.hpp"
+#include "wavedir/io/format_params.hpp"
 #include "wavedir/experiment/eval_run.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 
@@ -15,7 +16,7 @@ void add_eval_command(CLI::App& app) {
     bool causal = false;
   };
   auto o = std::make_shared<Options>();
-  const Sections sections = {&metrics::eval_section()};
+  const Sections sections = {&metrics::eval_section(), &io::format_section()};
   auto* cmd = app.add_subcommand("eval", "evaluate a model on a window file or on raw/cleaned logs");
   add_config_options(cmd, o->common, sections);
   cmd->add_option("--model,-m", o->model, "checkpoint written by `wavedir train`")->required()->check(CLI::ExistingFile);

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "wavedir/io/format_params.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/experiment/predict_run.hpp"
 #include "wavedir/io/atomic_file.hpp"
@@ -22,7 +23,7 @@ void add_predict_command(CLI::App& app) {
     std::string model, input = "-", format, out, report;
   };
   auto o = std::make_shared<Options>();
-  const Sections sections = {&metrics::eval_section()};
+  const Sections sections = {&metrics::eval_section(), &io::format_section()};
   auto* cmd = app.add_subcommand("predict", "stream estimates from a log or standard input, one line per row");
   add_config_options(cmd, o->common, sections);
   cmd->add_option("--model,-m", o->model, "checkpoint written by `wavedir train`")->required()->check(CLI::ExistingFile);
@@ -65,7 +66,8 @@ void add_predict_command(CLI::App& app) {
       line = std::make_unique<experiment::PredictionLine>(position_columns);
     };
     const auto stats = experiment::stream_predictions(
-        o->model, o->input, o->format, pc, [&](const train::Estimate& e) { write(line->format(e)); }, start);
+        o->model, o->input, o->format, pc, [&](const train::Estimate& e) { write(line->format(e)); }, start,
+        io::format_overrides_from_config(config));
     if (file) file->commit();
     spdlog::info("predict: {} lines, {} estimates ({} steady), {} resets", stats.lines, stats.estimates, stats.steady,
                  stats.resets);

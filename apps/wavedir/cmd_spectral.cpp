@@ -1,6 +1,7 @@
 // spectral: the training-free first-order cross-spectral estimate (docs/spectral.md).
 #include "commands.hpp"
 #include "common.hpp"
+#include "wavedir/io/format_params.hpp"
 #include "wavedir/experiment/spectral_run.hpp"
 #include "wavedir/spectral/spectral_params.hpp"
 
@@ -12,7 +13,7 @@ void add_spectral_command(CLI::App& app) {
     std::string input, format, out, series, spectrum;
   };
   auto o = std::make_shared<Options>();
-  const Sections sections = {&spectral::spectral_section()};
+  const Sections sections = {&spectral::spectral_section(), &io::format_section()};
   auto* cmd = app.add_subcommand("spectral", "training-free wave direction from the cross-spectra of heave and slopes or displacements");
   add_config_options(cmd, o->common, sections);
   add_param_alias(cmd, o->common, "--mode", "spectral.mode");

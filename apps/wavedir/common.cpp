@@ -8,6 +8,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/experiment/sections.hpp"
+#include "wavedir/io/format_params.hpp"
 
 namespace wavedir::app {
 namespace {
@@ -55,6 +56,10 @@ nlohmann::json resolve_config(const Sections& sections, const CommonOptions& opt
   const nlohmann::json resolved = params::resolve_overrides(experiment::all_sections(), options.config, overrides);
   nlohmann::json out = nlohmann::json::object();
   for (const auto* s : sections) out[s->name] = resolved[s->name];
+  // The `format` section only overrides: without an override it stays out of the config and
+  // the report (docs/formats.md), which are then those of a run before the section existed.
+  if (out.contains(io::format_section().name) && !io::format_overrides_from_config(out).any())
+    out.erase(io::format_section().name);
   return out;
 }
 

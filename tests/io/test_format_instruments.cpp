@@ -244,6 +244,11 @@ TEST_CASE("constant columns and yaw_offset_deg: a moored hull's zero speed, a si
   const auto wrap_format = dir.write("g.json", R"({"yaw_offset_deg": 20, "sources": [{"file": "w.csv", "time": {"column": "t"},
     "columns": [{"source": "yaw", "canonical": "yaw"}]}]})");
   CHECK(read_all(*wavedir::io::open_log(wrap, wrap_format))[0][1] == Approx(-170.0 * M_PI / 180).margin(1e-12));
+  // The run's format.yaw_offset_deg replaces the file's 20 deg: 170 + 12.5 = 182.5 = -177.5 deg.
+  wavedir::io::FormatOverrides site;
+  site.yaw_offset_deg = 12.5;
+  CHECK(read_all(*wavedir::io::open_log(wrap, wrap_format, site))[0][1] == Approx(-177.5 * M_PI / 180).margin(1e-12));
+  REQUIRE_THROWS_WITH(wavedir::io::open_log(wrap, "", site), Catch::Contains("format.yaw_offset_deg") && Catch::Contains("--format"));
 
   const std::string source = R"("sources": [{"file": "a", "columns": [{"source": "yaw", "canonical": "yaw"}]}])";
   CHECK(config_error_of(dir, R"({"constants": {"north_vell": 0}, )" + source + "}") ==

@@ -45,7 +45,8 @@ std::string drop_rule_hint(const std::string& reason) {
   if (reason == "time_order") return "the time does not advance (a bad timestamp, or a log that is not in time order)";
   if (reason == "spike") return "the spike test (clean.spike.threshold, clean.spike.half_window, clean.spike.min_scale)";
   return "the vehicle is stationary (mean speed below clean.stationary.speed_mps for clean.stationary.min_duration_s); "
-         "for a moored or drifting platform, keep every row with --set clean.stationary.speed_mps=0";
+         "for a moored or drifting platform, clean with --config configs/clean/moored.json (stationary detection off, "
+         "or --set clean.stationary.speed_mps=0)";
 }
 
 int index_of(const std::vector<std::string>& cols, const std::string& name) {
@@ -403,8 +404,8 @@ class Cleaner {
 }  // namespace
 
 CleanResult clean_log(const std::string& input, const std::string& format_path, const std::string& output,
-                      const CleanConfig& config) {
-  auto reader = io::open_log(input, format_path);
+                      const CleanConfig& config, const io::FormatOverrides& format_overrides) {
+  auto reader = io::open_log(input, format_path, format_overrides);
   Cleaner cleaner(*reader, output, config);
   return cleaner.run();
 }

@@ -151,7 +151,7 @@ BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& s, const Trai
 
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
                                  const models::CheckpointMeta& meta, const std::string& model,
-                                 const std::optional<double>& reference_dir_deg) {
+                                 const std::optional<double>& reference_dir_deg, const io::FormatOverrides& format_overrides) {
   const auto clean_cfg = data::clean_config_from_json(params::with_defaults(data::clean_section(), required_section(meta, "clean_config", model)));
   const auto seg_cfg = data::segment_config_from_json(params::with_defaults(data::segment_section(), required_section(meta, "segment_config", model)));
   const auto& win_json = required_section(meta, "window_config", model);
@@ -176,7 +176,7 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
   for (std::size_t k = 0; k < logs.size(); ++k) {
     const std::string clean = (scratch.path / ("clean_" + std::to_string(k) + ".csv")).string();
     const std::string seg = (scratch.path / ("seg_" + std::to_string(k) + ".csv")).string();
-    data::clean_log(logs[k], format_path, clean, clean_cfg);
+    data::clean_log(logs[k], format_path, clean, clean_cfg, format_overrides);
     const auto segmented_rows = data::segment_log(clean, "", seg, seg_cfg).rows_out;
     // Name the log, not the scratch file the windowing would name ("cannot estimate the rate").
     if (segmented_rows < 2)
@@ -204,7 +204,7 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
 }
 
 EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
-                 const metrics::EvalConfig& config) {
+                 const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
   auto ckpt = models::load_checkpoint(model_path);
   const auto& meta = ckpt.meta;
   const auto& features = required(meta.feature_names, "feature_names", model_path);
@@ -241,7 +241,7 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
                    data[0]);
     }
   } else {
-    set = windows_for_logs(data, format_path, meta, model_path, config.reference_dir_deg);
+    set = windows_for_logs(data, format_path, meta, model_path, config.reference_dir_deg, format_overrides);
     for (std::size_t k = 0; k < data.size(); ++k)
       run.inputs.push_back({data[k], set.info["sources"][k]["rows"].get<std::int64_t>()});
   }
@@ -271,8 +271,9 @@ EvalCommandResult run_eval_command(const std::string& model_path, const std::vec
   const auto eval_config = metrics::eval_config_from_json(config.at("eval"));
   if (causal && data.size() == 1 && fs::path(data[0]).extension() == ".safetensors")
     throw ConfigError("--causal scores raw logs as predict streams them, not a window file: give logs with --data");
-  const auto run = causal ? run_eval_causal(model_path, data, format_path, eval_config)
-                          : run_eval(model_path, data, format_path, eval_config);
+  const auto overrides = io::format_overrides_from_config(config);
+  const auto run = causal ? run_eval_causal(model_path, data, format_path, eval_config, overrides)
+                          : run_eval(model_path, data, format_path, eval_config, overrides);
   if (!outputs.predictions.empty()) metrics::write_predictions_csv(outputs.predictions, run.samples, run.evaluation);
   EvalCommandResult out;
   auto& report = out.report;

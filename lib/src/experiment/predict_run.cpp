@@ -26,7 +26,8 @@ nlohmann::json StreamStats::to_json() const {
 
 StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
-                               const ColumnsSink& start) {
+                               const ColumnsSink& start, const io::FormatOverrides& format_overrides) {
+  io::require_format_file(format_overrides, input, format_path);
   auto checkpoint = models::load_checkpoint(model_path);
   StreamStats stats;
   const std::string name = input == "-" ? "<stdin>" : input;
@@ -61,7 +62,7 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
     }
     finish(predictor);
   } else {
-    auto reader = io::open_log(input, format_path);
+    auto reader = io::open_log(input, format_path, format_overrides);
     train::Predictor predictor(std::move(checkpoint), reader->columns(), model_path, named);
     predictor.set_reset_handler(warn);
     if (start) start(predictor.position_columns());
@@ -126,7 +127,7 @@ const std::string& PredictionLine::format(const train::Estimate& e) {
 }
 
 EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
-                        const metrics::EvalConfig& config) {
+                        const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
   const auto meta = models::load_checkpoint(model_path).meta;
   train::PredictorConfig pc;
   pc.smooth_s = config.smooth_s;
@@ -159,7 +160,7 @@ EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::st
       north_m.push_back(e.north_m);
       east_m.push_back(e.east_m);
       max_run = std::max(max_run, e.run);
-    });
+    }, {}, format_overrides);
     run_base += max_run + 1;
     estimates += stats.estimates;
     run.inputs.push_back({logs[k], stats.lines});

@@ -5,6 +5,7 @@
 #include "wavedir/data/window.hpp"
 #include "wavedir/experiment/compare_params.hpp"
 #include "wavedir/experiment/sweep_params.hpp"
+#include "wavedir/io/format_params.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/sim/sim_params.hpp"
 #include "wavedir/spectral/spectral_params.hpp"
@@ -14,7 +15,7 @@ namespace wavedir::experiment {
 
 std::vector<const params::Section*> all_sections() {
   return {&sim::simulate_section(), &data::clean_section(), &data::segment_section(), &data::window_section(), &train::train_section(), &metrics::eval_section(),
-          &compare_section(), &sweep_section(), &spectral::spectral_section()};
+          &compare_section(), &sweep_section(), &spectral::spectral_section(), &io::format_section()};
 }
 
 }  // namespace wavedir::experiment

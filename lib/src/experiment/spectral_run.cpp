@@ -52,7 +52,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
   SpectralCommandResult result;
   io::Report& report = result.report;
   report.set_config(config);
-  const auto record = spectral::load_record(input, format_path, c);
+  const auto record = spectral::load_record(input, format_path, c, io::format_overrides_from_config(config));
   report.add_input(input, record.rows);
   if (!format_path.empty()) report.add_input(format_path);
   result.analysis = spectral::analyse(record, c);

@@ -61,7 +61,7 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   // Hashed before the output is committed (the hash checks for Ctrl-C): an interrupt at any
   // point before the commit leaves no output.
   const auto input_index = report.add_input(input);
-  const auto result = data::clean_log(input, format_path, output, clean);
+  const auto result = data::clean_log(input, format_path, output, clean, io::format_overrides_from_config(config));
   // Beside the log, how it was cleaned: segment, window and train carry it on to the checkpoint.
   data::write_provenance(output, {{"clean", config["clean"]}});
   report.set_config(config);

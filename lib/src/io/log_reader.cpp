@@ -30,9 +30,12 @@ class CanonicalLogReader : public LogReader {
 
 }  // namespace
 
-std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path) {
+std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path, const FormatOverrides& overrides) {
+  require_format_file(overrides, input, format_path);
   if (format_path.empty()) return std::make_unique<CanonicalLogReader>(input);
-  return detail::open_format_log(input, load_format(format_path));
+  LogFormat format = load_format(format_path);
+  if (overrides.yaw_offset_deg) format.yaw_offset_deg = *overrides.yaw_offset_deg;
+  return detail::open_format_log(input, format);
 }
 
 std::unique_ptr<LogReader> open_log(const std::string& input, const LogFormat& format) { return detail::open_format_log(input, format); }

@@ -151,8 +151,9 @@ Record build_record(const std::vector<std::string>& columns, const std::vector<s
   return record;
 }
 
-Record load_record(const std::string& input, const std::string& format_path, const SpectralConfig& config) {
-  auto reader = io::open_log(input, format_path);
+Record load_record(const std::string& input, const std::string& format_path, const SpectralConfig& config,
+                   const io::FormatOverrides& format_overrides) {
+  auto reader = io::open_log(input, format_path, format_overrides);
   std::vector<std::vector<double>> rows;
   std::vector<double> row;
   while (reader->next(row)) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/core/params.hpp"
+#include "wavedir/io/format_params.hpp"
 
 namespace wavedir::data {
 
@@ -43,9 +44,10 @@ struct CleanResult {
   nlohmann::json to_json() const;
 };
 
-// Reads `input` (canonical CSV, or through `format_path`), writes the cleaned CSV to `output`
-// atomically. DataError on bad input (nothing is written).
+// Reads `input` (canonical CSV, or through `format_path` with `format_overrides` in place of
+// its values), writes the cleaned CSV to `output` atomically. DataError on bad input (nothing
+// is written).
 CleanResult clean_log(const std::string& input, const std::string& format_path, const std::string& output,
-                      const CleanConfig& config);
+                      const CleanConfig& config, const io::FormatOverrides& format_overrides = {});
 
 }  // namespace wavedir::data

@@ -11,6 +11,7 @@
 
 #include "wavedir/data/window_set.hpp"
 #include "wavedir/experiment/train_run.hpp"
+#include "wavedir/io/format_params.hpp"
 #include "wavedir/io/report.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/metrics.hpp"
@@ -28,8 +29,9 @@ struct EvalRun {
 
 // `data`: one .safetensors window file, or one or more logs (CSV, or exports read through
 // `format_path`). A log whose rate differs from the checkpoint's by more than 2 % is refused.
+// `format_overrides` replace the format file's values (the config's `format` section).
 EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
-                 const metrics::EvalConfig& config);
+                 const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides = {});
 
 // `wavedir eval`: where its outputs go (predictions optional: "" = not written).
 struct EvalOutputs {
@@ -65,6 +67,7 @@ BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& samples, cons
 // `model` (the checkpoint's path) when its metadata lacks what that needs.
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
                                  const models::CheckpointMeta& checkpoint_meta, const std::string& model,
-                                 const std::optional<double>& reference_dir_deg);
+                                 const std::optional<double>& reference_dir_deg,
+                                 const io::FormatOverrides& format_overrides = {});
 
 }  // namespace wavedir::experiment

@@ -35,10 +35,10 @@ using ColumnsSink = std::function<void(const std::vector<std::string>& position_
 // from the checkpoint at `model_path`; `sink` gets each estimate as its row arrives, and every
 // reset is logged as one warning. A garbled line never stops the stream. `start`, when given,
 // is called once with the Predictor's position_columns() as soon as the input's header is
-// read, before any estimate.
+// read, before any estimate. `format_overrides` replace the format file's values.
 StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
-                               const ColumnsSink& start = {});
+                               const ColumnsSink& start = {}, const io::FormatOverrides& format_overrides = {});
 
 // The predictions header: metrics::prediction_columns(), `position_columns` (lat, lon or
 // north_m, east_m: train::Predictor::position_columns()), then "steady".
@@ -65,6 +65,6 @@ class PredictionLine {
 // when every log has a fix, else north_m, east_m (each log's from its first accepted row). Truth: the log's wave_dir_deg, else
 // config.reference_dir_deg (ConfigError when neither). DataError when nothing is steady.
 EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
-                        const metrics::EvalConfig& config);
+                        const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides = {});
 
 }  // namespace wavedir::experiment

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "wavedir/io/format_params.hpp"
+
 namespace wavedir::io {
 
 class LogReader {
@@ -31,8 +33,10 @@ class LogReader {
 // Opens `input`: a canonical CSV when `format_path` is empty, else an export described by the
 // format file (for multi-file formats `input` is the folder that holds the source files).
 // Errors are DataError (bad data, naming file:line:column) or ConfigError (bad format file,
-// naming the file and the JSON key).
-std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path = "");
+// naming the file and the JSON key). `overrides` replace the format file's values (the config's
+// `format` section); given with no format file they are a ConfigError naming the key.
+std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path = "",
+                                    const FormatOverrides& overrides = {});
 
 struct LogFormat;
 // The same with a format already loaded (load_format) and possibly adjusted by the caller.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "wavedir/io/format_params.hpp"
 #include "wavedir/spectral/spectral_params.hpp"
 
 namespace wavedir::spectral {
@@ -39,7 +40,9 @@ struct Record {
 Record build_record(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows,
                     const SpectralConfig& config, const std::string& source = "log");
 
-// Reads `input` (a canonical CSV, or an export through `format_path`) and builds its record.
-Record load_record(const std::string& input, const std::string& format_path, const SpectralConfig& config);
+// Reads `input` (a canonical CSV, or an export through `format_path` with `format_overrides` in
+// place of its values) and builds its record.
+Record load_record(const std::string& input, const std::string& format_path, const SpectralConfig& config,
+                   const io::FormatOverrides& format_overrides = {});
 
 }  // namespace wavedir::spectral
