@@ -186,6 +186,7 @@ TEST_CASE("a clean that keeps nothing, or less than min_kept_share, fails naming
   CHECK_THROWS_WITH(clean_log(raw, "", dir.file("clean.csv"), c),
                     Catch::Contains(raw + ": clean kept 0 of 481 rows (0.0 %); ") &&
                         Catch::Contains("were dropped as stationary") &&
+                        Catch::Contains("--config configs/clean/moored.json") &&
                         Catch::Contains("--set clean.stationary.speed_mps=0"));
   CHECK_FALSE(test::file_exists(dir.file("clean.csv")));
   // The same log keeps 421 of 481 rows (87.5 %); a share above that is an error too.
