@@ -52,7 +52,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
   SpectralCommandResult result;
   io::Report& report = result.report;
   report.set_config(config);
-  const auto record = spectral::load_record(input, format_path, c);
+  const auto record = spectral::load_record(input, format_path, c, io::format_overrides_from_config(config));
   report.add_input(input, record.rows);
   if (!format_path.empty()) report.add_input(format_path);
   result.analysis = spectral::analyse(record, c);
@@ -67,7 +67,7 @@ SpectralCommandResult run_spectral_command(const nlohmann::json& config, const s
                        {"segmented", record.segmented}};
   results["parameters"] = {{"segment_s", c.segment_s}, {"window_s", c.window_s > 0 ? nlohmann::json(c.window_s) : nlohmann::json()},
                            {"step_s", c.window_s > 0 ? nlohmann::json(c.step_s) : nlohmann::json()},
-                           {"overlap", 0.5}, {"window_function", "hann"}};
+                           {"overlap", 0.5}, {"window_function", "hann"}, {"max_gap_s", record.max_gap_s}};
   if (record.segmented) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& [id, e] : a.transects) {

@@ -58,7 +58,7 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   check_not_an_input(output, {input});
   io::Report report("clean");
   const auto start = std::chrono::steady_clock::now();
-  const auto result = data::clean_log(input, format_path, output, clean);
+  const auto result = data::clean_log(input, format_path, output, clean, io::format_overrides_from_config(config));
   // Hashed once the log has been read, so that a file that is no log (a sparse gigabyte) is
   // refused by its first block instead of hashed whole first. The output is still staged in
   // the command's transaction: an interrupt while hashing leaves none.
