@@ -187,7 +187,6 @@ TEST_CASE("a peak at the edge of the search is flagged, and vessel mode at rest 
 // (minus the same sea's estimate at rest, which removes each realization's own error) and the
 // spread, averaged over four realizations; printed (WARN) and bounded.
 TEST_CASE("the bias per relative sector at 1.5 m/s (prints the table of docs/spectral.md)", "[spectral][slow][sectors]") {
-  const auto c = vessel_defaults();
   for (double rel : {0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0, -30.0, -60.0, -90.0, -120.0, -150.0}) {
     double bias = 0.0, spread = 0.0, rest_spread = 0.0;
     for (std::uint64_t seed : kSeeds) {
