@@ -31,7 +31,8 @@ struct Case {
   std::string zero_message, sparse_message;  // a fragment of stderr for /dev/zero, for the sparse file
 };
 
-void check_fails_fast(const Case& c, const std::string& bad, const std::string& message, const TempDir& logs) {
+void check_fails_fast(const Case& c, const std::string& bad, const std::string& message, const TempDir& logs,
+                      long max_rss_kib = kMaxRssKib) {
   std::vector<std::string> args = {"--log-level", "error"};
   for (const auto& a : c.args) args.push_back(a == "BAD" ? bad : a);
   INFO(c.what << " = " << bad);
@@ -44,7 +45,7 @@ void check_fails_fast(const Case& c, const std::string& bad, const std::string& 
   CHECK_THAT(err, Catch::Contains(bad) && Catch::Contains(message));
   CHECK(err.find("internal error") == std::string::npos);
   CHECK(end.seconds < kMaxSeconds);
-  CHECK(end.max_rss_kib < kMaxRssKib);
+  CHECK(end.max_rss_kib < max_rss_kib);
   CHECK(wavedir::test::read_text(logs.file("out.txt")).empty());
 }
 
@@ -118,7 +119,9 @@ TEST_CASE("/dev/zero, a sparse gigabyte and a file with no line break as a log f
   for (const auto& c : cases) {
     check_fails_fast(c, "/dev/zero", c.zero_message, logs);
     check_fails_fast(c, sparse, c.sparse_message, logs);
-    check_fails_fast(c, unbroken, "a line longer than 16 MiB", logs);
+    // The line is read up to its bound (16 MiB, held twice while the buffer doubles; more under
+    // ASan's shadow memory), never further: bounded by the line bound, not by the file.
+    check_fails_fast(c, unbroken, "a line longer than 16 MiB", logs, 4 * kMaxRssKib);
   }
   CHECK_FALSE(wavedir::test::file_exists(out));
   CHECK_FALSE(wavedir::test::file_exists(report));
