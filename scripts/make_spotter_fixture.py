@@ -7,10 +7,11 @@ the propagation (towards = from + 180) is -A sin(phase) where the elevation is A
 phase = eps - w t (docs/spectral.md). Deterministic (seeded). Run: /usr/bin/python3 scripts/make_spotter_fixture.py
 """
 import datetime
-import math
 import os
 
 import numpy as np
+
+from make_buoy_fixtures import sea
 
 RATE_HZ = 2.5
 DURATION_S = 640.0
@@ -24,20 +25,7 @@ SEAS = [  # (peak Hz, from deg, Hs m)
 def main():
     rng = np.random.default_rng(2023)
     t = np.arange(int(DURATION_S * RATE_HZ)) / RATE_HZ
-    z = np.zeros_like(t)
-    north = np.zeros_like(t)
-    east = np.zeros_like(t)
-    n = 40
-    for f0, from_deg, hs in SEAS:
-        amplitude = hs / 4.0 * math.sqrt(2.0 / n)
-        towards = math.radians(from_deg + 180.0)
-        for i in range(n):
-            f = f0 - 0.015 + 0.03 * (i + rng.uniform()) / n
-            phase = 2 * math.pi * rng.uniform() - 2 * math.pi * f * t
-            along = -amplitude * np.sin(phase)
-            z += amplitude * np.cos(phase)
-            north += along * math.cos(towards)
-            east += along * math.sin(towards)
+    z, north, east = sea(rng, t, SEAS)  # the buoy fixtures' linear sea, the same draws
     out = os.path.join(os.path.dirname(__file__), "..", "tests", "fixtures", "spotter", "displacement.csv")
     with open(out, "w") as f:
         f.write("# year,month,day,hour,min,sec,msec, x (m), y(m), z(m)\n")

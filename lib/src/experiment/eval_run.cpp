@@ -14,6 +14,7 @@
 #include "wavedir/data/provenance.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/segment.hpp"
+#include "wavedir/data/stream_rate.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/io/csv.hpp"
 #include "wavedir/io/output_plan.hpp"
@@ -196,7 +197,7 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
   }
   auto result = data::make_windows(segmented, win);
   const double rate = required(meta.rate_hz, "rate_hz", model);
-  if (std::abs(result.train.rate_hz - rate) > 0.02 * rate)
+  if (std::abs(result.train.rate_hz - rate) > data::kRateTolerance * rate)
     throw DataError(logs[0] + ": the log's rate " + std::to_string(result.train.rate_hz) + " Hz differs from the model's " +
                     std::to_string(rate) + " Hz; resample the log or train at its rate");
   for (std::size_t k = 0; k < logs.size(); ++k) result.train.info["sources"][k]["path"] = logs[k];

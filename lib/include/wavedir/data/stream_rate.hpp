@@ -10,11 +10,15 @@
 
 namespace wavedir::data {
 
+// How far a log's rate may be from a model's, relative: eval (a whole log's median step) and
+// predict (the stream's first steps) judge by this one figure.
+inline constexpr double kRateTolerance = 0.02;
+
 class StreamRateCheck {
  public:
   // `expected_hz` > 0; a measured rate more than `tolerance` (relative) away is wrong.
   // `steps` time steps are collected before the one judgement.
-  explicit StreamRateCheck(double expected_hz, double tolerance = 0.02, std::size_t steps = 64);
+  explicit StreamRateCheck(double expected_hz, double tolerance = kRateTolerance, std::size_t steps = 64);
 
   // One more time step between rows that advance (dt > 0, finite). Returns the message, once,
   // when the steps collected so far say the rate is wrong: "the stream's rate is 10.00 Hz
