@@ -261,3 +261,23 @@ TEST_CASE("simulate refuses vehicle settings its integrator step cannot resolve:
   CHECK(r.out.empty());
   CHECK_FALSE(wavedir::test::file_exists(dir.file("sim")));
 }
+
+TEST_CASE("check reports a rule across keys before any work, naming the file or --set and the key", "[e2e][cli]") {
+  // A step without a window: each key is valid alone, the pair is not.
+  auto r = run_wavedir("check --set spectral.step_s=10");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--set: /spectral/step_s: given without spectral.window_s"));
+  wavedir::test::TempDir dir;
+  const std::string cfg = dir.file("cfg.json");
+  std::ofstream(cfg) << R"({"simulate": {"faults": {"dropout_min_s": 2, "dropout_max_s": 1}},
+                            "spectral": {"window_s": 20, "segment_s": 16}})";
+  r = run_wavedir("check --config " + cfg);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains(cfg + ": /simulate/faults/dropout_max_s: smaller than dropout_min_s"));
+  CHECK_THAT(r.err, Catch::Contains(cfg + ": /spectral/window_s: "));
+  // A vehicle the integrator step cannot resolve is named by its key.
+  r = run_wavedir("check --set simulate.vehicle.thrust_time_constant_s=0.01 --set simulate.integrator_step_s=0.05");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/simulate/vehicle/thrust_time_constant_s"));
+  CHECK(run_wavedir("check --set spectral.window_s=64 --set spectral.segment_s=16 --set spectral.step_s=10").exit_code == 0);
+}

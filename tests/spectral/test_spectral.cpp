@@ -210,7 +210,7 @@ TEST_CASE("windows: at least two segments each, gaps break the record and window
   for (const auto& w : a.windows) CHECK(angle_error(w.estimate.band.dir_from_deg, 300.0) < 3.0);
   // A window shorter than two segments is a config error naming the key.
   REQUIRE_THROWS_WITH(spectral_config_from_json(params::with_defaults(spectral_section(), {{"window_s", 80}})),
-                      Catch::Contains("spectral.window_s"));
+                      Catch::Contains("/spectral/window_s"));
 }
 
 TEST_CASE("max_gap_s: by default relative to the sample rate, one dropped sample bridged at 1.28 Hz, 1 s at 40 Hz", "[spectral]") {
@@ -238,7 +238,7 @@ TEST_CASE("max_gap_s: by default relative to the sample rate, one dropped sample
   fast.erase(fast.begin() + 2001, fast.begin() + 2004);  // 42 / 40 = 1.05 s: broken
   CHECK(build_record(test::kBuoyColumns, fast, c).pieces.size() == 2);
   REQUIRE_THROWS_WITH(spectral_config_from_json(params::with_defaults(spectral_section(), {{"max_gap_s", 0.0}})),
-                      Catch::Contains("spectral.max_gap_s"));
+                      Catch::Contains("/spectral/max_gap_s"));
 }
 
 TEST_CASE("Doppler: encounter frequency, its inversion and the turning point", "[spectral]") {

@@ -168,15 +168,6 @@ void merge_into(Json& target, const Json& patch) {
   }
 }
 
-std::string format_problems(const std::vector<Problem>& problems) {
-  std::string out;
-  for (const auto& p : problems) {
-    if (!out.empty()) out += "\n";
-    out += (p.source.empty() ? "" : p.source + ": ") + (p.pointer.empty() ? "" : p.pointer + ": ") + p.message;
-  }
-  return out;
-}
-
 std::string default_text(const Param& p) {
   if (p.default_value.is_null()) return "(none)";
   return p.default_value.dump();
@@ -192,6 +183,24 @@ std::string range_text(const Param& p) {
 }
 
 }  // namespace
+
+std::string format_problems(const std::vector<Problem>& problems) {
+  std::string out;
+  for (const auto& p : problems) {
+    if (!out.empty()) out += "\n";
+    out += (p.source.empty() ? "" : p.source + ": ") + (p.pointer.empty() ? "" : p.pointer + ": ") + p.message;
+  }
+  return out;
+}
+
+std::string format_key_problems(const std::string& section, const std::vector<KeyProblem>& problems) {
+  std::string out;
+  for (const auto& p : problems) {
+    if (!out.empty()) out += "\n";
+    out += (p.key.empty() ? "/" + section : pointer_of(section, p.key)) + ": " + p.message;
+  }
+  return out;
+}
 
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
   return closest_name(word, candidates);
@@ -305,6 +314,14 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
     if (set_config.contains(s->name)) merge_into(given, set_config[s->name]);
     resolved[s->name] = with_defaults(*s, given);
   }
+  // Rules across parameters see the resolved sections: a combination of file and --set values.
+  const std::string combined_source = config_path.empty() ? "--set" : config_path;
+  for (const auto* s : sections) {
+    if (!s->cross_check) continue;
+    for (const auto& p : s->cross_check(resolved[s->name]))
+      problems.push_back({combined_source, p.key.empty() ? "/" + s->name : pointer_of(s->name, p.key), p.message});
+  }
+  if (!problems.empty()) throw ConfigError(format_problems(problems));
   return resolved;
 }
 

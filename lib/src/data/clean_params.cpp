@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/data/clean.hpp"
 #include "wavedir/data/schema.hpp"
 
@@ -10,18 +11,6 @@ namespace {
 
 using params::Json;
 using params::Type;
-
-Json default_bounds() {
-  // Sensor ranges of an SBG Ellipse (accelerometer +-16 g, gyroscope +-1000 deg/s), unit
-  // quaternion components, Euler angles in either (-pi, pi] or [0, 2 pi) for yaw.
-  return Json{{"accel_x", {-160.0, 160.0}},    {"accel_y", {-160.0, 160.0}},   {"accel_z", {-160.0, 160.0}},
-              {"gyro_x", {-17.5, 17.5}},       {"gyro_y", {-17.5, 17.5}},      {"gyro_z", {-17.5, 17.5}},
-              {"north_vel", {-30.0, 30.0}},    {"east_vel", {-30.0, 30.0}},    {"down_vel", {-30.0, 30.0}},
-              {"roll", {-3.1416, 3.1416}},     {"pitch", {-1.5708, 1.5708}},   {"yaw", {-6.2832, 6.2832}},
-              {"w_quat", {-1.001, 1.001}},     {"x_quat", {-1.001, 1.001}},    {"y_quat", {-1.001, 1.001}},
-              {"z_quat", {-1.001, 1.001}},     {"heave_period", {0.0, 100.0}}, {"heave_motion", {-50.0, 50.0}},
-              {"heave_accel", {-160.0, 160.0}}};
-}
 
 std::optional<std::string> check_bounds(const Json& v) {
   if (!v.is_object()) return "expected an object {column: [min, max]}";
@@ -48,53 +37,62 @@ std::optional<std::string> check_channels(const Json& v) {
 
 }  // namespace
 
-const params::Section& clean_section() {
-  static const params::Section s{
-      "clean",
-      "removes non-finite values, out-of-range values, spikes, time reversals and stationary periods",
-      {
-          {"bounds", Type::Json, default_bounds(), {}, {}, {},
-           "physical bounds {column: [min, max]}; rows outside are dropped (reason out_of_bounds). Entries given "
-           "replace the defaults for those columns; null removes a bound",
-           check_bounds},
-          {"spike.channels", Type::Json, Json{"accel_x", "accel_y", "accel_z", "gyro_x", "gyro_y", "gyro_z", "mag_x", "mag_y", "mag_z"}, {}, {},
-           {}, "channels tested for isolated spikes", check_channels},
-          {"spike.half_window", Type::Int, 5, 1.0, 200.0, {}, "rows on each side of the tested row in the median/MAD test", {}},
-          {"spike.threshold", Type::Number, 8.0, 1.0, 1e6, {},
-           "a value further than this many robust standard deviations (1.4826 MAD) from the local median is a spike", {}},
-          {"spike.min_scale", Type::Number, 1e-3, 0.0, {}, {},
-           "floor of the robust scale in channel units, so a flat signal does not make noise a spike", {}},
-          {"stationary.speed_mps", Type::Number, 0.2, 0.0, {}, {},
-           "speed (m/s) of the horizontal velocity averaged as a vector over stationary.window_s (the orbital motion cancels) below which the vehicle counts as stationary", {}},
-          {"stationary.window_s", Type::Number, 3.0, 0.0, 600.0, {},
-           "centred averaging window of the speed, s (orbital velocity makes the instantaneous speed oscillate)", {}},
-          {"stationary.min_duration_s", Type::Number, 5.0, 0.0, {}, {},
+const params::SectionBinder<CleanConfig>& clean_binder() {
+  static const auto* binder = [] {
+    auto* b = new params::SectionBinder<CleanConfig>(
+        "clean", "removes non-finite values, out-of-range values, spikes, time reversals and stationary periods");
+    // The bounds object merges over the defaults (a column given replaces its bound, null
+    // removes it), so it is read entry by entry.
+    params::Param bounds;
+    bounds.name = "bounds";
+    bounds.type = Type::Json;
+    bounds.default_value = Json(CleanConfig{}.bounds);
+    bounds.help =
+        "physical bounds {column: [min, max]}; rows outside are dropped (reason out_of_bounds). Entries given "
+        "replace the defaults for those columns; null removes a bound";
+    bounds.check = check_bounds;
+    b->add_custom(std::move(bounds), [](CleanConfig& c, const Json& j) {
+      c.bounds.clear();
+      for (auto it = j.begin(); it != j.end(); ++it)
+        if (!it.value().is_null()) c.bounds[it.key()] = {it.value()[0].get<double>(), it.value()[1].get<double>()};
+    });
+    b->add("spike.channels", "channels tested for isolated spikes", &CleanConfig::spike_channels).check(check_channels);
+    b->add("spike.half_window", "rows on each side of the tested row in the median/MAD test", &CleanConfig::spike_half_window)
+        .range(1, 200);
+    b->add("spike.threshold",
+           "a value further than this many robust standard deviations (1.4826 MAD) from the local median is a spike",
+           &CleanConfig::spike_threshold)
+        .range(1.0, 1e6);
+    b->add("spike.min_scale", "floor of the robust scale in channel units, so a flat signal does not make noise a spike",
+           &CleanConfig::spike_min_scale)
+        .at_least(0.0);
+    b->add("stationary.speed_mps",
+           "speed (m/s) of the horizontal velocity averaged as a vector over stationary.window_s (the orbital motion "
+           "cancels) below which the vehicle counts as stationary",
+           &CleanConfig::stationary_speed)
+        .at_least(0.0);
+    b->add("stationary.window_s",
+           "centred averaging window of the speed, s (orbital velocity makes the instantaneous speed oscillate)",
+           &CleanConfig::stationary_window_s)
+        .range(0.0, 600.0);
+    b->add("stationary.min_duration_s",
            "a slow period is dropped (reason stationary) only when it lasts at least this long, s. Its rows wait for "
-           "the decision in at most 4 MiB of memory, the rest in a temporary file beside the output", {}},
-          {"gap_s", Type::Number, 0.5, 0.0, {}, {}, "a time step larger than this, s, starts a new piece", {}},
-          {"min_kept_share", Type::Number, 0.05, 0.0, 1.0, {},
+           "the decision in at most 4 MiB of memory, the rest in a temporary file beside the output",
+           &CleanConfig::stationary_min_duration_s)
+        .at_least(0.0);
+    b->add("gap_s", "a time step larger than this, s, starts a new piece", &CleanConfig::gap_s).at_least(0.0);
+    b->add("min_kept_share",
            "clean fails (exit 1, naming the rule that dropped the most rows) when it keeps less than this share of "
-           "the input rows, and always when it keeps none; 0: only when it keeps none", {}},
-      }};
-  return s;
+           "the input rows, and always when it keeps none; 0: only when it keeps none",
+           &CleanConfig::min_kept_share)
+        .range(0.0, 1.0);
+    return b;
+  }();
+  return *binder;
 }
 
-CleanConfig clean_config_from_json(const Json& j) {
-  CleanConfig c;
-  for (auto it = j.at("bounds").begin(); it != j.at("bounds").end(); ++it) {
-    if (it.value().is_null()) continue;
-    c.bounds[it.key()] = {it.value()[0].get<double>(), it.value()[1].get<double>()};
-  }
-  c.spike_channels = params::at(j, "spike.channels").get<std::vector<std::string>>();
-  c.spike_half_window = params::at(j, "spike.half_window").get<int>();
-  c.spike_threshold = params::at(j, "spike.threshold").get<double>();
-  c.spike_min_scale = params::at(j, "spike.min_scale").get<double>();
-  c.stationary_speed = params::at(j, "stationary.speed_mps").get<double>();
-  c.stationary_window_s = params::at(j, "stationary.window_s").get<double>();
-  c.stationary_min_duration_s = params::at(j, "stationary.min_duration_s").get<double>();
-  c.gap_s = params::at(j, "gap_s").get<double>();
-  c.min_kept_share = params::at(j, "min_kept_share").get<double>();
-  return c;
-}
+const params::Section& clean_section() { return clean_binder().section(); }
+
+CleanConfig clean_config_from_json(const Json& j) { return clean_binder().read(j); }
 
 }  // namespace wavedir::data

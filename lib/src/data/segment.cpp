@@ -8,6 +8,7 @@
 #include "wavedir/core/json_text.hpp"
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/io/csv.hpp"
 
@@ -16,30 +17,24 @@ namespace wavedir::data {
 using params::Json;
 using params::Type;
 
-const params::Section& segment_section() {
-  static const params::Section s{
-      "segment",
-      "finds transects: straight runs at a steady heading and speed",
-      {
-          {"speed_mps", Type::Number, 0.3, 0.0, {}, {}, "a transect moves faster than this, m/s (trailing average)", {}},
-          {"speed_window_s", Type::Number, 2.0, 0.0, 600.0, {}, "trailing averaging window of the speed, s", {}},
-          {"heading_tolerance_deg", Type::Number, 15.0, 0.0, 180.0, {},
-           "the yaw stays within this of the circular mean of the run so far, deg", {}},
-          {"min_duration_s", Type::Number, 8.0, 0.0, {}, {}, "shorter runs are not transects, s", {}},
-          {"gap_s", Type::Number, 0.5, 0.0, {}, {}, "a larger time step ends a transect, s", {}},
-      }};
-  return s;
+const params::SectionBinder<SegmentConfig>& segment_binder() {
+  static const auto* binder = [] {
+    auto* b = new params::SectionBinder<SegmentConfig>("segment", "finds transects: straight runs at a steady heading and speed");
+    b->add("speed_mps", "a transect moves faster than this, m/s (trailing average)", &SegmentConfig::speed_mps).at_least(0.0);
+    b->add("speed_window_s", "trailing averaging window of the speed, s", &SegmentConfig::speed_window_s).range(0.0, 600.0);
+    b->add("heading_tolerance_deg", "the yaw stays within this of the circular mean of the run so far, deg",
+           &SegmentConfig::heading_tolerance_deg)
+        .range(0.0, 180.0);
+    b->add("min_duration_s", "shorter runs are not transects, s", &SegmentConfig::min_duration_s).at_least(0.0);
+    b->add("gap_s", "a larger time step ends a transect, s", &SegmentConfig::gap_s).at_least(0.0);
+    return b;
+  }();
+  return *binder;
 }
 
-SegmentConfig segment_config_from_json(const Json& j) {
-  SegmentConfig c;
-  c.speed_mps = j.at("speed_mps").get<double>();
-  c.speed_window_s = j.at("speed_window_s").get<double>();
-  c.heading_tolerance_deg = j.at("heading_tolerance_deg").get<double>();
-  c.min_duration_s = j.at("min_duration_s").get<double>();
-  c.gap_s = j.at("gap_s").get<double>();
-  return c;
-}
+const params::Section& segment_section() { return segment_binder().section(); }
+
+SegmentConfig segment_config_from_json(const Json& j) { return segment_binder().read(j); }
 
 nlohmann::json SegmentResult::to_json() const {
   Json j;

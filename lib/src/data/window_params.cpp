@@ -1,6 +1,7 @@
 // The `window` section: each parameter declared once (docs/design.md §2, §5).
 #include <algorithm>
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/window.hpp"
 
@@ -35,55 +36,51 @@ std::optional<std::string> check_trajectories(const Json& v) {
 
 }  // namespace
 
-const params::Section& window_section() {
-  static const params::Section s{
-      "window",
-      "cuts segmented logs into windows, labels them, splits and standardizes",
-      {
-          {"n", Type::Int, 10, 2.0, 100000.0, {},
-           "rows per window: the first n-1 are the model's input, the n-th row's relative direction is the target", {}},
-          {"stride", Type::Int, 1, 1.0, {}, {}, "rows between the starts of consecutive windows", {}},
-          {"features", Type::Json, "paper", {}, {}, {},
+const params::SectionBinder<WindowConfig>& window_binder() {
+  static const auto* binder = [] {
+    auto* b = new params::SectionBinder<WindowConfig>(
+        "window", "cuts segmented logs into windows, labels them, splits and standardizes");
+    b->add("n", "rows per window: the first n-1 are the model's input, the n-th row's relative direction is the target",
+           &WindowConfig::n)
+        .range(2, 100000);
+    b->add("stride", "rows between the starts of consecutive windows", &WindowConfig::stride).at_least(1);
+    b->add("features",
            "\"paper\" (Table I, 26 features), \"body\" (heading-free: no yaw, magnetometer, quaternion or north/east "
            "velocity; adds speed) or a list of names",
-           check_features_param},
-          {"wave_dir_deg", Type::Json, "column", {}, {}, {},
+           &WindowConfig::features)
+        .check(check_features_param);
+    b->add("wave_dir_deg",
            "direction the waves come from, deg: one number, one per input, or \"column\" for the wave_dir_deg column",
-           check_wave_dir},
-          {"standardize", Type::String, "train", {}, {}, {"train", "per_split"},
+           &WindowConfig::wave_dir_deg)
+        .check(check_wave_dir);
+    b->add("standardize",
            "\"train\": statistics of the training windows applied to both splits; \"per_split\": each split with its "
            "own (the paper's wording)",
-           {}},
-          {"split.method", Type::String, "random", {}, {}, {"random", "block", "transect", "trajectory"},
+           &WindowConfig::standardize)
+        .choices({"train", "per_split"});
+    b->add("split.method",
            "random windows (the paper's 80/20, leaks between overlapping windows), block (tail of every transect, "
            "n-row gap), transect (whole transects) or trajectory (whole input files)",
-           {}},
-          {"split.test_fraction", Type::Number, 0.2, 0.0, 0.95, {}, "share of windows held out for testing", {}},
-          {"split.seed", Type::Int, 0, 0.0, {}, {}, "seed of the split's random choices", {}},
-          {"split.test_trajectories", Type::Json, Json(), {}, {}, {},
-           "trajectory split: the inputs (0-based) to hold out; null: drawn with split.seed", check_trajectories},
-          {"rate_hz", Type::Number, Json(), 0.001, {}, {}, "nominal rate of the logs; null: the median time step", {}},
-          {"gap_factor", Type::Number, 1.5, 1.0, {}, {}, "a time step longer than gap_factor / rate_hz is a gap", {}},
-      }};
-  return s;
+           &WindowConfig::split_method)
+        .choices({"random", "block", "transect", "trajectory"});
+    b->add("split.test_fraction", "share of windows held out for testing", &WindowConfig::test_fraction).range(0.0, 0.95);
+    b->add("split.seed", "seed of the split's random choices", &WindowConfig::seed).at_least(0);
+    b->add("split.test_trajectories",
+           "trajectory split: the inputs (0-based) to hold out; null: drawn with split.seed",
+           &WindowConfig::test_trajectories)
+        .check(check_trajectories)
+        .null_means(std::vector<int>{});
+    b->add("rate_hz", "nominal rate of the logs; null: the median time step", &WindowConfig::rate_hz)
+        .at_least(0.001)
+        .null_means(0.0);
+    b->add("gap_factor", "a time step longer than gap_factor / rate_hz is a gap", &WindowConfig::gap_factor).at_least(1.0);
+    return b;
+  }();
+  return *binder;
 }
 
-WindowConfig window_config_from_json(const Json& j) {
-  WindowConfig c;
-  c.n = j.at("n").get<int>();
-  c.stride = j.at("stride").get<int>();
-  c.features = j.at("features");
-  c.wave_dir_deg = j.at("wave_dir_deg");
-  c.standardize = j.at("standardize").get<std::string>();
-  c.split_method = params::at(j, "split.method").get<std::string>();
-  c.test_fraction = params::at(j, "split.test_fraction").get<double>();
-  c.seed = params::at(j, "split.seed").get<std::uint64_t>();
-  const auto& tt = params::at(j, "split.test_trajectories");
-  if (!tt.is_null()) c.test_trajectories = tt.get<std::vector<int>>();
-  const auto& rate = j.at("rate_hz");
-  c.rate_hz = rate.is_null() ? 0.0 : rate.get<double>();
-  c.gap_factor = j.at("gap_factor").get<double>();
-  return c;
-}
+const params::Section& window_section() { return window_binder().section(); }
+
+WindowConfig window_config_from_json(const Json& j) { return window_binder().read(j); }
 
 }  // namespace wavedir::data

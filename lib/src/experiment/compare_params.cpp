@@ -4,6 +4,7 @@
 #include <set>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/models/registry.hpp"
 
 namespace wavedir::experiment {
@@ -72,34 +73,7 @@ Json paper_models() {
                       {{"type", "resnet18"}}});
 }
 
-params::Section make_section() {
-  params::Section s;
-  s.name = "compare";
-  s.help =
-      "Models trained and scored on the same windows over seeds (the paper's Table III); the train section's lr, epochs "
-      "and batch_size apply to every model unless a model object overrides them";
-  s.params.push_back({"models", Type::Json, paper_models(), {}, {}, {},
-                      "list of model objects: {\"type\": ..., hyperparameters as in train.model, optional \"key\" (trial file "
-                      "names; default the type), \"label\" (row name), \"lr\", \"epochs\", \"batch_size\"}; default the "
-                      "paper's six at the defaults of docs/design.md §7",
-                      check_models});
-  s.params.push_back({"seeds", Type::Json, Json::array({0, 1, 2}), {}, {}, {},
-                      "training seeds: every model is trained once per seed; the table gives mean and sample std", check_seeds});
-  s.params.push_back({"share_lstm_hyperparameters", Type::Bool, true, {}, {}, {},
-                      "the paper's sharing: mlstm takes the LSTM's hidden and layers, transformer its layers, unless the "
-                      "model object gives them (the LSTM: the first lstm entry, else train.model)",
-                      {}});
-  s.params.push_back({"jobs", Type::Int, 1, 1.0, 256.0, {},
-                      "trials trained at once, each on one thread (--jobs); the results do not depend on it", {}});
-  return s;
-}
-
 }  // namespace
-
-const params::Section& compare_section() {
-  static const params::Section section = make_section();
-  return section;
-}
 
 const std::vector<std::string>& compare_model_reserved_keys() {
   static const std::vector<std::string> keys = {"key", "label", "lr", "epochs", "batch_size"};
@@ -112,52 +86,80 @@ std::string default_model_label(const std::string& type) {
   return type;
 }
 
-CompareConfig compare_config_from_json(const nlohmann::json& given, const nlohmann::json& train_json) {
-  const auto& section = compare_section();
-  const auto problems = params::validate({&section}, nlohmann::json{{"compare", given}}, "compare config");
-  if (!problems.empty()) {
-    std::string msg;
-    for (const auto& p : problems) msg += (msg.empty() ? "" : "; ") + p.pointer + ": " + p.message;
-    throw ConfigError(msg);
-  }
-  const Json s = params::with_defaults(section, given);
-  CompareConfig c;
-  c.seeds = s.at("seeds").get<std::vector<std::uint64_t>>();
-  c.jobs = s.at("jobs").get<int>();
-  c.share_lstm_hyperparameters = s.at("share_lstm_hyperparameters").get<bool>();
+namespace {
 
-  // The LSTM's values of the names other types share from it (the registry's shared_from_lstm).
+// A model object as given: compare's own keys apart, the rest its train.model (no sharing yet).
+CompareModel model_from_json(const Json& m) {
+  CompareModel cm;
+  const std::string type = m.at("type").get<std::string>();
+  cm.key = m.value("key", type);
+  cm.label = m.value("label", default_model_label(type));
+  cm.model = Json::object();
+  const auto& reserved = compare_model_reserved_keys();
+  for (auto it = m.begin(); it != m.end(); ++it)
+    if (std::find(reserved.begin(), reserved.end(), it.key()) == reserved.end()) cm.model[it.key()] = it.value();
+  if (m.contains("lr")) cm.lr = m["lr"].get<double>();
+  if (m.contains("epochs")) cm.epochs = m["epochs"].get<int>();
+  if (m.contains("batch_size")) cm.batch_size = m["batch_size"].get<int>();
+  return cm;
+}
+
+}  // namespace
+
+const params::SectionBinder<CompareConfig>& compare_binder() {
+  static const auto* binder = [] {
+    auto* b = new params::SectionBinder<CompareConfig>(
+        "compare",
+        "Models trained and scored on the same windows over seeds (the paper's Table III); the train section's lr, "
+        "epochs and batch_size apply to every model unless a model object overrides them");
+    params::Param models;
+    models.name = "models";
+    models.type = Type::Json;
+    models.default_value = paper_models();
+    models.help =
+        "list of model objects: {\"type\": ..., hyperparameters as in train.model, optional \"key\" (trial file "
+        "names; default the type), \"label\" (row name), \"lr\", \"epochs\", \"batch_size\"}; default the "
+        "paper's six at the defaults of docs/design.md §7";
+    models.check = check_models;
+    b->add_custom(std::move(models), [](CompareConfig& c, const Json& j) {
+      c.models.clear();
+      for (const auto& m : j) c.models.push_back(model_from_json(m));
+    });
+    b->add("seeds", "training seeds: every model is trained once per seed; the table gives mean and sample std",
+           &CompareConfig::seeds)
+        .check(check_seeds);
+    b->add("share_lstm_hyperparameters",
+           "the paper's sharing: mlstm takes the LSTM's hidden and layers, transformer its layers, unless the model "
+           "object gives them (the LSTM: the first lstm entry, else train.model)",
+           &CompareConfig::share_lstm_hyperparameters);
+    b->add("jobs", "trials trained at once, each on one thread (--jobs); the results do not depend on it", &CompareConfig::jobs)
+        .range(1, 256);
+    return b;
+  }();
+  return *binder;
+}
+
+const params::Section& compare_section() { return compare_binder().section(); }
+
+CompareConfig compare_config_from_json(const nlohmann::json& given, const nlohmann::json& train_json) {
+  CompareConfig c = compare_binder().read_checked(given, "compare config");
+  if (!c.share_lstm_hyperparameters) return c;
+  // The LSTM's values of the names other types share from it (the registry's shared_from_lstm):
+  // the first lstm entry's, else the train section's model.
   Json lstm = Json::object();
-  for (const auto& m : s.at("models"))
-    if (m.at("type") == "lstm") {
-      lstm = m;
-      break;
-    }
-  if (lstm.empty() && train_json.is_object() && train_json.contains("model") && train_json["model"].is_object())
+  const auto first_lstm = std::find_if(c.models.begin(), c.models.end(),
+                                       [](const CompareModel& m) { return m.model.at("type") == "lstm"; });
+  if (first_lstm != c.models.end()) lstm = first_lstm->model;
+  else if (train_json.is_object() && train_json.contains("model") && train_json["model"].is_object())
     lstm = train_json["model"];
   const models::ModelType& lstm_type = models::find_model_type("lstm");
   auto lstm_value = [&](const std::string& name) {
     const params::Param* p = models::find_hyperparameter(lstm_type, name);
     return lstm.value(name, p ? p->default_value : Json());
   };
-
-  const auto& reserved = compare_model_reserved_keys();
-  for (const auto& m : s.at("models")) {
-    CompareModel cm;
-    const std::string type = m.at("type").get<std::string>();
-    cm.key = m.value("key", type);
-    cm.label = m.value("label", default_model_label(type));
-    cm.model = Json::object();
-    for (auto it = m.begin(); it != m.end(); ++it)
-      if (std::find(reserved.begin(), reserved.end(), it.key()) == reserved.end()) cm.model[it.key()] = it.value();
-    if (c.share_lstm_hyperparameters)
-      for (const auto& name : models::find_model_type(type).shared_from_lstm)
-        if (!cm.model.contains(name)) cm.model[name] = lstm_value(name);
-    if (m.contains("lr")) cm.lr = m["lr"].get<double>();
-    if (m.contains("epochs")) cm.epochs = m["epochs"].get<int>();
-    if (m.contains("batch_size")) cm.batch_size = m["batch_size"].get<int>();
-    c.models.push_back(std::move(cm));
-  }
+  for (auto& cm : c.models)
+    for (const auto& name : models::find_model_type(cm.model.at("type").get<std::string>()).shared_from_lstm)
+      if (!cm.model.contains(name)) cm.model[name] = lstm_value(name);
   return c;
 }
 

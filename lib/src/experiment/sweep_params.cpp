@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/rng.hpp"
 
@@ -65,37 +66,6 @@ std::optional<std::string> check_shard(const Json& v) {
   return std::nullopt;
 }
 
-params::Section make_section() {
-  params::Section s;
-  s.name = "sweep";
-  s.help =
-      "A hyperparameter grid (the paper's Table II): every configuration of `grid` trained once per seed from the "
-      "window, train and eval sections, in parallel, resumable and shardable trials";
-  s.params.push_back({"grid", Type::Json, Json::object(), {}, {}, {},
-                      "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a "
-                      "configuration. Keys under window. need the segmented logs (--input)",
-                      check_grid});
-  s.params.push_back({"seeds", Type::Json, Json::array({0}), {}, {}, {},
-                      "repeats: each sets train.seed (the split keeps window.split.seed); rows give mean and sample std",
-                      check_seeds});
-  s.params.push_back({"sample", Type::Json, Json(), {}, {}, {},
-                      "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations drawn "
-                      "from the grid without replacement",
-                      check_sample});
-  s.params.push_back({"max_points", Type::Int, 1000, 1.0, 1000000.0, {},
-                      "the most configurations `grid` may have (the product of its lists' lengths, sampled or not): "
-                      "every one is planned before the first trial, so a larger grid is refused at once instead of planned for "
-                      "minutes; raise it knowingly",
-                      {}});
-  s.params.push_back({"jobs", Type::Int, 1, 1.0, 256.0, {},
-                      "trials trained at once, each on one thread (--jobs); the results do not depend on it", {}});
-  s.params.push_back({"shard", Type::String, "1/1", {}, {}, {},
-                      "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; "
-                      "`wavedir sweep merge` combines the shards",
-                      check_shard});
-  return s;
-}
-
 // The grid's size against sweep.max_points, multiplied in floating point so that a grid of
 // 10^30 configurations is named, not wrapped around.
 std::optional<std::string> check_grid_size(const std::vector<SweepAxis>& grid, std::size_t max_points) {
@@ -139,10 +109,66 @@ Json::json_pointer pointer_of(const std::string& dotted) {
 
 }  // namespace
 
-const params::Section& sweep_section() {
-  static const params::Section section = make_section();
-  return section;
+const params::SectionBinder<SweepConfig>& sweep_binder() {
+  static const auto* binder = [] {
+    auto* b = new params::SectionBinder<SweepConfig>(
+        "sweep",
+        "A hyperparameter grid (the paper's Table II): every configuration of `grid` trained once per seed from the "
+        "window, train and eval sections, in parallel, resumable and shardable trials");
+    // The grid's axes as given; sweep_config_from_json checks each key and value against the
+    // sections a trial starts from and puts them in plan order.
+    params::Param grid;
+    grid.name = "grid";
+    grid.type = Type::Json;
+    grid.default_value = Json::object();
+    grid.help =
+        "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a configuration. Keys "
+        "under window. need the segmented logs (--input)";
+    grid.check = check_grid;
+    b->add_custom(std::move(grid), [](SweepConfig& c, const Json& j) {
+      c.grid.clear();
+      for (auto it = j.begin(); it != j.end(); ++it)
+        c.grid.push_back({it.key(), std::vector<Json>(it.value().begin(), it.value().end())});
+    });
+    b->add("seeds", "repeats: each sets train.seed (the split keeps window.split.seed); rows give mean and sample std",
+           &SweepConfig::seeds)
+        .check(check_seeds);
+    params::Param sample;
+    sample.name = "sample";
+    sample.type = Type::Json;
+    sample.help =
+        "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations drawn from "
+        "the grid without replacement";
+    sample.check = check_sample;
+    b->add_custom(std::move(sample), [](SweepConfig& c, const Json& j) {
+      if (j.is_null()) c.sample.reset();
+      else c.sample = SweepSample{j["trials"].get<int>(), j.value("seed", 0ULL)};
+    });
+    b->add("max_points",
+           "the most configurations `grid` may have (the product of its lists' lengths, sampled or not): every one is "
+           "planned before the first trial, so a larger grid is refused at once instead of planned for minutes; raise "
+           "it knowingly",
+           &SweepConfig::max_points)
+        .range(1, 1000000);
+    b->add("jobs", "trials trained at once, each on one thread (--jobs); the results do not depend on it", &SweepConfig::jobs)
+        .range(1, 256);
+    params::Param shard;
+    shard.name = "shard";
+    shard.type = Type::String;
+    shard.default_value = "1/1";
+    shard.help =
+        "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; `wavedir sweep "
+        "merge` combines the shards";
+    shard.check = check_shard;
+    b->add_custom(std::move(shard), [](SweepConfig& c, const Json& j) {
+      std::tie(c.shard_index, c.shard_count) = parse_shard(j.get<std::string>());
+    });
+    return b;
+  }();
+  return *binder;
 }
+
+const params::Section& sweep_section() { return sweep_binder().section(); }
 
 std::pair<int, int> parse_shard(const std::string& text) {
   static const std::regex re("^([0-9]{1,6})/([0-9]{1,6})$");
@@ -155,61 +181,46 @@ std::pair<int, int> parse_shard(const std::string& text) {
 }
 
 SweepConfig sweep_config_from_json(const Json& given, const std::vector<const params::Section*>& base_sections) {
-  const auto& section = sweep_section();
-  const auto problems = params::validate({&section}, Json{{"sweep", given}}, "sweep config");
+  SweepConfig c = sweep_binder().read_checked(given, "sweep config");
   std::vector<std::string> errors;
-  for (const auto& p : problems) errors.push_back(p.pointer + ": " + p.message);
-  const Json s = problems.empty() ? params::with_defaults(section, given) : Json();
-  SweepConfig c;
-  if (!s.is_null()) {
-    c.seeds = s.at("seeds").get<std::vector<std::uint64_t>>();
-    c.jobs = s.at("jobs").get<int>();
-    std::tie(c.shard_index, c.shard_count) = parse_shard(s.at("shard").get<std::string>());
-    if (!s.at("sample").is_null()) c.sample = SweepSample{s["sample"]["trials"].get<int>(), s["sample"].value("seed", 0ULL)};
-
-    if (s.at("grid").empty())
-      errors.push_back("/sweep/grid: empty; give the keys to vary ({\"train.lr\": [0.001, 0.0001]})");
-    const auto known = declared_keys(base_sections);
-    for (auto it = s.at("grid").begin(); it != s.at("grid").end(); ++it) {
-      const std::string& key = it.key();
-      const std::string at = "/sweep/grid/" + key;
-      if (key == "train.seed" || key == "train.threads") {
-        errors.push_back(at + ": set by the sweep itself (" +
-                         std::string(key == "train.seed" ? "the seeds are sweep.seeds" : "each trial runs on one thread") + ")");
-        continue;
-      }
-      const params::Param* p = params::find_param(base_sections, key);
-      if (!p) {
-        std::string msg = at + ": unknown key \"" + key + "\"";
-        const auto near = params::did_you_mean(key, known);
-        if (!near.empty()) msg += " (did you mean \"" + near + "\"?)";
-        errors.push_back(msg + "; a grid key names a parameter of the window, train or eval section");
-        continue;
-      }
-      const std::string section_name = key.substr(0, key.find('.'));
-      const params::Section* sec = nullptr;
-      for (const auto* b : base_sections)
-        if (b->name == section_name) sec = b;
-      SweepAxis axis{key, {}};
-      for (std::size_t i = 0; i < it.value().size(); ++i) {
-        const Json& value = it.value()[i];
-        Json one = Json::object();
-        one[pointer_of(key)] = value;
-        for (const auto& q : params::validate({sec}, one, "sweep.grid"))
-          errors.push_back(at + "/" + std::to_string(i) + ": " + key + " = " + value.dump() + ": " + q.message);
-        if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
-          errors.push_back(at + "/" + std::to_string(i) + ": " + key + " = " + value.dump() + " is listed twice");
-        axis.values.push_back(value);
-      }
-      c.grid.push_back(std::move(axis));
+  if (c.grid.empty()) errors.push_back("/sweep/grid: empty; give the keys to vary ({\"train.lr\": [0.001, 0.0001]})");
+  const auto known = declared_keys(base_sections);
+  for (const SweepAxis& axis : c.grid) {
+    const std::string& key = axis.key;
+    const std::string at = "/sweep/grid/" + key;
+    if (key == "train.seed" || key == "train.threads") {
+      errors.push_back(at + ": set by the sweep itself (" +
+                       std::string(key == "train.seed" ? "the seeds are sweep.seeds" : "each trial runs on one thread") + ")");
+      continue;
     }
-    std::stable_sort(c.grid.begin(), c.grid.end(), [](const SweepAxis& a, const SweepAxis& b) {
-      const int ra = table2_rank(a.key), rb = table2_rank(b.key);
-      return ra != rb ? ra < rb : a.key < b.key;
-    });
-    c.max_points = s.at("max_points").get<std::size_t>();
-    if (auto too_large = check_grid_size(c.grid, c.max_points)) errors.push_back(*too_large);
+    const params::Param* p = params::find_param(base_sections, key);
+    if (!p) {
+      std::string msg = at + ": unknown key \"" + key + "\"";
+      const auto near = params::did_you_mean(key, known);
+      if (!near.empty()) msg += " (did you mean \"" + near + "\"?)";
+      errors.push_back(msg + "; a grid key names a parameter of the window, train or eval section");
+      continue;
+    }
+    const std::string section_name = key.substr(0, key.find('.'));
+    const params::Section* sec = nullptr;
+    for (const auto* base : base_sections)
+      if (base->name == section_name) sec = base;
+    for (std::size_t i = 0; i < axis.values.size(); ++i) {
+      const Json& value = axis.values[i];
+      Json one = Json::object();
+      one[pointer_of(key)] = value;
+      for (const auto& q : params::validate({sec}, one, "sweep.grid"))
+        errors.push_back(at + "/" + std::to_string(i) + ": " + key + " = " + value.dump() + ": " + q.message);
+      if (std::find(axis.values.begin(), axis.values.begin() + static_cast<std::ptrdiff_t>(i), value) !=
+          axis.values.begin() + static_cast<std::ptrdiff_t>(i))
+        errors.push_back(at + "/" + std::to_string(i) + ": " + key + " = " + value.dump() + " is listed twice");
+    }
   }
+  std::stable_sort(c.grid.begin(), c.grid.end(), [](const SweepAxis& a, const SweepAxis& b) {
+    const int ra = table2_rank(a.key), rb = table2_rank(b.key);
+    return ra != rb ? ra < rb : a.key < b.key;
+  });
+  if (auto too_large = check_grid_size(c.grid, c.max_points)) errors.push_back(*too_large);
   if (!errors.empty()) {
     std::string msg;
     for (const auto& e : errors) msg += (msg.empty() ? "" : "; ") + e;

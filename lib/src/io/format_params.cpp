@@ -2,29 +2,30 @@
 #include "wavedir/io/format_params.hpp"
 
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/param_binder.hpp"
 
 namespace wavedir::io {
 
-const params::Section& format_section() {
-  static const params::Section s{
-      "format",
-      "values of the --format file that a run overrides, so one format file serves every site (docs/formats.md)",
-      {
-          {"yaw_offset_deg", params::Type::Number, params::Json(), -180.0, 180.0, {},
+const params::SectionBinder<FormatOverrides>& format_binder() {
+  static const auto* binder = [] {
+    auto* b = new params::SectionBinder<FormatOverrides>(
+        "format", "values of the --format file that a run overrides, so one format file serves every site (docs/formats.md)");
+    b->add("yaw_offset_deg",
            "added to the heading of a log read through --format in place of the format file's yaw_offset_deg: the "
            "site's magnetic declination, east positive; null: the format file's value (0 when it has none); given "
            "without --format it is an error (a canonical CSV is read as it is)",
-           {}},
-      }};
-  return s;
+           &FormatOverrides::yaw_offset_deg)
+        .range(-180.0, 180.0);
+    return b;
+  }();
+  return *binder;
 }
 
+const params::Section& format_section() { return format_binder().section(); }
+
 FormatOverrides format_overrides_from_config(const nlohmann::json& config) {
-  FormatOverrides o;
-  if (!config.is_object() || !config.contains("format")) return o;
-  const auto& yaw = params::at(config.at("format"), "yaw_offset_deg");
-  if (!yaw.is_null()) o.yaw_offset_deg = yaw.get<double>();
-  return o;
+  if (!config.is_object() || !config.contains("format")) return {};
+  return format_binder().read(config.at("format"));
 }
 
 void require_format_file(const FormatOverrides& overrides, const std::string& input, const std::string& format_path) {

@@ -36,10 +36,20 @@ struct Param {
   bool max_exclusive = false;  // max itself is out of range: [min, max), as for a direction in deg
 };
 
+// A problem of a rule across parameters of one section: `key` is the dotted name it is
+// reported under ("split.test_fraction"; "" for the section as a whole).
+struct KeyProblem {
+  std::string key;
+  std::string message;
+};
+
 struct Section {
   std::string name;  // "window"
   std::string help;  // one line for the docs
   std::vector<Param> params;
+  // Rules across parameters (set by a SectionBinder, core/param_binder.hpp): run by resolve()
+  // on the resolved section, so `wavedir check` reports them; empty: none.
+  std::function<std::vector<KeyProblem>(const Json& resolved_section)> cross_check;
 };
 
 // Collected problems, all reported at once: each names the source (file or "--set") and the
@@ -78,6 +88,11 @@ Json resolve(const std::vector<const Section*>& sections, const std::string& con
 // Validation alone (used by resolve and by tests): problems found in `config` from `source`.
 std::vector<Problem> validate(const std::vector<const Section*>& sections, const Json& config, const std::string& source);
 
+// Problems one per line, "source: /pointer: message".
+std::string format_problems(const std::vector<Problem>& problems);
+// Cross-field problems of `section`, one per line, "/section/key: message".
+std::string format_key_problems(const std::string& section, const std::vector<KeyProblem>& problems);
+
 // Section with its defaults filled in, merged under `given` (given wins).
 Json with_defaults(const Section& section, const Json& given);
 
@@ -97,5 +112,9 @@ std::string render_markdown(const std::vector<const Section*>& sections);
 // Plain-text reference of one section for --help: per parameter its full name, type, default
 // and range, then its one-line help.
 std::string render_help(const Section& section);
+
+// The table bound to the config struct it fills (core/param_binder.hpp).
+template <class Config>
+class SectionBinder;
 
 }  // namespace wavedir::params

@@ -16,9 +16,21 @@
 namespace wavedir::data {
 
 struct CleanConfig {
-  // Physical bounds per canonical column: rows with a value outside [lo, hi] are dropped.
-  std::map<std::string, std::pair<double, double>> bounds;
-  std::vector<std::string> spike_channels;  // channels of the median/MAD spike test
+  // Physical bounds per canonical column: rows with a value outside [lo, hi] are dropped. The
+  // defaults are the sensor ranges of an SBG Ellipse (accelerometer +-16 g, gyroscope
+  // +-1000 deg/s), unit quaternion components, Euler angles in either (-pi, pi] or [0, 2 pi)
+  // for yaw.
+  std::map<std::string, std::pair<double, double>> bounds = {
+      {"accel_x", {-160.0, 160.0}},   {"accel_y", {-160.0, 160.0}},   {"accel_z", {-160.0, 160.0}},
+      {"gyro_x", {-17.5, 17.5}},      {"gyro_y", {-17.5, 17.5}},      {"gyro_z", {-17.5, 17.5}},
+      {"north_vel", {-30.0, 30.0}},   {"east_vel", {-30.0, 30.0}},    {"down_vel", {-30.0, 30.0}},
+      {"roll", {-3.1416, 3.1416}},    {"pitch", {-1.5708, 1.5708}},   {"yaw", {-6.2832, 6.2832}},
+      {"w_quat", {-1.001, 1.001}},    {"x_quat", {-1.001, 1.001}},    {"y_quat", {-1.001, 1.001}},
+      {"z_quat", {-1.001, 1.001}},    {"heave_period", {0.0, 100.0}}, {"heave_motion", {-50.0, 50.0}},
+      {"heave_accel", {-160.0, 160.0}}};
+  // Channels of the median/MAD spike test.
+  std::vector<std::string> spike_channels = {"accel_x", "accel_y", "accel_z", "gyro_x", "gyro_y",
+                                             "gyro_z",  "mag_x",   "mag_y",   "mag_z"};
   int spike_half_window = 5;                // rows on each side of the tested row
   double spike_threshold = 8.0;             // in robust standard deviations (1.4826 MAD)
   double spike_min_scale = 1e-3;            // floor of the robust scale (channel units)
@@ -29,6 +41,8 @@ struct CleanConfig {
   double min_kept_share = 0.05;             // keeping less of the input rows (or none) is an error
 };
 
+// The `clean` section's declarations, bound to CleanConfig (core/param_binder.hpp).
+const params::SectionBinder<CleanConfig>& clean_binder();
 const params::Section& clean_section();
 CleanConfig clean_config_from_json(const nlohmann::json& resolved_clean_section);
 

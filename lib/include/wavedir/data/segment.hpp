@@ -20,6 +20,8 @@ struct SegmentConfig {
   double gap_s = 0.5;                 // a larger time step ends a transect
 };
 
+// The `segment` section's declarations, bound to SegmentConfig (core/param_binder.hpp).
+const params::SectionBinder<SegmentConfig>& segment_binder();
 const params::Section& segment_section();
 SegmentConfig segment_config_from_json(const nlohmann::json& resolved_segment_section);
 

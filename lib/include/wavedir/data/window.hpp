@@ -36,6 +36,8 @@ struct WindowConfig {
   std::vector<double> fixed_mean, fixed_std;
 };
 
+// The `window` section's declarations, bound to WindowConfig (core/param_binder.hpp).
+const params::SectionBinder<WindowConfig>& window_binder();
 const params::Section& window_section();
 WindowConfig window_config_from_json(const nlohmann::json& resolved_window_section);
 

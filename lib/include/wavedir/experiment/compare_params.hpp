@@ -29,12 +29,15 @@ struct CompareModel {
 };
 
 struct CompareConfig {
-  std::vector<CompareModel> models;
+  std::vector<CompareModel> models;  // default: the paper's six (the `models` declaration)
   std::vector<std::uint64_t> seeds{0, 1, 2};
   int jobs = 1;
   bool share_lstm_hyperparameters = true;
 };
 
+// The `compare` section's declarations, bound to CompareConfig (core/param_binder.hpp): the
+// models as given; compare_config_from_json then applies the LSTM's shared values.
+const params::SectionBinder<CompareConfig>& compare_binder();
 const params::Section& compare_section();
 
 // Keys of a model object that belong to compare, not to the model: key, label, lr, epochs,

@@ -35,6 +35,9 @@ struct SweepConfig {
   std::size_t max_points = 1000;  // the largest grid planned (sweep.max_points)
 };
 
+// The `sweep` section's declarations, bound to SweepConfig (core/param_binder.hpp): the grid
+// as given; sweep_config_from_json checks it against the sections a trial starts from.
+const params::SectionBinder<SweepConfig>& sweep_binder();
 const params::Section& sweep_section();
 
 // "K/N" with 1 <= K <= N; ConfigError naming sweep.shard otherwise.

@@ -15,6 +15,8 @@ struct FormatOverrides {
   bool any() const { return yaw_offset_deg.has_value(); }
 };
 
+// The `format` section's declarations, bound to FormatOverrides (core/param_binder.hpp).
+const params::SectionBinder<FormatOverrides>& format_binder();
 const params::Section& format_section();
 
 // From a resolved config: its `format` section's values that are not null; a config without a

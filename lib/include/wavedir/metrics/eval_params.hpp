@@ -15,7 +15,9 @@ struct EvalConfig {
   std::optional<double> max_gap_s;           // time step that restarts smoothing; none = inferred
 };
 
-// Declarations of mape_floor, smooth_s, reference_dir_deg and max_gap_s.
+// Declarations of mape_floor, smooth_s, reference_dir_deg and max_gap_s, bound to EvalConfig
+// (core/param_binder.hpp).
+const params::SectionBinder<EvalConfig>& eval_binder();
 const params::Section& eval_section();
 
 // From the `eval` section object (as given or as params::resolve returns it; missing keys take

@@ -8,6 +8,10 @@
 
 namespace wavedir::sim {
 
+// The `simulate` section's declarations, bound to SimConfig (core/param_binder.hpp); its rules
+// across keys (an integrator step the vehicle's time constants allow, dropout_max_s >=
+// dropout_min_s) run in validation, so `wavedir check` reports them.
+const params::SectionBinder<SimConfig>& simulate_binder();
 const params::Section& simulate_section();
 
 // From the resolved `simulate` section (params::resolve fills the defaults; a parameter that

@@ -14,7 +14,7 @@ enum class VesselHeave { Accel, Heave };
 
 struct SpectralConfig {
   Mode mode = Mode::Buoy;
-  double segment_s = 64.0;   // resolved: the per-mode default when the key is null
+  double segment_s = 0.0;    // resolved: the per-mode default when the key is null (0)
   double window_s = 0.0;     // 0: the whole record
   double step_s = 0.0;       // resolved: half the window when null
   bool band_given = false;
@@ -46,6 +46,10 @@ constexpr double kMaxGapFloorS = 1.0;
 // max(kMaxGapFloorS, kMaxGapSteps / rate_hz).
 double resolved_max_gap_s(const SpectralConfig& config, double rate_hz);
 
+// The `spectral` section's declarations, bound to SpectralConfig (core/param_binder.hpp); its
+// rules across keys (a window of two segments, a step only with a window, max_hz above min_hz)
+// run in validation, so `wavedir check` reports them.
+const params::SectionBinder<SpectralConfig>& spectral_binder();
 const params::Section& spectral_section();
 // From a resolved `spectral` section. ConfigError naming the key for inconsistent values
 // (a window shorter than two segments, a band whose low edge is not below its high edge).

@@ -26,6 +26,8 @@ struct TrainConfig {
   double weight_decay = 0.0;    // Adam's L2 term; 0: off
 };
 
+// The `train` section's declarations, bound to TrainConfig (core/param_binder.hpp).
+const params::SectionBinder<TrainConfig>& train_binder();
 const params::Section& train_section();
 
 // From a `train` section object (resolved by params::resolve, or partial: the section's
