@@ -134,3 +134,16 @@ TEST_CASE("routes fit their missions: every sea flower flies all its petals, the
     CHECK(used > 0.9);
   }
 }
+
+TEST_CASE("trajectory entries are declared records: resolve names the entry's key, its range and a near name", "[sim][params]") {
+  const std::vector<const params::Section*> sections{&simulate_section()};
+  REQUIRE_THROWS_WITH(
+      params::resolve(sections, "", {R"(simulate.trajectories=[{"kind": "flower", "petals": 0, "raduis_m": 5}])"}),
+      Catch::Contains("/simulate/trajectories/0/petals: value 0 is below the minimum 1") &&
+          Catch::Contains("/simulate/trajectories/0/raduis_m: unknown key (did you mean /simulate/trajectories/0/radius_m?)"));
+  // A field's default is its member's: a flower given without radius_m has the declared 150 m.
+  const auto c = sim_config_from_json(params::resolve(sections, "", {R"(simulate.trajectories=[{"kind": "flower"}])"})["simulate"]);
+  REQUIRE(c.trajectories.size() == 1);
+  CHECK(c.trajectories[0].flower.radius_m == 150.0);
+  CHECK(c.trajectories[0].heading_pid.kp == 1.2);
+}

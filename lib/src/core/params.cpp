@@ -40,6 +40,7 @@ std::string type_name(Type t) {
     case Type::Bool: return "boolean";
     case Type::String: return "string";
     case Type::Json: return "JSON value";
+    case Type::List: return "list";
   }
   return "?";
 }
@@ -102,6 +103,9 @@ std::optional<std::string> check_value(const Param& p, const Json& v) {
       break;
     case Type::Json:
       break;
+    case Type::List:
+      if (!v.is_array()) return "expected a list, got " + json_type_name(v) + " " + v.dump();
+      break;
   }
   if (p.type == Type::Int || p.type == Type::Number) {
     double x = v.get<double>();
@@ -114,18 +118,32 @@ std::optional<std::string> check_value(const Param& p, const Json& v) {
   return std::nullopt;
 }
 
-// Walks `given` (a section object or a nested object inside it) against the declarations.
-void validate_object(const Section& section, const Json& given, const std::string& prefix, const std::string& source,
-                     std::vector<Problem>& problems) {
+// Walks `given` (a section or record object, or a nested object inside it) against the
+// declarations `params`; problems are named `base` + the JSON pointer of the dotted name.
+void validate_fields(const std::vector<Param>& params, const Json& given, const std::string& prefix,
+                     const std::string& base, const std::string& source, std::vector<Problem>& problems) {
   std::vector<std::string> names;
-  for (const auto& p : section.params) names.push_back(p.name);
+  for (const auto& p : params) names.push_back(p.name);
+  auto pointer = [&](const std::string& dotted) {
+    std::string out = base;
+    for (const auto& part : split_dots(dotted)) out += "/" + part;
+    return out;
+  };
   for (auto it = given.begin(); it != given.end(); ++it) {
     const std::string dotted = prefix.empty() ? it.key() : prefix + "." + it.key();
-    const auto found = std::find_if(section.params.begin(), section.params.end(),
-                                    [&](const Param& p) { return p.name == dotted; });
-    if (found != section.params.end()) {
-      if (auto msg = check_value(*found, it.value())) {
-        problems.push_back({source, pointer_of(section.name, dotted), *msg});
+    const auto found = std::find_if(params.begin(), params.end(), [&](const Param& p) { return p.name == dotted; });
+    if (found != params.end()) {
+      if (found->type == Type::List && it.value().is_array()) {
+        // Each entry against the record's fields; the list's own check once they all hold.
+        const std::size_t before = problems.size();
+        for (std::size_t i = 0; i < it.value().size(); ++i) {
+          auto entry = validate_record(found->record, it.value()[i], pointer(dotted) + "/" + std::to_string(i), source);
+          problems.insert(problems.end(), entry.begin(), entry.end());
+        }
+        if (problems.size() == before && found->check)
+          if (auto msg = found->check(it.value())) problems.push_back({source, pointer(dotted), *msg});
+      } else if (auto msg = check_value(*found, it.value())) {
+        problems.push_back({source, pointer(dotted), *msg});
       }
       continue;
     }
@@ -135,17 +153,16 @@ void validate_object(const Section& section, const Json& given, const std::strin
     });
     if (is_group) {
       if (!it.value().is_object()) {
-        problems.push_back({source, pointer_of(section.name, dotted),
-                            "expected an object, got " + json_type_name(it.value())});
+        problems.push_back({source, pointer(dotted), "expected an object, got " + json_type_name(it.value())});
       } else {
-        validate_object(section, it.value(), dotted, source, problems);
+        validate_fields(params, it.value(), dotted, base, source, problems);
       }
       continue;
     }
     std::string msg = "unknown key";
     std::string near = did_you_mean(dotted, names);
-    if (!near.empty()) msg += " (did you mean " + pointer_of(section.name, near) + "?)";
-    problems.push_back({source, pointer_of(section.name, dotted), msg});
+    if (!near.empty()) msg += " (did you mean " + pointer(near) + "?)";
+    problems.push_back({source, pointer(dotted), msg});
   }
 }
 
@@ -206,6 +223,14 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return closest_name(word, candidates);
 }
 
+std::vector<Problem> validate_record(const std::vector<Param>& fields, const Json& entry, const std::string& pointer,
+                                     const std::string& source) {
+  std::vector<Problem> problems;
+  if (!entry.is_object()) problems.push_back({source, pointer, "expected an object, got " + json_type_name(entry)});
+  else validate_fields(fields, entry, "", pointer, source, problems);
+  return problems;
+}
+
 std::vector<Problem> validate(const std::vector<const Section*>& sections, const Json& config, const std::string& source) {
   std::vector<Problem> problems;
   if (!config.is_object()) {
@@ -228,7 +253,7 @@ std::vector<Problem> validate(const std::vector<const Section*>& sections, const
       problems.push_back({source, "/" + it.key(), "a section must be a JSON object"});
       continue;
     }
-    validate_object(**found, it.value(), "", source, problems);
+    validate_fields((*found)->params, it.value(), "", "/" + (*found)->name, source, problems);
   }
   return problems;
 }
@@ -374,6 +399,12 @@ std::string render_markdown(const std::vector<const Section*>& sections) {
       std::replace(help.begin(), help.end(), '|', '/');
       out += "| `" + s->name + "." + p.name + "` | " + type_name(p.type) + " | `" + default_text(p) + "` | " +
              range_text(p) + " | " + help + " |\n";
+      for (const auto& field : p.record) {
+        std::string field_help = field.help;
+        std::replace(field_help.begin(), field_help.end(), '|', '/');
+        out += "| `" + s->name + "." + p.name + "[]." + field.name + "` | " + type_name(field.type) + " | `" +
+               default_text(field) + "` | " + range_text(field) + " | " + field_help + " |\n";
+      }
     }
   }
   return out;
@@ -396,6 +427,8 @@ std::string render_help(const Section& section) {
   }
   for (const auto& p : section.params) {
     out += "  " + section.name + "." + p.name + " (" + describe(p) + ")\n      " + p.help + "\n";
+    for (const auto& field : p.record)
+      out += "  " + section.name + "." + p.name + "[]." + field.name + " (" + describe(field) + ")\n      " + field.help + "\n";
   }
   return out;
 }

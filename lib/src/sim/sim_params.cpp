@@ -23,89 +23,7 @@ Json default_trajectories() {
 }
 
 
-// Trajectory entry readers: type errors name "/trajectories/i/key".
-struct Entry {
-  const Json& j;
-  std::string where;
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ConfigError(where + "/" + key + ": " + what);
-  }
-  bool has(const char* key) const { return j.contains(key); }
-  double number(const char* key, double def, double lo, double hi) const {
-    if (!j.contains(key)) return def;
-    const Json& v = j.at(key);
-    if (!v.is_number()) fail(key, "expected a number");
-    const double x = v.get<double>();
-    if (!(x >= lo && x <= hi)) fail(key, "value " + v.dump() + " outside [" + Json(lo).dump() + ", " + Json(hi).dump() + "]");
-    return x;
-  }
-  PidGains gains(const char* key, PidGains def) const {
-    if (!j.contains(key)) return def;
-    const Json& g = j.at(key);
-    if (!g.is_object()) fail(key, "expected an object {kp, ki, kd}");
-    for (const auto& [k, val] : g.items()) {
-      if (k != "kp" && k != "ki" && k != "kd") fail(std::string(key) + "/" + k, "unknown key (expected kp, ki, kd)");
-      if (!val.is_number() || val.get<double>() < 0.0) fail(std::string(key) + "/" + k, "expected a number >= 0");
-    }
-    return {g.value("kp", def.kp), g.value("ki", def.ki), g.value("kd", def.kd)};
-  }
-  Waypoint point(const char* key) const {
-    if (!j.contains(key)) return {0.0, 0.0};
-    const Json& p = j.at(key);
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) fail(key, "expected [north, east] in m");
-    return {p[0].get<double>(), p[1].get<double>()};
-  }
-};
-
 }  // namespace
-
-std::vector<TrajectorySpec> parse_trajectories(const Json& list) {
-  if (!list.is_array() || list.empty()) throw ConfigError("/trajectories: expected a non-empty list of missions");
-  std::vector<TrajectorySpec> out;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const Entry e{list[i], "/trajectories/" + std::to_string(i)};
-    if (!e.j.is_object()) throw ConfigError(e.where + ": expected an object");
-    static const char* known[] = {"kind", "duration_s", "speed_mps", "heading_pid", "speed_pid", "wave_height_m",
-                                  "wave_period_s", "headings_deg", "leg_length_m", "start", "petals", "radius_m",
-                                  "petal_width_deg", "first_petal_deg", "centre"};
-    for (const auto& item : e.j.items()) {
-      bool ok = false;
-      for (const char* k : known) ok = ok || item.key() == k;
-      if (!ok) e.fail(item.key(), "unknown key");
-    }
-    TrajectorySpec t;
-    const std::string kind = e.j.value("kind", std::string());
-    if (kind == "transects") {
-      t.kind = RouteKind::Transects;
-      if (!e.has("headings_deg") || !e.j.at("headings_deg").is_array() || e.j.at("headings_deg").empty())
-        e.fail("headings_deg", "expected a non-empty list of headings in degrees");
-      for (const auto& h : e.j.at("headings_deg")) {
-        if (!h.is_number()) e.fail("headings_deg", "expected numbers");
-        t.transects.headings_deg.push_back(h.get<double>());
-      }
-      t.transects.leg_length_m = e.number("leg_length_m", 25.0, 1.0, 1.0e5);
-      t.transects.start = e.point("start");
-    } else if (kind == "flower") {
-      t.kind = RouteKind::Flower;
-      t.flower.petals = static_cast<int>(e.number("petals", 4, 1, 72));
-      t.flower.radius_m = e.number("radius_m", 150.0, 1.0, 1.0e5);
-      t.flower.petal_width_deg = e.number("petal_width_deg", 30.0, 1.0, 170.0);
-      t.flower.first_petal_deg = e.number("first_petal_deg", 0.0, -360.0, 360.0);
-      t.flower.centre = e.point("centre");
-    } else {
-      e.fail("kind", "expected \"transects\" or \"flower\"");
-    }
-    t.duration_s = e.number("duration_s", 60.0, 1.0, 1.0e6);
-    t.speed_mps = e.number("speed_mps", 0.8, 0.05, 20.0);
-    t.heading_pid = e.gains("heading_pid", t.heading_pid);
-    t.speed_pid = e.gains("speed_pid", t.speed_pid);
-    if (e.has("wave_height_m")) t.wave_height_m = e.number("wave_height_m", 0.0, 0.0, 5.0);
-    if (e.has("wave_period_s")) t.wave_period_s = e.number("wave_period_s", 0.0, 0.3, 30.0);
-    out.push_back(t);
-  }
-  return out;
-}
 
 void check_integrator_step(const VehicleParams& v, double h) {
   // RK4 is stable up to h |lambda| = 2.78 and accurate well below; |lambda| h <= 1 keeps the
@@ -353,12 +271,12 @@ params::SectionBinder<SimConfig>* make_binder() {
 
   params::Param trajectories;
   trajectories.name = "trajectories";
-  trajectories.type = Type::Json;
+  trajectories.type = Type::List;
+  trajectories.record = trajectory_fields();
   trajectories.default_value = default_trajectories();
   trajectories.help =
-      "List of missions, one log each: {kind: transects|flower, duration_s, speed_mps, heading_pid {kp,ki,kd}, "
-      "speed_pid {kp,ki,kd}, wave_height_m, wave_period_s; transects: headings_deg [..], leg_length_m, start "
-      "[n,e]; flower: petals, radius_m, petal_width_deg, first_petal_deg, centre [n,e]}. See docs/simulator.md.";
+      "List of missions, one log each; the fields of an entry are the rows simulate.trajectories[].* below (kind is "
+      "required; a transects route needs headings_deg). See docs/simulator.md.";
   trajectories.check = [](const Json& j) -> std::optional<std::string> {
     try {
       parse_trajectories(j);

@@ -21,7 +21,8 @@ enum class Type {
   Number,   // JSON number (integers accepted)
   Bool,
   String,   // any string; with `choices` one of them
-  Json      // any JSON value, checked by `check`
+  Json,     // any JSON value, checked by `check`
+  List      // a JSON list of records: each entry an object of the `record` declarations
 };
 
 struct Param {
@@ -34,6 +35,9 @@ struct Param {
   // For Type::Json (or extra checks): returns an error message, or nullopt when valid.
   std::function<std::optional<std::string>(const Json&)> check;
   bool max_exclusive = false;  // max itself is out of range: [min, max), as for a direction in deg
+  // Type::List: the fields of each entry (names within the entry, their own defaults and
+  // ranges); `check` then runs on the whole list once every entry validates.
+  std::vector<Param> record;
 };
 
 // A problem of a rule across parameters of one section: `key` is the dotted name it is
@@ -84,6 +88,12 @@ Json resolve_overrides(const std::vector<const Section*>& sections, const std::s
 // section in `sections` filled with its defaults.
 Json resolve(const std::vector<const Section*>& sections, const std::string& config_path,
              const std::vector<std::string>& set_assignments);
+
+// Problems of one record (an entry of a Type::List parameter) against its field declarations:
+// unknown keys (with "did you mean"), wrong types, values out of range; each named
+// `pointer` + "/" + key ("/simulate/trajectories/2/petals").
+std::vector<Problem> validate_record(const std::vector<Param>& fields, const Json& entry, const std::string& pointer,
+                                     const std::string& source);
 
 // Validation alone (used by resolve and by tests): problems found in `config` from `source`.
 std::vector<Problem> validate(const std::vector<const Section*>& sections, const Json& config, const std::string& source);

@@ -23,6 +23,9 @@ SimConfig sim_config_from_json(const nlohmann::json& resolved_simulate_section);
 // integration step h cannot resolve (h x |eigenvalue| > 1), before any work is done.
 void check_integrator_step(const VehicleParams& vehicle, double h);
 
+// The declared fields of one entry of simulate.trajectories (kind, duration_s, ...).
+const std::vector<params::Param>& trajectory_fields();
+
 // The trajectory list's own parser (used by the section's check): throws ConfigError with a
 // message naming the entry and key, e.g. "/trajectories/2/kind: ...".
 std::vector<TrajectorySpec> parse_trajectories(const nlohmann::json& list);
