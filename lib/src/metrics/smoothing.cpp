@@ -5,18 +5,12 @@
 #include <limits>
 #include <numeric>
 
-#include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/trailing_circular_mean.hpp"
 #include "wavedir/metrics/metrics.hpp"
 
 namespace wavedir::metrics {
 namespace {
-
-// A sample exactly window_s old leaves the window even when the times carry rounding error
-// (a microsecond is far below any sample interval).
-constexpr double kTimeTolerance = 1e-6;
-// Below this mean resultant length the circular mean is numerically meaningless.
-constexpr double kMinResultant = 1e-9;
 
 bool same_group(const EvalSamples& s, std::size_t a, std::size_t b) {
   return s.trajectory_of(a) == s.trajectory_of(b) && s.transect_of(a) == s.transect_of(b);
@@ -57,24 +51,15 @@ Smoothed smooth_directions(const EvalSamples& s, const std::vector<double>& dir_
   out.dir_deg.assign(s.size(), 0.0);
 
   const auto order = time_order(s);
-  CircularMean window;
-  std::size_t oldest = 0;  // position in `order` of the oldest sample inside the window
+  TrailingCircularMean window(window_s);  // the trailing rule, shared with the streaming Predictor
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
     const bool restart = k == 0 || !same_group(s, order[k - 1], i) || s.time[i] - s.time[order[k - 1]] > out.max_gap_s;
     if (restart) {
-      window = CircularMean();
-      oldest = k;
+      window.restart();
       ++out.runs;
     }
-    window.add(deg_to_rad(dir_deg[i]));
-    // Keep the samples with time in (t - window_s, t].
-    while (oldest < k && s.time[i] - s.time[order[oldest]] >= window_s - kTimeTolerance) {
-      window.remove(deg_to_rad(dir_deg[order[oldest]]));
-      ++oldest;
-    }
-    // Estimates that cancel out have no mean: keep the sample's own estimate.
-    out.dir_deg[i] = window.resultant_length() < kMinResultant ? dir_deg[i] : wrap360(rad_to_deg(window.mean()));
+    out.dir_deg[i] = window.add(s.time[i], dir_deg[i]);
   }
   return out;
 }
