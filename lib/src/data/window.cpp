@@ -77,17 +77,11 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
   } else {
     fixed_wave = wave_dir_deg.get<double>();
   }
-  // Feature sources: a column, or derived (speed from the horizontal velocity).
-  std::vector<int> source(features.size(), -1);
-  int c_vn = -1, c_ve = -1;
-  for (std::size_t f = 0; f < features.size(); ++f) {
-    if (features[f] == "speed") {
-      c_vn = reader.require_column("north_vel");
-      c_ve = reader.require_column("east_vel");
-    } else {
-      source[f] = reader.require_column(features[f]);
-    }
-  }
+  // The features of a cleaned log: its columns, `speed` from the horizontal velocity.
+  const RowFeatures derive(features, RowFeatures::Input::Cleaned,
+                           [&reader](const std::string& name) { return reader.require_column(name); });
+  std::vector<double> row(derive.columns_read().empty() ? 0 : static_cast<std::size_t>(derive.columns_read().back()) + 1);
+  std::vector<double> values(features.size());
   const int c_lat = reader.column_index("lat"), c_lon = reader.column_index("lon");
   const bool has_fix = c_lat >= 0 && c_lon >= 0;
   const int c_north_vel = reader.column_index("north_vel"), c_east_vel = reader.column_index("east_vel");
@@ -108,17 +102,16 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
     log.transect.push_back(reader.number(c_transect));
     log.piece.push_back(c_piece >= 0 ? reader.number(c_piece) : 0.0);
     log.wave_dir_rad.push_back(deg_to_rad(c_wave >= 0 ? reader.number(c_wave) : fixed_wave));
+    for (int c : derive.columns_read()) row[static_cast<std::size_t>(c)] = reader.number(c);
+    derive.compute(row.data(), nullptr, values.data());
     for (std::size_t f = 0; f < features.size(); ++f) {
-      const double value = source[f] >= 0 ? reader.number(source[f]) : std::hypot(reader.number(c_vn), reader.number(c_ve));
       // A NaN would spread through every statistic and window it touches: refuse it here.
-      if (!std::isfinite(value)) {
-        const int column = source[f] >= 0 ? source[f] : (std::isfinite(reader.number(c_vn)) ? c_ve : c_vn);
-        throw DataError(located(path, reader.line(), column + 1,
-                                "feature '" + features[f] + "' is not a finite number (" +
-                                    (source[f] >= 0 ? "column '" + features[f] + "'" : std::string("from north_vel, east_vel")) +
+      if (!std::isfinite(values[f])) {
+        throw DataError(located(path, reader.line(), derive.nonfinite_input(row.data(), f) + 1,
+                                "feature '" + features[f] + "' is not a finite number (" + derive.inputs_text(f) +
                                     "; run clean first, which drops such rows)"));
       }
-      log.features[f].push_back(value);
+      log.features[f].push_back(values[f]);
     }
   }
   for (std::size_t i = 0; i < log.time.size(); ++i) {
@@ -160,12 +153,11 @@ namespace {
 // Overlapping windows share rows, so each row counts as often as chosen windows contain it as
 // an input row: the same statistics as over the window tensor, at the cost of one pass over
 // the rows. A constant feature gets std 1 so standardization leaves it at zero.
-// The `alt` feature of a window: each input row's altitude less the mean of the window's own
-// input rows (causal: nothing after the window's last input row is used).
+// The `alt` feature of a window (RowFeatures::window_demeaned): each input row's altitude less
+// the mean of the window's own input rows (causal: nothing after its last input row is used).
 double window_mean(const std::vector<double>& x, std::int64_t start, int n) {
-  double m = 0.0;
-  for (std::int64_t r = start; r < start + n - 1; ++r) m += x[static_cast<std::size_t>(r)];
-  return m / static_cast<double>(n - 1);
+  return RowFeatures::window_mean([&](std::size_t k) { return x[static_cast<std::size_t>(start) + k]; },
+                                  static_cast<std::size_t>(n - 1));
 }
 
 void feature_statistics(const std::vector<LogColumns>& logs, const std::vector<WindowRef>& windows,
@@ -238,7 +230,7 @@ std::vector<float> standardized_rows(const LogColumns& log, const std::vector<do
   for (std::size_t f = 0; f < F; ++f) {
     const auto& x = log.features[f];
     const double m = mean[f], inv = 1.0 / stddev[f];
-    for (std::size_t r = 0; r < rows; ++r) out[r * F + f] = static_cast<float>((x[r] - m) * inv);
+    for (std::size_t r = 0; r < rows; ++r) out[r * F + f] = RowFeatures::standardized(x[r], m, inv);
   }
   return out;
 }
@@ -274,7 +266,7 @@ WindowSet build_set(const std::vector<LogColumns>& logs, const std::vector<Windo
       const double m = window_mean(x, w.start, n), inv = 1.0 / stddev[a];
       for (int step = 0; step < n - 1; ++step)
         set.X[i * block + static_cast<std::size_t>(step) * F + a] =
-            static_cast<float>((x[static_cast<std::size_t>(w.start + step)] - m - mean[a]) * inv);
+            RowFeatures::standardized_deviation(x[static_cast<std::size_t>(w.start + step)], m, mean[a], inv);
     }
     const auto target = static_cast<std::size_t>(w.start + n - 1);
     const double rel = relative_direction(log.yaw[target], log.wave_dir_rad[target]);
@@ -324,8 +316,7 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
                       std::to_string(inputs.size()) + " inputs");
   const auto features = resolve_features(config.features, "/window/features");
   const nlohmann::json provenance_stages = common_provenance(inputs);  // before any work: it may refuse
-  const auto alt_it = std::find(features.begin(), features.end(), "alt");
-  const int alt_index = alt_it == features.end() ? -1 : static_cast<int>(alt_it - features.begin());
+  const int alt_index = RowFeatures::window_demeaned_index(features);
   const bool carries_heading = features_carry_heading(features);
   const auto t0 = std::chrono::steady_clock::now();
   auto since = [](std::chrono::steady_clock::time_point t) {

@@ -8,16 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/core/params.hpp"
+#include "wavedir/data/row_features.hpp"  // kFeatureDefinitionVersion
 #include "wavedir/data/window_set.hpp"
 
 namespace wavedir::data {
-
-// Version of the feature definitions a window file was built with, recorded in its metadata
-// (info.feature_definition_version) so that windows and checkpoints of another definition can
-// be refused. 1 (unrecorded): `alt` was the deviation from its whole transect's mean (future
-// rows). 2: every feature is computable from rows already seen; `alt` is the deviation from the
-// mean of the window's own input rows.
-constexpr int kFeatureDefinitionVersion = 2;
 
 struct WindowConfig {
   int n = 10;                          // rows per window: n - 1 inputs, the n-th row is the target
@@ -54,7 +48,7 @@ struct LogColumns {
   std::int64_t rows() const { return static_cast<std::int64_t>(time.size()); }
 };
 
-// Reads a segmented CSV: the feature columns (computing `speed`),
+// Reads a segmented CSV: the features (data::RowFeatures, cleaned input),
 // time, yaw, transect, piece, the wave direction and the position of each row.
 LogColumns load_segmented_log(const std::string& path, const std::vector<std::string>& features,
                               const nlohmann::json& wave_dir_deg, std::size_t input_index);
