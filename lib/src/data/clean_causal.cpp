@@ -1,0 +1,133 @@
+#include "wavedir/data/clean_causal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "wavedir/data/robust.hpp"
+
+namespace wavedir::data {
+
+namespace {
+
+int index_of(const std::vector<std::string>& cols, const std::string& name) {
+  const auto it = std::find(cols.begin(), cols.end(), name);
+  return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
+}
+
+}  // namespace
+
+CausalCleaner::CausalCleaner(const CleanConfig& config, const std::vector<std::string>& columns,
+                             const std::function<int(const std::string&)>& require_column)
+    : config_(config),
+      width_(columns.size()),
+      last_valid_t_(-std::numeric_limits<double>::infinity()),
+      slow_since_(std::numeric_limits<double>::quiet_NaN()) {
+  t_col_ = require_column("time");
+  vn_col_ = require_column("north_vel");
+  ve_col_ = require_column("east_vel");
+  const char* quat[] = {"w_quat", "x_quat", "y_quat", "z_quat"};
+  has_quat_ = true;
+  for (int j = 0; j < 4; ++j) {
+    quat_cols_[j] = index_of(columns, quat[j]);
+    has_quat_ = has_quat_ && quat_cols_[j] >= 0;
+  }
+  for (const auto& [name, range] : config_.bounds) {
+    const int c = index_of(columns, name);
+    if (c >= 0) bounds_.push_back({c, range.first, range.second});
+  }
+  for (const auto& name : config_.spike_channels) {
+    const int c = index_of(columns, name);
+    if (c >= 0) spike_cols_.push_back(c);
+  }
+  const std::size_t h2 = 2 * static_cast<std::size_t>(config_.spike_half_window);  // the previous 2h rows
+  spike_ring_.assign(spike_cols_.size(), std::vector<double>(h2));
+  neighbours_.resize(h2);
+  scratch_.resize(h2);
+}
+
+CausalCleaner::Step CausalCleaner::judge(const double* row) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double t = row[t_col_];
+  // The per-row checks, in clean's order.
+  for (std::size_t c = 0; c < width_; ++c)
+    if (!std::isfinite(row[c])) return {CleanVerdict::NonFinite, kNaN};
+  for (const auto& b : bounds_)
+    if (row[b.col] < b.lo || row[b.col] > b.hi) return {CleanVerdict::OutOfBounds, kNaN};
+  if (t <= last_valid_t_) return {CleanVerdict::TimeOrder, kNaN};
+  const double step = t - last_valid_t_;
+  last_valid_t_ = t;
+  const bool spike = spike_test(row);
+  if (stationary_test(row, t)) return {CleanVerdict::Stationary, step};
+  if (spike) return {CleanVerdict::Spike, step};
+  if (has_quat_) {
+    double dot = 0.0;
+    for (int j = 0; j < 4; ++j) dot += row[quat_cols_[j]] * quat_[j];
+    const bool flip = have_quat_ && dot < 0.0;
+    for (int j = 0; j < 4; ++j) quat_[j] = flip ? -row[quat_cols_[j]] : row[quat_cols_[j]];
+    have_quat_ = true;
+  }
+  return {CleanVerdict::Accepted, step};
+}
+
+// Hampel's rule against the previous 2h rows, with the robust scale floored by their range as
+// well as by spike.min_scale. A centred window sees a smooth signal on both sides; a trailing
+// one lags it, and where a low-noise channel (the magnetometer in a turn) leaves a plateau its
+// MAD alone would call every row a spike.
+bool CausalCleaner::spike_test(const double* row) {
+  const std::size_t h2 = neighbours_.size();
+  bool spike = false;
+  if (spike_count_ >= 2) {
+    for (std::size_t k = 0; k < spike_cols_.size() && !spike; ++k) {
+      double lo = spike_ring_[k][0], hi = lo;
+      for (std::size_t j = 0; j < spike_count_; ++j) {
+        neighbours_[j] = spike_ring_[k][j];
+        lo = std::min(lo, neighbours_[j]);
+        hi = std::max(hi, neighbours_[j]);
+      }
+      const double med = median_inplace(neighbours_.data(), spike_count_);
+      for (std::size_t j = 0; j < spike_count_; ++j) scratch_[j] = std::abs(spike_ring_[k][j] - med);
+      const double mad = median_inplace(scratch_.data(), spike_count_);
+      const double scale = std::max({1.4826 * mad, config_.spike_min_scale, hi - lo});
+      spike = std::abs(row[spike_cols_[k]] - med) > config_.spike_threshold * scale;
+    }
+  }
+  // An isolated outlier is a spike; a second in a row is a new level (the reference lags a
+  // signal that moved on), so the reference restarts from it instead of refusing every row.
+  if (spike && last_was_spike_) {
+    spike = false;
+    spike_count_ = spike_pos_ = 0;
+  }
+  last_was_spike_ = spike;
+  if (!spike) {  // a spike stays out of the reference rows
+    for (std::size_t k = 0; k < spike_cols_.size(); ++k) spike_ring_[k][spike_pos_] = row[spike_cols_[k]];
+    spike_pos_ = (spike_pos_ + 1) % h2;
+    spike_count_ = std::min(spike_count_ + 1, h2);
+  }
+  return spike;
+}
+
+// Stationary: the trailing average of the horizontal velocity vector over the stationary
+// window stays below the threshold for the minimum duration.
+bool CausalCleaner::stationary_test(const double* row, double t) {
+  velocities_.push_back({t, row[vn_col_], row[ve_col_]});
+  vn_sum_ += row[vn_col_];
+  ve_sum_ += row[ve_col_];
+  while (velocities_.front().t <= t - config_.stationary_window_s) {
+    vn_sum_ -= velocities_.front().vn;
+    ve_sum_ -= velocities_.front().ve;
+    velocities_.pop_front();
+  }
+  const double m = static_cast<double>(velocities_.size());
+  const bool slow = std::hypot(vn_sum_ / m, ve_sum_ / m) < config_.stationary_speed;
+  if (!slow) {
+    slow_since_ = std::numeric_limits<double>::quiet_NaN();
+    stationary_ = false;
+  } else if (std::isnan(slow_since_)) {
+    slow_since_ = t;
+  }
+  if (slow && !stationary_ && t - slow_since_ >= config_.stationary_min_duration_s) stationary_ = true;
+  return stationary_;
+}
+
+}  // namespace wavedir::data
