@@ -10,7 +10,7 @@
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
-#include "wavedir/data/clean.hpp"
+#include "wavedir/data/pipeline_spec.hpp"
 #include "wavedir/data/provenance.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/segment.hpp"
@@ -33,33 +33,6 @@ template <typename V>
 const V& required(const std::optional<V>& value, const std::string& key, const std::string& model) {
   if (!value) throw DataError(model + ": checkpoint metadata '" + key + "' missing (not written by wavedir train?)");
   return *value;
-}
-
-const nlohmann::json& required_section(const models::CheckpointMeta& meta, const std::string& key, const std::string& model) {
-  const auto it = meta.json_sections.find(key);
-  if (it == meta.json_sections.end())
-    throw DataError(model + ": checkpoint metadata '" + key + "' missing (not written by wavedir train?)");
-  return it->second;
-}
-
-// The feature definition version a window set's info records; 1 before it was recorded.
-int feature_definition_version(const nlohmann::json& windows_info) {
-  if (windows_info.is_object() && windows_info.contains("feature_definition_version") &&
-      windows_info.at("feature_definition_version").is_number_integer())
-    return windows_info.at("feature_definition_version").get<int>();
-  return 1;
-}
-
-// Features must mean what this build computes (docs/design.md §4): version 1 took alt's
-// deviation from the whole transect's mean, which looks ahead of the window.
-void require_feature_definition(int version, const std::string& source, const std::string& what) {
-  if (version == data::kFeatureDefinitionVersion) return;
-  throw DataError(source + ": " + what + " feature definition version " + std::to_string(version) + ", this build computes version " +
-                  std::to_string(data::kFeatureDefinitionVersion) +
-                  (version < data::kFeatureDefinitionVersion
-                       ? " (version 1 took alt's deviation from the whole transect's mean, which uses future rows; "
-                         "version 2 takes it from the window's own mean): window and train again with this build"
-                       : ": use a newer wavedir"));
 }
 
 // The scratch folders are "wavedir-eval-<pid>-<random>" in the temporary folder: the pid lets a
@@ -151,18 +124,16 @@ BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& s, const Trai
 }
 
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
-                                 const models::CheckpointMeta& meta, const std::string& model,
-                                 const std::optional<double>& reference_dir_deg, const io::FormatOverrides& format_overrides) {
-  const auto clean_cfg = data::clean_config_from_json(params::with_defaults(data::clean_section(), required_section(meta, "clean_config", model)));
-  const auto seg_cfg = data::segment_config_from_json(params::with_defaults(data::segment_section(), required_section(meta, "segment_config", model)));
-  const auto& win_json = required_section(meta, "window_config", model);
-  auto win = data::window_config_from_json(params::with_defaults(data::window_section(), win_json.is_object() ? win_json : nlohmann::json::object()));
-  win.n = required(meta.n, "n", model);
-  win.features = required(meta.feature_names, "feature_names", model);
-  const auto& stats = required_section(meta, "standardization", model);
-  if (stats.value("mode", "train") == "train") {
-    win.fixed_mean = stats.at("mean").get<std::vector<double>>();
-    win.fixed_std = stats.at("std").get<std::vector<double>>();
+                                 const data::PipelineSpec& spec, const std::optional<double>& reference_dir_deg,
+                                 const io::FormatOverrides& format_overrides) {
+  const auto& clean_cfg = spec.clean;
+  const auto& seg_cfg = spec.segment;
+  auto win = spec.window;
+  win.n = spec.n;
+  win.features = spec.features;
+  if (spec.standardize == "train") {
+    win.fixed_mean = spec.mean;
+    win.fixed_std = spec.stddev;
   } else {
     win.standardize = "per_split";
   }
@@ -196,7 +167,7 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
     throw ConfigError("the logs have no wave_dir_deg column: give the true direction with --reference-dir DEG");
   }
   auto result = data::make_windows(segmented, win);
-  const double rate = required(meta.rate_hz, "rate_hz", model);
+  const double rate = spec.rate_hz;
   if (std::abs(result.train.rate_hz - rate) > data::kRateTolerance * rate)
     throw DataError(logs[0] + ": the log's rate " + std::to_string(result.train.rate_hz) + " Hz differs from the model's " +
                     std::to_string(rate) + " Hz; resample the log or train at its rate");
@@ -208,20 +179,14 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
                  const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
   auto ckpt = models::load_checkpoint(model_path);
   const auto& meta = ckpt.meta;
-  const auto& features = required(meta.feature_names, "feature_names", model_path);
-  const int n = required(meta.n, "n", model_path);
-  require_feature_definition(feature_definition_version(required_section(meta, "windows_info", model_path)), model_path,
-                             "the model was trained on features of");
+  const bool window_file = data.size() == 1 && fs::path(data[0]).extension() == ".safetensors";
+  const auto spec = data::read_pipeline_spec(meta, window_file ? data::PipelineUse::Windows : data::PipelineUse::Logs, model_path);
+  const auto& features = spec.features;
   EvalRun run;
   data::WindowSet set;
-  const bool window_file = data.size() == 1 && fs::path(data[0]).extension() == ".safetensors";
   if (window_file) {
     set = data::load_windows(data[0]);
-    if (set.feature_names != features)
-      throw DataError(data[0] + ": the windows' features differ from the model's (" + nlohmann::json(features).dump() + ")");
-    require_feature_definition(feature_definition_version(set.info), data[0], "the windows hold features of");
-    if (set.n != n)
-      throw DataError(data[0] + ": windows of n = " + std::to_string(set.n) + ", the model was trained with n = " + std::to_string(n));
+    spec.check_windows(set, data[0]);
     run.inputs.push_back({data[0], set.count});
     // Windows of logs cleaned or segmented otherwise than the model's: allowed, and said.
     if (set.info.contains("provenance")) {
@@ -242,7 +207,7 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
                    data[0]);
     }
   } else {
-    set = windows_for_logs(data, format_path, meta, model_path, config.reference_dir_deg, format_overrides);
+    set = windows_for_logs(data, format_path, spec, config.reference_dir_deg, format_overrides);
     for (std::size_t k = 0; k < data.size(); ++k)
       run.inputs.push_back({data[k], set.info["sources"][k]["rows"].get<std::int64_t>()});
   }

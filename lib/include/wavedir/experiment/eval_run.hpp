@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/data/pipeline_spec.hpp"
 #include "wavedir/data/window_set.hpp"
 #include "wavedir/experiment/train_run.hpp"
 #include "wavedir/io/format_params.hpp"
@@ -63,11 +64,11 @@ struct BaselineEvaluations {
 BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& samples, const TrainingDirections& training,
                                        const metrics::EvalConfig& config);
 
-// The windows of new logs, prepared as the checkpoint's training windows were; DataError naming
-// `model` (the checkpoint's path) when its metadata lacks what that needs.
+// The windows of new logs, prepared as the checkpoint's training windows were: through clean,
+// segment and window with the settings and statistics of `spec` (data::read_pipeline_spec
+// with PipelineUse::Logs).
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
-                                 const models::CheckpointMeta& checkpoint_meta, const std::string& model,
-                                 const std::optional<double>& reference_dir_deg,
+                                 const data::PipelineSpec& spec, const std::optional<double>& reference_dir_deg,
                                  const io::FormatOverrides& format_overrides = {});
 
 }  // namespace wavedir::experiment
