@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include <spdlog/spdlog.h>
@@ -11,6 +13,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/data/schema.hpp"
+#include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/csv.hpp"
 #include "wavedir/io/log_reader.hpp"
 #include "wavedir/io/stream_csv.hpp"
@@ -124,6 +127,49 @@ const std::string& PredictionLine::format(const train::Estimate& e) {
   }
   text_ += e.steady ? "1\n" : "0\n";
   return text_;
+}
+
+PredictCommandResult run_predict_command(const std::string& model_path, const std::string& input,
+                                         const std::string& format_path, const nlohmann::json& config,
+                                         const PredictOutputs& outputs) {
+  train::PredictorConfig predictor_config;
+  predictor_config.smooth_s = metrics::eval_config_from_json(config.at("eval")).smooth_s;
+  std::unique_ptr<io::AtomicFile> file;
+  if (!outputs.predictions.empty()) file = std::make_unique<io::AtomicFile>(outputs.predictions);
+  const auto write = [&](const std::string& text) {
+    if (file) {
+      file->write(text);
+    } else if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
+      throw DataError("standard output: write failed");
+    }
+  };
+  PredictCommandResult result;
+  // The header as soon as the input's columns are known (they decide the position columns).
+  std::unique_ptr<PredictionLine> line;
+  const auto start = [&](const std::vector<std::string>& position_columns) {
+    result.columns = stream_prediction_columns(position_columns);
+    std::string header;
+    for (const auto& c : result.columns) header += (header.empty() ? "" : ",") + c;
+    write(header + "\n");
+    line = std::make_unique<PredictionLine>(position_columns);
+  };
+  result.stats = stream_predictions(
+      model_path, input, format_path, predictor_config, [&](const train::Estimate& e) { write(line->format(e)); }, start,
+      io::format_overrides_from_config(config));
+  if (file) file->commit();
+  auto& report = result.report;
+  report.set_config(config);
+  report.add_input(model_path, std::nullopt);
+  if (input == "-") {
+    report.add_input_hashed("-", "", result.stats.lines);  // a stream has no file to hash
+  } else {
+    report.add_input(input, result.stats.lines);
+  }
+  report.results() = result.stats.to_json();
+  report.results()["columns"] = result.columns;
+  report.finish();
+  if (!outputs.report.empty()) report.write(outputs.report);
+  return result;
 }
 
 EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/experiment/eval_run.hpp"
+#include "wavedir/io/report.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/metrics.hpp"
 #include "wavedir/metrics/samples.hpp"
@@ -58,6 +59,24 @@ class PredictionLine {
   bool fix_ = false;  // lat, lon rather than north_m, east_m
   std::string text_;
 };
+
+// `wavedir predict`: where its outputs go. predictions "" = standard output, one flushed line
+// per row; else a file written atomically at the end. report "" = none.
+struct PredictOutputs {
+  std::string predictions, report;
+};
+struct PredictCommandResult {
+  StreamStats stats;
+  std::vector<std::string> columns;  // the predictions header (stream_prediction_columns)
+  io::Report report{"predict"};      // results: the stream counts and the columns
+  nlohmann::json to_report() const { return report.to_json(); }
+};
+// stream_predictions with the resolved eval and format sections in `config`: the header as soon
+// as the input's columns are known, then one line per estimate, then the report. DataError when
+// standard output cannot be written.
+PredictCommandResult run_predict_command(const std::string& model_path, const std::string& input,
+                                         const std::string& format_path, const nlohmann::json& config,
+                                         const PredictOutputs& outputs);
 
 // `eval --causal`: each log streamed as predict streams it (causal cleaning, no segmentation);
 // the steady estimates are scored, each run of consecutive steady estimates counting as a
