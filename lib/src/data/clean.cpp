@@ -9,6 +9,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
+#include "wavedir/data/clean_causal.hpp"
 #include "wavedir/data/pending_rows.hpp"
 #include "wavedir/data/robust.hpp"
 #include "wavedir/data/row_ring.hpp"
@@ -49,10 +50,6 @@ std::string drop_rule_hint(const std::string& reason) {
          "or --set clean.stationary.speed_mps=0)";
 }
 
-int index_of(const std::vector<std::string>& cols, const std::string& name) {
-  const auto it = std::find(cols.begin(), cols.end(), name);
-  return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
-}
 
 // The streaming pipeline. Rows that pass the per-row checks enter a ring; a row is judged once
 // the ring holds its look-ahead (spike neighbours, half the speed window). Judged slow rows are
@@ -65,27 +62,27 @@ class Cleaner {
       : reader_(reader), config_(config), in_cols_(reader.columns()), pending_(output) {
     const auto required = {"time", "roll", "pitch", "yaw", "north_vel", "east_vel"};
     for (const char* name : required) {
-      if (index_of(in_cols_, name) < 0)
+      if (column_index(in_cols_, name) < 0)
         throw DataError(located(reader.path(), 1, 0, std::string("missing column '") + name + "'"));
     }
-    t_col_ = index_of(in_cols_, "time");
-    roll_col_ = index_of(in_cols_, "roll");
-    pitch_col_ = index_of(in_cols_, "pitch");
-    yaw_col_ = index_of(in_cols_, "yaw");
-    vn_col_ = index_of(in_cols_, "north_vel");
-    ve_col_ = index_of(in_cols_, "east_vel");
+    t_col_ = column_index(in_cols_, "time");
+    roll_col_ = column_index(in_cols_, "roll");
+    pitch_col_ = column_index(in_cols_, "pitch");
+    yaw_col_ = column_index(in_cols_, "yaw");
+    vn_col_ = column_index(in_cols_, "north_vel");
+    ve_col_ = column_index(in_cols_, "east_vel");
     const char* quat[] = {"w_quat", "x_quat", "y_quat", "z_quat"};
     has_quat_ = true;
     for (int j = 0; j < 4; ++j) {
-      quat_cols_[j] = index_of(in_cols_, quat[j]);
+      quat_cols_[j] = column_index(in_cols_, quat[j]);
       has_quat_ = has_quat_ && quat_cols_[j] >= 0;
     }
     for (const auto& [name, range] : config.bounds) {
-      const int c = index_of(in_cols_, name);
+      const int c = column_index(in_cols_, name);
       if (c >= 0) bounds_.push_back({c, range.first, range.second});
     }
     for (const auto& name : config.spike_channels) {
-      const int c = index_of(in_cols_, name);
+      const int c = column_index(in_cols_, name);
       if (c >= 0) {
         spike_cols_.push_back(c);
       } else {
@@ -94,7 +91,7 @@ class Cleaner {
     }
     // Output: the input's columns (less any derived columns it already had) + the derived ones.
     for (std::size_t c = 0; c < in_cols_.size(); ++c) {
-      if (index_of(clean_added_columns(), in_cols_[c]) < 0) {
+      if (column_index(clean_added_columns(), in_cols_[c]) < 0) {
         out_header_.push_back(in_cols_[c]);
         passthrough_.push_back(static_cast<int>(c));
       }
@@ -322,15 +319,8 @@ class Cleaner {
       out_.piece_start_t = t;
     }
     out_.piece_end_t = t;
-    // A quaternion whose dot product with the previous written row's is negative is negated
-    // (q and -q are one rotation): sources that force w >= 0 make x, y, z jump at yaw 180 deg.
-    bool flip = false;
-    if (has_quat_) {
-      double dot = 0.0;
-      for (int j = 0; j < 4; ++j) dot += row[quat_cols_[j]] * out_.prev_quat[j];
-      flip = out_.written > 0 && dot < 0.0;
-      for (int j = 0; j < 4; ++j) out_.prev_quat[j] = flip ? -row[quat_cols_[j]] : row[quat_cols_[j]];
-    }
+    // The quaternion continuous with the previous written row's.
+    const bool flip = has_quat_ && keep_quaternion_continuous(row, quat_cols_, out_.prev_quat, out_.written > 0);
     const bool as_text = verbatim_ && !flip;
     std::size_t k = 0;
     if (!as_text) {

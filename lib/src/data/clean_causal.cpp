@@ -5,17 +5,17 @@
 #include <limits>
 
 #include "wavedir/data/robust.hpp"
+#include "wavedir/data/schema.hpp"
 
 namespace wavedir::data {
 
-namespace {
-
-int index_of(const std::vector<std::string>& cols, const std::string& name) {
-  const auto it = std::find(cols.begin(), cols.end(), name);
-  return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
+bool keep_quaternion_continuous(const double* row, const int cols[4], double prev[4], bool have_prev) {
+  double dot = 0.0;
+  for (int j = 0; j < 4; ++j) dot += row[cols[j]] * prev[j];
+  const bool flip = have_prev && dot < 0.0;
+  for (int j = 0; j < 4; ++j) prev[j] = flip ? -row[cols[j]] : row[cols[j]];
+  return flip;
 }
-
-}  // namespace
 
 CausalCleaner::CausalCleaner(const CleanConfig& config, const std::vector<std::string>& columns,
                              const std::function<int(const std::string&)>& require_column)
@@ -29,15 +29,15 @@ CausalCleaner::CausalCleaner(const CleanConfig& config, const std::vector<std::s
   const char* quat[] = {"w_quat", "x_quat", "y_quat", "z_quat"};
   has_quat_ = true;
   for (int j = 0; j < 4; ++j) {
-    quat_cols_[j] = index_of(columns, quat[j]);
+    quat_cols_[j] = column_index(columns, quat[j]);
     has_quat_ = has_quat_ && quat_cols_[j] >= 0;
   }
   for (const auto& [name, range] : config_.bounds) {
-    const int c = index_of(columns, name);
+    const int c = column_index(columns, name);
     if (c >= 0) bounds_.push_back({c, range.first, range.second});
   }
   for (const auto& name : config_.spike_channels) {
-    const int c = index_of(columns, name);
+    const int c = column_index(columns, name);
     if (c >= 0) spike_cols_.push_back(c);
   }
   const std::size_t h2 = 2 * static_cast<std::size_t>(config_.spike_half_window);  // the previous 2h rows
@@ -61,10 +61,7 @@ CausalCleaner::Step CausalCleaner::judge(const double* row) {
   if (stationary_test(row, t)) return {CleanVerdict::Stationary, step};
   if (spike) return {CleanVerdict::Spike, step};
   if (has_quat_) {
-    double dot = 0.0;
-    for (int j = 0; j < 4; ++j) dot += row[quat_cols_[j]] * quat_[j];
-    const bool flip = have_quat_ && dot < 0.0;
-    for (int j = 0; j < 4; ++j) quat_[j] = flip ? -row[quat_cols_[j]] : row[quat_cols_[j]];
+    keep_quaternion_continuous(row, quat_cols_, quat_, have_quat_);
     have_quat_ = true;
   }
   return {CleanVerdict::Accepted, step};

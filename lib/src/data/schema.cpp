@@ -15,6 +15,11 @@ const std::vector<std::string>& canonical_columns() {
   return c;
 }
 
+int column_index(const std::vector<std::string>& columns, const std::string& name) {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
+
 const std::vector<std::string>& clean_added_columns() {
   static const std::vector<std::string> c = {"yaw_sine",  "yaw_cosine",   "roll_sine", "roll_cosine",
                                              "pitch_sine", "pitch_cosine", "piece"};

@@ -14,6 +14,7 @@
 #include "wavedir/data/pipeline_spec.hpp"
 #include "wavedir/data/position.hpp"
 #include "wavedir/data/row_features.hpp"
+#include "wavedir/data/schema.hpp"
 #include "wavedir/data/segment_steady.hpp"
 #include "wavedir/data/stream_rate.hpp"
 #include "wavedir/models/lstm_model.hpp"
@@ -36,11 +37,6 @@ const char* reset_reason_name(ResetReason reason) {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-int index_of(const std::vector<std::string>& cols, const std::string& name) {
-  const auto it = std::find(cols.begin(), cols.end(), name);
-  return it == cols.end() ? -1 : static_cast<int>(it - cols.begin());
-}
 
 }  // namespace
 
@@ -138,7 +134,7 @@ struct Predictor::Impl {
 
   void bind_columns(const std::vector<std::string>& columns) {
     const auto need = [&](const std::string& name) {
-      const int c = index_of(columns, name);
+      const int c = data::column_index(columns, name);
       if (c < 0) throw DataError(source + ": the input has no column '" + name + "', which the model needs");
       return c;
     };
@@ -148,9 +144,9 @@ struct Predictor::Impl {
     need("pitch");
     vn_col = need("north_vel");
     ve_col = need("east_vel");
-    truth_col = index_of(columns, "wave_dir_deg");
-    lat_col = index_of(columns, "lat");
-    lon_col = index_of(columns, "lon");
+    truth_col = data::column_index(columns, "wave_dir_deg");
+    lat_col = data::column_index(columns, "lat");
+    lon_col = data::column_index(columns, "lon");
     if (lat_col < 0 || lon_col < 0) lat_col = lon_col = -1;
     position_columns = lat_col >= 0 ? std::vector<std::string>{"lat", "lon"} : std::vector<std::string>{"north_m", "east_m"};
     cleaner.emplace(spec.clean, columns, need);

@@ -12,6 +12,12 @@
 
 namespace wavedir::data {
 
+// q and -q are one rotation: a row's quaternion (its values at `cols`, w x y z) is negated when
+// its dot product with the previous one `prev` is negative (sources that force w >= 0 make x,
+// y, z jump at yaw 180 deg), unless there is no previous one. `prev` becomes the row's
+// quaternion as kept; returns whether it was negated. clean and CausalCleaner both use it.
+bool keep_quaternion_continuous(const double* row, const int cols[4], double prev[4], bool have_prev);
+
 // What the rules say of a row. Accepted rows go on; every other row is dropped.
 enum class CleanVerdict { Accepted, NonFinite, OutOfBounds, TimeOrder, Spike, Stationary };
 

@@ -9,6 +9,9 @@ namespace wavedir::data {
 
 // Raw-log columns in their canonical order (lat, lon and wave_dir_deg are optional).
 const std::vector<std::string>& canonical_columns();
+// The index of `name` in a row's column names, -1 when absent.
+int column_index(const std::vector<std::string>& columns, const std::string& name);
+
 // Columns that `clean` adds: the sin/cos of the Euler angles and the gap-free piece index.
 const std::vector<std::string>& clean_added_columns();
 
