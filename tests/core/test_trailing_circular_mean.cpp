@@ -6,7 +6,7 @@
 
 using namespace wavedir;
 
-TEST_CASE("trailing circular mean keeps the samples with time in (t - window, t]", "[core][smoothing]") {
+TEST_CASE("trailing circular mean keeps the samples less than the window old", "[core][smoothing]") {
   TrailingCircularMean m(2.0);
   CHECK(m.add(0.0, 10.0) == Approx(10.0));
   CHECK(m.add(1.0, 30.0) == Approx(20.0));  // 10 and 30: the mean of two unit vectors bisects them
