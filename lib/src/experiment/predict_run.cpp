@@ -12,6 +12,7 @@
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
+#include "wavedir/data/pipeline_spec.hpp"
 #include "wavedir/data/schema.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/csv.hpp"
@@ -175,6 +176,8 @@ PredictCommandResult run_predict_command(const std::string& model_path, const st
 EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
                         const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
   const auto meta = models::load_checkpoint(model_path).meta;
+  // The checks each stream's Predictor makes, once before the first log.
+  const auto spec = data::read_pipeline_spec(meta, data::PipelineUse::Stream, model_path);
   train::PredictorConfig pc;
   pc.smooth_s = config.smooth_s;
   EvalRun run;
@@ -240,8 +243,8 @@ EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::st
   run.results = {{"metrics", run.evaluation.metrics},
                  {"baselines", {{"constant", summary(baselines.constant)}, {"heading_shortcut", summary(baselines.heading_shortcut)}}},
                  {"windows", static_cast<std::int64_t>(s.size())},
-                 {"features", meta.feature_names.value_or(std::vector<std::string>{})},
-                 {"features_carry_heading", data::features_carry_heading(meta.feature_names.value_or(std::vector<std::string>{}))},
+                 {"features", spec.features},
+                 {"features_carry_heading", data::features_carry_heading(spec.features)},
                  {"model", meta.model},
                  {"causal", {{"estimates", estimates}, {"streams", streams}}}};
   return run;
