@@ -1,5 +1,5 @@
 // The trial engine alone, with a fake trial: hashing and resuming, the costliest-first order,
-// shards, failures, and the aggregate of a group over seeds.
+// shards, failures; and the front end's aggregate of a group over seeds (trial_front_end.hpp).
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -9,6 +9,7 @@
 #include "temp_dir.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/experiment/trial_engine.hpp"
+#include "wavedir/experiment/trial_front_end.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
@@ -82,7 +83,7 @@ TEST_CASE("the engine runs the costliest trials first and writes one file per tr
   const auto run = run_trials(specs(), options(dir), fake.fn(), callbacks);
   CHECK(run.run == 6);
   CHECK(run.reused == 0);
-  CHECK(run.run_train_s == Approx(3.0));
+  CHECK(trials_train_s(run) == Approx(3.0));  // the trials run now
   CHECK(total == 12);
   CHECK(last_done == 12);
   REQUIRE(fake.calls.size() == 6);
@@ -164,7 +165,7 @@ TEST_CASE("a failed trial is kept apart, and a thrown error stops the run", "[tr
     return out;
   };
   const auto run = run_trials(specs(), options(dir), failing);
-  const auto row = aggregate_group(run, "small", {"angular_score_deg"}, {"train_s"});
+  const auto row = to_json(aggregate_row(run, "small"));
   CHECK(row["trials_ok"] == 2);
   CHECK(row["seeds"] == Json::array({0, 1, 2}));
   CHECK(row["failed"] == Json::array({{{"seed", 1}, {"error", "non-finite loss"}}}));

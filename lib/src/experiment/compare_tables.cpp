@@ -1,7 +1,6 @@
 // compare.csv and compare.md: the table of `wavedir compare` rendered for spreadsheets and for
 // reading, every metric column taken from the metric table.
-#include <cmath>
-#include <cstdio>
+#include <functional>
 
 #include "wavedir/experiment/compare.hpp"
 #include "wavedir/experiment/table_text.hpp"
@@ -12,38 +11,54 @@ namespace {
 
 using Json = nlohmann::json;
 
-Json parameters(const Json& row) {
-  return row.contains("model") && row["model"].is_object() ? row["model"].value("parameters", Json()) : Json();
-}
+const CompareRowInfo& info(const TableRow& row) { return *row.compare; }
 
-std::string hyper_text(const Json& row) {
+std::string hyper_text(const TableRow& row) {
   std::string s;
-  if (row.contains("model") && row["model"].is_object())
-    for (auto it = row["model"].begin(); it != row["model"].end(); ++it) {
+  if (row.model.is_object())
+    for (auto it = row.model.begin(); it != row.model.end(); ++it) {
       if (it.key() == "parameters") continue;  // its own column
       s += (s.empty() ? "" : ", ") + it.key() + " " + (it.value().is_string() ? it.value().get<std::string>() : it.value().dump());
     }
   for (const char* k : {"lr", "epochs", "batch_size"})
-    if (row.contains("overrides") && row["overrides"].contains(k))
-      s += (s.empty() ? "" : ", ") + std::string(k) + " " + row["overrides"][k].dump();
+    if (!row.training_free() && info(row).overrides.contains(k))
+      s += (s.empty() ? "" : ", ") + std::string(k) + " " + info(row).overrides[k].dump();
   return s.empty() ? "–" : s;
+}
+
+std::vector<Column> csv_columns() {
+  std::vector<Column> columns = {
+      csv_column("key", [](const TableRow& r) { return Json(info(r).key); }),
+      csv_column("label", [](const TableRow& r) { return Json(info(r).label); }),
+      csv_column("type", [](const TableRow& r) { return Json(info(r).type); }),
+      csv_column("training_free", [](const TableRow& r) { return Json(info(r).training_free); }),
+      csv_column("features", [](const TableRow& r) { return Json(info(r).features); }),
+      csv_column("seeds", [](const TableRow& r) { return Json(r.seeds.size()); }),
+      csv_column("trials_ok", [](const TableRow& r) { return Json(r.trials_ok); })};
+  for (auto& c : statistics_csv_columns()) columns.push_back(std::move(c));
+  return columns;
+}
+
+// Table III's columns: the model, the headline metrics, size, cost, seeds, features, hyperparameters.
+std::vector<Column> markdown_columns() {
+  std::vector<Column> columns = {markdown_column("Model", true, [](const TableRow& r) {
+    if (!r.training_free()) return info(r).label;
+    return "*" + info(r).label + (info(r).key == "heading_shortcut" ? "* †" : "*");
+  })};
+  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Headline)) columns.push_back(metric_markdown_column(m.key));
+  for (auto& c : cost_markdown_columns()) columns.push_back(std::move(c));
+  columns.push_back(markdown_column("Features", true, [](const TableRow& r) { return info(r).features; }));
+  columns.push_back(markdown_column("Hyperparameters", true, [](const TableRow& r) {
+    return r.training_free() ? std::string("–") : hyper_text(r);
+  }));
+  return columns;
 }
 
 }  // namespace
 
-std::string compare_csv(const Json& table) {
-  std::string out = "key,label,type,training_free,features,seeds,trials_ok" + statistics_csv_header() + "\n";
-  for (const auto& row : table) {
-    std::vector<Json> cells = {row["key"], row["label"], row["type"], row["training_free"], row["features"],
-                               Json(row["seeds"].size()), row["trials_ok"]};
-    append_statistics_cells(cells, row);
-    out += csv_line(cells);
-  }
-  return out;
-}
+std::string compare_csv(const std::vector<TableRow>& rows) { return table_csv(csv_columns(), rows); }
 
-std::string compare_markdown(const Json& table, const Json& context) {
-  const auto columns = metrics::metrics_at(metrics::MetricLevel::Headline);
+std::string compare_markdown(const std::vector<TableRow>& rows, const Json& context) {
   auto num = [](const Json& v) { return v.is_number() ? v.dump() : std::string("?"); };
   std::string seeds;
   for (const auto& s : context.value("seeds", Json::array())) seeds += (seeds.empty() ? "" : ", ") + s.dump();
@@ -58,28 +73,7 @@ std::string compare_markdown(const Json& table, const Json& context) {
          num(shared.value("epochs", Json())) + " epochs, batch " + num(shared.value("batch_size", Json())) +
          " (a row's own values are listed with its hyperparameters). MAPE floor " + num(context.value("mape_floor", Json())) +
          ". Mean ± sample standard deviation over seeds " + seeds + "; training time and windows/s are means.\n\n";
-  out += "| Model |";
-  for (const auto& m : columns) out += " " + metrics::column_title(m) + " |";
-  out += " Parameters | Training time (s) | Windows/s | Seeds | Features | Hyperparameters |\n|---|";
-  for (std::size_t i = 0; i < columns.size(); ++i) out += "---:|";
-  out += "---:|---:|---:|---:|---|---|\n";
-  for (const auto& row : table) {
-    const bool free = row.value("training_free", false);
-    std::string label = row.value("label", std::string("?"));
-    if (free) label = "*" + label + (row["key"] == "heading_shortcut" ? "* †" : "*");
-    std::string seeds_cell = free ? "–" : std::to_string(row.value("trials_ok", 0));
-    if (!free && row.contains("failed") && row["failed"].is_array() && !row["failed"].empty())
-      seeds_cell += " (" + std::to_string(row["failed"].size()) + " failed)";
-    const Json wps = stat_field(row, "timings", "windows_per_s", "mean");
-    const Json params = parameters(row);
-    out += "| " + label + " |";
-    for (const auto& m : columns)
-      out += " " + metrics::format_mean_std(m, row.contains("metrics") ? row["metrics"].value(m.key, Json()) : Json()) + " |";
-    out += " " + (free ? "–" : grouped_text(params.is_number() ? params.get<double>() : 0.0)) + " | " +
-           (free ? "–" : fixed_text(stat_field(row, "timings", "train_s", "mean"), 1)) + " | " +
-           (free || !wps.is_number() ? std::string("–") : grouped_text(wps.get<double>())) + " | " + seeds_cell + " | " +
-           row.value("features", std::string("?")) + " | " + (free ? "–" : hyper_text(row)) + " |\n";
-  }
+  out += table_markdown(markdown_columns(), rows);
   out +=
       "\nThe constant predictor gives every window the circular mean of the training relative direction: a model that does "
       "not beat it has learned nothing about the direction.\n\n"
@@ -90,15 +84,7 @@ std::string compare_markdown(const Json& table, const Json& context) {
                         "this row is a ceiling a model can reach without learning anything about waves, not a bar to beat.\n"
                       : "These features do not carry the heading: a model cannot take this shortcut, so the row is out of "
                         "its reach, not a bar.\n");
-  bool any_failed = false;
-  for (const auto& row : table)
-    if (row.contains("failed") && row["failed"].is_array())
-      for (const auto& f : row["failed"]) {
-        if (!any_failed) out += "\nFailed trials (not in the means):\n\n";
-        any_failed = true;
-        out += "- " + row.value("key", std::string("?")) + " seed " + f["seed"].dump() + ": " +
-               (f["error"].is_string() ? f["error"].get<std::string>() : std::string("?")) + "\n";
-      }
+  out += failed_trials_markdown(rows, [](const TableRow& r) { return info(r).key; });
   return out;
 }
 

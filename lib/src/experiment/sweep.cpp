@@ -4,8 +4,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
-
-#include <unistd.h>
+#include <set>
 
 #include <spdlog/spdlog.h>
 
@@ -17,14 +16,12 @@
 #include "wavedir/data/schema.hpp"
 #include "wavedir/data/window.hpp"
 #include "wavedir/experiment/scored_trial.hpp"
-#include "wavedir/experiment/stage_runs.hpp"
 #include "wavedir/experiment/sweep_params.hpp"
-#include "wavedir/experiment/trial_engine.hpp"
+#include "wavedir/experiment/trial_front_end.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/output_plan.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/metric_table.hpp"
-#include "wavedir/models/model.hpp"
 #include "wavedir/train/train_params.hpp"
 
 namespace wavedir::experiment {
@@ -35,26 +32,6 @@ namespace {
 
 constexpr const char* kTrialFormat = "wavedir.sweep.trial";
 constexpr int kTrialFormatVersion = 1;
-const std::vector<std::string> kRowTimings = {"train_s", "windows_per_s"};
-
-std::vector<std::string> row_metric_keys() {
-  std::vector<std::string> keys;
-  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Seeds)) keys.push_back(m.key);
-  return keys;
-}
-
-TrialEngineOptions engine_options(const std::string& out_dir, int jobs, int shard_index, int shard_count) {
-  TrialEngineOptions o;
-  o.name = "sweep";
-  o.trials_dir = (fs::path(out_dir) / "trials").string();
-  o.format = kTrialFormat;
-  o.format_version = kTrialFormatVersion;
-  o.jobs = jobs;
-  o.shard_index = shard_index;
-  o.shard_count = shard_count;
-  o.required_metrics = paper_metric_ranges();
-  return o;
-}
 
 // "003-n=10-hidden=20-layers=1-lr=0.001": the grid index keeps it unique, the values make it
 // readable; only file-name-safe characters.
@@ -74,47 +51,30 @@ std::string point_id(const SweepPoint& point, const std::vector<SweepAxis>& grid
   return id;
 }
 
-// One window set of the sweep: built (or found in OUT/windows/<hash>/) and loaded when a trial
-// first needs it; the entries exist before the trials start, each with its own lock.
+// One window set of the sweep: windowed in memory when a trial first needs it (the window
+// folder's sets are there from the start); the entries exist before the trials start, each with
+// its own lock.
 struct WindowSetEntry {
-  std::string hash, dir;
+  std::string hash;
+  std::string dir;  // the window folder (--data); none for a set windowed in memory
   Json section;
   std::mutex mu;
   bool loaded = false;
   data::WindowSet train, test;
 };
 
-void build_window_set(WindowSetEntry& e, const std::vector<std::string>& inputs) {
-  const fs::path dir(e.dir);
-  if (fs::is_regular_file(dir / "report.json") && fs::is_regular_file(dir / "train.safetensors") &&
-      fs::is_regular_file(dir / "test.safetensors"))
-    return;  // a finished earlier build: report.json is written last
-  // Built beside its place and renamed into it, so an interrupted build leaves no half set.
-  const fs::path tmp = dir.parent_path() / (".tmp-" + dir.filename().string() + "-" + std::to_string(::getpid()));
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::remove_all(dir, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) throw DataError(tmp.string() + ": cannot create the window folder (" + ec.message() + ")");
-  spdlog::info("sweep: windowing {} logs for window set {} (n = {})", inputs.size(), e.hash.substr(0, 16),
-               e.section.value("n", 0));
-  try {
-    run_window_command(Json{{"window", e.section}}, inputs, tmp.string());
-  } catch (...) {
-    fs::remove_all(tmp, ec);
-    throw;
-  }
-  fs::rename(tmp, dir, ec);
-  if (ec) throw DataError(e.dir + ": cannot move the window set into place (" + ec.message() + ")");
-}
-
 const WindowSetEntry& window_set(WindowSetEntry& e, const std::vector<std::string>& inputs) {
   std::lock_guard<std::mutex> lock(e.mu);
   if (!e.loaded) {
-    if (!inputs.empty()) build_window_set(e, inputs);
-    auto folder = load_window_folder(e.dir);
-    e.train = std::move(folder.train);
-    e.test = std::move(folder.test);
+    spdlog::info("sweep: windowing {} logs for window set {} (n = {})", inputs.size(), e.hash.substr(0, 16),
+                 e.section.value("n", 0));
+    auto result = data::make_windows(inputs, data::window_config_from_json(e.section));
+    // As `wavedir window` records it: what a trained model carries on to its checkpoint.
+    result.train.info["window_config"] = e.section;
+    result.test.info["window_config"] = e.section;
+    check_window_pair(result.train, result.test, "window set " + e.hash.substr(0, 16));
+    e.train = std::move(result.train);
+    e.test = std::move(result.test);
     e.loaded = true;
   }
   return e;
@@ -129,55 +89,50 @@ Json configuration_info(const std::string& id, const SweepPoint& point, const Js
 }
 
 // One row per configuration with at least one trial in `run` (a shard: only its own).
-Json sweep_rows(const Json& configurations, const TrialRun& run) {
-  std::map<std::string, const TrialResult*> last_ok;
-  std::map<std::string, bool> present;
-  for (const auto& t : run.trials) {
-    present[t.spec.group] = true;
-    if (t.record.value("status", "") == "ok") last_ok[t.spec.group] = &t;
-  }
-  Json table = Json::array();
+std::vector<TableRow> sweep_rows(const Json& configurations, const TrialRun& run) {
+  std::set<std::string> present;
+  for (const auto& t : run.trials) present.insert(t.spec.group);
+  std::vector<TableRow> rows;
   for (const auto& c : configurations) {
     const std::string id = c.at("id").get<std::string>();
     if (!present.count(id)) continue;
-    Json row = aggregate_group(run, id, row_metric_keys(), kRowTimings);
-    row["id"] = id;
-    row["index"] = c.at("index");
-    row["params"] = c.at("params");
-    row["model"] = c.at("model");
-    row["windows"] = {{"train", nullptr}, {"test", nullptr}};
-    if (last_ok.count(id)) {
-      const Json& r = last_ok[id]->record;
-      if (r.contains("model")) {
-        Json model = model_hyperparameters(r["model"]);
-        model["type"] = r["model"].value("type", Json());
-        model["parameters"] = r["model"].value("parameters", c["model"]["parameters"]);
-        row["model"] = model;
+    TableRow row = aggregate_row(run, id);
+    SweepRowInfo info;
+    info.id = id;
+    info.index = c.at("index").get<std::size_t>();
+    info.params = c.at("params");
+    row.model = c.at("model");
+    // The trained model's config and size (what a trial recorded), else the probe's.
+    if (const auto trial = last_ok_trial(run, id)) {
+      if (!trial->model.is_null()) {
+        row.model = row_model(trial->model, trial->model.value("parameters", c["model"]["parameters"]));
+        row.model["type"] = trial->model.value("type", Json());
       }
-      row["windows"] = {{"train", r.contains("training") ? r["training"].value("train_windows", Json()) : Json()},
-                        {"test", r.value("test_windows", Json())}};
+      if (trial->training) info.train_windows = trial->training->train_windows;
+      info.test_windows = trial->test_windows;
     }
-    table.push_back(row);
+    row.sweep = info;
+    rows.push_back(std::move(row));
   }
-  return table;
+  return rows;
 }
 
-Json best_rows(const Json& table) {
+Json best_rows(const std::vector<TableRow>& rows) {
   Json best = Json::object();
   for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Seeds)) {
     if (!m.lower_is_better) continue;
-    const Json* pick = nullptr;
+    const TableRow* pick = nullptr;
     double value = 0.0;
-    for (const auto& row : table) {
-      const Json mean = row["metrics"][m.key].value("mean", Json());
-      if (!mean.is_number()) continue;
-      const double v = mean.get<double>();
+    for (const auto& row : rows) {
+      const auto it = row.metrics.find(m.key);
+      if (it == row.metrics.end() || !it->second.mean) continue;
+      const double v = *it->second.mean;
       if (!pick || (*m.lower_is_better ? v < value : v > value)) {
         pick = &row;
         value = v;
       }
     }
-    if (pick) best[m.key] = {{"id", (*pick)["id"]}, {"params", (*pick)["params"]}, {"mean", value},
+    if (pick) best[m.key] = {{"id", pick->sweep->id}, {"params", pick->sweep->params}, {"mean", value},
                              {"lower_is_better", *m.lower_is_better}};
   }
   return best;
@@ -185,26 +140,20 @@ Json best_rows(const Json& table) {
 
 // The table, the best rows and the files, for a run and for a merge alike.
 void write_sweep_outputs(SweepRun& out, const TrialRun& run, const Json& results_base, const std::string& out_dir) {
-  out.table = sweep_rows(results_base.at("configurations"), run);
+  out.rows = sweep_rows(results_base.at("configurations"), run);
+  out.table = to_json(out.rows);
   out.trained = run.run;
   out.reused = run.reused;
-  Json trial_list = Json::array();
-  for (const auto& t : run.trials)
-    trial_list.push_back({{"trial", t.spec.id}, {"file", fs::path(t.path).lexically_relative(out_dir).string()},
-                          {"reused", t.reused}, {"config_hash", t.hash}, {"status", t.record.value("status", "")}});
   Json results = results_base;
   results["table"] = out.table;
-  results["best"] = best_rows(out.table);
-  results["trials"] = trial_list;
+  results["best"] = best_rows(out.rows);
+  results["trials"] = trial_list(run, out_dir);
   results["trained"] = out.trained;
   results["reused"] = out.reused;
   out.report.results() = results;
-  out.report.timings()["trials_train_s"] = run.run_train_s;
-  out.report.finish();
   const auto varied = results.at("varied").get<std::vector<std::string>>();
-  io::write_file_atomic((fs::path(out_dir) / "sweep.csv").string(), sweep_csv(out.table, varied));
-  io::write_file_atomic((fs::path(out_dir) / "sweep.md").string(), sweep_markdown(out.table, out.to_report()["results"]));
-  out.report.write((fs::path(out_dir) / "sweep.json").string());
+  write_outputs(out.report, run, out_dir, "sweep", [&](const Json&) { return sweep_csv(out.rows, varied); },
+                [&](const Json& final_results) { return sweep_markdown(out.rows, final_results); });
 }
 
 }  // namespace
@@ -220,7 +169,8 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   for (const auto& axis : sc.grid)
     if (!from_logs && axis.key.rfind("window.", 0) == 0)
       throw ConfigError("/sweep/grid/" + axis.key + ": a window key needs the segmented logs (--input), not a window folder (--data)");
-  // Window sets whose build was killed (SIGKILL) leave ".tmp-<hash>-<pid>" folders: removed here.
+  // Window sets an older wavedir was building when killed (SIGKILL) left ".tmp-<hash>-<pid>"
+  // folders in OUT/windows/: removed here.
   if (from_logs) io::remove_stale_temp_folders((fs::path(out_dir) / "windows").string());
   const auto indices = sweep_indices(sc);  // each configuration made as the plan reaches it
 
@@ -261,7 +211,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
     const Json cfg = apply_point(base_config, point);
     Json train = cfg["train"];
     train["threads"] = 1;
-    std::string data_hash, data_dir;
+    std::string data_hash, data_name;
     std::int64_t features = 0, steps = 0, count = 1;
     if (from_logs) {
       const Json window = cfg["window"];
@@ -271,52 +221,31 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
       if (!sets.count(hash)) {
         auto e = std::make_unique<WindowSetEntry>();
         e->hash = hash;
-        e->dir = (fs::path(out_dir) / "windows" / hash.substr(0, 16)).string();
         e->section = window;
         sets[hash] = std::move(e);
       }
       data_hash = hash;
-      data_dir = sets[hash]->dir;
+      data_name = "window set " + hash.substr(0, 16);
       features = static_cast<std::int64_t>(data::resolve_features(window.at("features"), "/window/features").size());
       steps = wc.n - 1;
     } else {
       data_hash = folder_hash;
-      data_dir = data.data_dir;
+      data_name = data.data_dir;
       features = folder->train.features;
       steps = folder->train.steps;
       count = folder->train.count;
     }
-    double cost = 0.0;
-    int epochs = 0;
-    Json model_config;
-    std::int64_t parameters = 0;
+    // The trial's cost: per window when the count is not known yet (the logs are not windowed).
+    ModelProbe probe;
     try {
-      const auto tc = train::train_config_from_json(train);
-      model_config = train::model_config(tc, features, steps);
-      const auto probe = models::make_model<float>(model_config, 0);
-      parameters = probe->num_params();
-      model_config = probe->config();
-      epochs = tc.epochs;
-      // Forward multiply-adds of the whole trial (per window, when the count is not known yet).
-      cost = probe->macs_per_window() * double(tc.epochs) * double(count);
+      probe = probe_model(train, features, steps, count);
     } catch (const ConfigError& e) {
       throw ConfigError("sweep configuration " + id + " (" + point.params.dump() + "): " + e.what());
     }
-    configurations.push_back(configuration_info(id, point, model_config, parameters));
-    for (const auto seed : sc.seeds) {
-      TrialSpec t;
-      t.id = id + "-seed" + std::to_string(seed);
-      t.group = id;
-      t.seed = seed;
-      t.sections = {{"train", train}, {"eval", cfg["eval"]}};
-      if (from_logs) t.sections["window"] = cfg["window"];
-      t.sections["train"]["seed"] = seed;
-      t.cost = cost;
-      t.work = epochs;
-      t.data = data_dir;
-      t.data_hash = data_hash;
-      specs.push_back(std::move(t));
-    }
+    configurations.push_back(configuration_info(id, point, probe.model_config, probe.parameters));
+    Json sections = {{"train", train}, {"eval", cfg["eval"]}};
+    if (from_logs) sections["window"] = cfg["window"];
+    add_seed_trials(specs, id, sections, sc.seeds, probe, data_name, data_hash);
   }
   if (folder) {
     auto e = std::make_unique<WindowSetEntry>();
@@ -330,27 +259,22 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   spdlog::info("sweep: {} configurations x {} seeds, shard {}/{}, {} window set(s)", indices.size(), sc.seeds.size(),
                sc.shard_index, sc.shard_count, sets.size());
 
-  const auto options = engine_options(out_dir, sc.jobs, sc.shard_index, sc.shard_count);
-  const auto eval_config = metrics::eval_config_from_json(base_config["eval"]);
-  TrialEngineCallbacks engine_callbacks;
-  engine_callbacks.on_trial = callbacks.on_trial;
-  engine_callbacks.on_work = callbacks.on_epoch;
-  const auto run = run_trials(
+  const auto options =
+      front_end_options("sweep", out_dir, kTrialFormat, kTrialFormatVersion, sc.jobs, sc.shard_index, sc.shard_count);
+  metrics::eval_config_from_json(base_config["eval"]);  // validated before any work
+  const auto run = run_scored_trials(
       specs, options,
       [&](const TrialSpec& spec, const std::function<void()>& epoch_done) {
         const auto& set = window_set(*sets.at(spec.data_hash), data.inputs);
-        Json trial_config = {{"train", spec.sections["train"]}};
-        for (const char* s : {"clean", "segment"})
-          if (config.contains(s)) trial_config[s] = config[s];
-        return train_and_score(trial_config, set.train, set.test, metrics::eval_config_from_json(spec.sections["eval"]),
-                               epoch_done, trial_resume(spec, trial_config));
+        return run_scored_trial(spec, config, set.train, set.test, epoch_done);
       },
-      engine_callbacks);
-  (void)eval_config;  // validated before any work
+      callbacks);
 
   Json window_sets = Json::array();
-  for (const auto& [hash, e] : sets)
-    window_sets.push_back({{"hash", hash}, {"dir", e->dir}, {"n", e->loaded ? Json(e->train.n) : Json()}});
+  for (const auto& [hash, e] : sets) {
+    window_sets.push_back({{"hash", hash}, {"n", e->loaded ? Json(e->train.n) : Json()}});
+    if (!e->dir.empty()) window_sets.back()["dir"] = e->dir;
+  }
   std::vector<std::string> varied;
   for (const auto& axis : sc.grid) varied.push_back(axis.key);
   Json plan = Json::array();
@@ -397,7 +321,7 @@ SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>
   std::vector<TrialSpec> specs;
   for (const auto& s : first["results"]["plan"]) specs.push_back(spec_from_json(s));
   const int jobs = first.value("threads", 1);
-  const auto options = engine_options(out_dir, jobs, 1, 1);
+  const auto options = front_end_options("sweep", out_dir, kTrialFormat, kTrialFormatVersion, jobs);
   if (plan_hash(specs, options) != first["results"]["plan_hash"])
     throw DataError(shard_dirs.front() + "/sweep.json: its plan does not match its plan hash (edited by hand?)");
   std::vector<std::string> trial_dirs;

@@ -1,8 +1,8 @@
 // sweep.csv and sweep.md: the table of `wavedir sweep`, the paper's Table II columns first.
 #include <algorithm>
 
+#include "wavedir/experiment/results_table.hpp"
 #include "wavedir/experiment/sweep.hpp"
-#include "wavedir/experiment/table_text.hpp"
 #include "wavedir/metrics/metric_table.hpp"
 
 namespace wavedir::experiment {
@@ -35,52 +35,34 @@ std::vector<metrics::MetricInfo> markdown_metrics() {
 
 }  // namespace
 
-std::string sweep_csv(const Json& table, const std::vector<std::string>& varied) {
-  std::string out = "id";
-  for (const auto& k : varied) out += "," + csv_cell(Json(k));
-  out += ",seeds,trials_ok" + statistics_csv_header() + "\n";
-  for (const auto& row : table) {
-    std::vector<Json> cells = {row["id"]};
-    for (const auto& k : varied) cells.push_back(row["params"].value(k, Json()));
-    cells.push_back(Json(row["seeds"].size()));
-    cells.push_back(row["trials_ok"]);
-    append_statistics_cells(cells, row);
-    out += csv_line(cells);
-  }
-  return out;
+std::string sweep_csv(const std::vector<TableRow>& rows, const std::vector<std::string>& varied) {
+  std::vector<Column> columns = {csv_column("id", [](const TableRow& r) { return Json(r.sweep->id); })};
+  for (const auto& k : varied)
+    columns.push_back(csv_column(k, [k](const TableRow& r) { return r.sweep->params.value(k, Json()); }));
+  columns.push_back(csv_column("seeds", [](const TableRow& r) { return Json(r.seeds.size()); }));
+  columns.push_back(csv_column("trials_ok", [](const TableRow& r) { return Json(r.trials_ok); }));
+  for (auto& c : statistics_csv_columns()) columns.push_back(std::move(c));
+  return table_csv(columns, rows);
 }
 
-std::string sweep_markdown(const Json& table, const Json& results) {
+std::string sweep_markdown(const std::vector<TableRow>& rows, const Json& results) {
   const auto varied = results.value("varied", Json::array()).get<std::vector<std::string>>();
-  const auto columns = markdown_metrics();
+  const auto metric_columns = markdown_metrics();
+  std::vector<Column> columns;
+  for (const auto& k : varied)
+    columns.push_back(markdown_column(param_title(k), true, [k](const TableRow& r) { return value_text(r.sweep->params.value(k, Json())); }));
+  for (const auto& m : metric_columns) columns.push_back(metric_markdown_column(m.key));
+  for (auto& c : cost_markdown_columns()) columns.push_back(std::move(c));
   std::string seeds;
   for (const auto& s : results.value("seeds", Json::array())) seeds += (seeds.empty() ? "" : ", ") + s.dump();
   std::string out = "# Hyperparameter sweep (`wavedir sweep`)\n\n";
-  out += std::to_string(table.size()) + " configurations (shard " + results.value("shard", std::string("1/1")) +
-         "), mean ± sample standard deviation over seeds " + seeds + "; training time and windows/s are means.\n\n|";
-  for (const auto& k : varied) out += " " + param_title(k) + " |";
-  for (const auto& m : columns) out += " " + metrics::column_title(m) + " |";
-  out += " Parameters | Training time (s) | Windows/s | Seeds |\n|";
-  for (std::size_t i = 0; i < varied.size() + columns.size() + 4; ++i) out += i < varied.size() ? "---|" : "---:|";
-  out += "\n";
-  for (const auto& row : table) {
-    out += "|";
-    for (const auto& k : varied) out += " " + value_text(row["params"].value(k, Json())) + " |";
-    for (const auto& m : columns)
-      out += " " + metrics::format_mean_std(m, row.contains("metrics") ? row["metrics"].value(m.key, Json()) : Json()) + " |";
-    const Json params = row["model"].value("parameters", Json());
-    const Json wps = stat_field(row, "timings", "windows_per_s", "mean");
-    std::string seeds_cell = std::to_string(row.value("trials_ok", 0));
-    if (row.contains("failed") && row["failed"].is_array() && !row["failed"].empty())
-      seeds_cell += " (" + std::to_string(row["failed"].size()) + " failed)";
-    out += " " + (params.is_number() ? grouped_text(params.get<double>()) : std::string("–")) + " | " +
-           fixed_text(stat_field(row, "timings", "train_s", "mean"), 1) + " | " +
-           (wps.is_number() ? grouped_text(wps.get<double>()) : std::string("–")) + " | " + seeds_cell + " |\n";
-  }
+  out += std::to_string(rows.size()) + " configurations (shard " + results.value("shard", std::string("1/1")) +
+         "), mean ± sample standard deviation over seeds " + seeds + "; training time and windows/s are means.\n\n";
+  out += table_markdown(columns, rows);
   const Json best = results.value("best", Json::object());
   if (!best.empty()) {
     out += "\nBest configuration per metric (by the mean over seeds):\n\n";
-    for (const auto& m : columns)
+    for (const auto& m : metric_columns)
       if (best.contains(m.key)) {
         std::string p;
         for (auto it = best[m.key]["params"].begin(); it != best[m.key]["params"].end(); ++it)
@@ -88,14 +70,7 @@ std::string sweep_markdown(const Json& table, const Json& results) {
         out += "- " + metrics::column_title(m) + ": " + metrics::format_value(m, best[m.key]["mean"]) + " (" + p + ")\n";
       }
   }
-  bool any_failed = false;
-  for (const auto& row : table)
-    for (const auto& f : row.value("failed", Json::array())) {
-      if (!any_failed) out += "\nFailed trials (not in the means):\n\n";
-      any_failed = true;
-      out += "- " + row.value("id", std::string("?")) + " seed " + f["seed"].dump() + ": " +
-             (f["error"].is_string() ? f["error"].get<std::string>() : std::string("?")) + "\n";
-    }
+  out += failed_trials_markdown(rows, [](const TableRow& r) { return r.sweep->id; });
   return out;
 }
 

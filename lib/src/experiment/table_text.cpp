@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "wavedir/metrics/metric_table.hpp"
 
 namespace wavedir::experiment {
 using Json = nlohmann::json;
@@ -38,30 +37,6 @@ std::string csv_cell(const Json& v) {
   }
   if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
   return v.dump();
-}
-
-// row[block][name][field], null when any level is missing.
-Json stat_field(const Json& row, const char* block, const std::string& name, const char* field) {
-  if (!row.contains(block) || !row[block].is_object()) return Json();
-  const Json& b = row[block];
-  if (!b.contains(name) || !b[name].is_object()) return Json();
-  return b[name].value(field, Json());
-}
-
-std::string statistics_csv_header() {
-  std::string out;
-  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) out += "," + m.key + "_mean," + m.key + "_std";
-  return out + ",parameters,train_s_mean,windows_per_s_mean";
-}
-
-void append_statistics_cells(std::vector<Json>& cells, const Json& row) {
-  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) {
-    cells.push_back(stat_field(row, "metrics", m.key, "mean"));
-    cells.push_back(stat_field(row, "metrics", m.key, "std"));
-  }
-  cells.push_back(row.contains("model") && row["model"].is_object() ? row["model"].value("parameters", Json()) : Json());
-  cells.push_back(stat_field(row, "timings", "train_s", "mean"));
-  cells.push_back(stat_field(row, "timings", "windows_per_s", "mean"));
 }
 
 std::string csv_line(const std::vector<Json>& cells) {

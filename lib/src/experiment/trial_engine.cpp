@@ -13,7 +13,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "wavedir/core/duration_text.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/json_text.hpp"
 #include "wavedir/core/interrupt.hpp"
@@ -86,25 +85,7 @@ Json trial_record(const TrialSpec& spec, const std::string& hash, const TrialOut
   return io::sanitized(record);
 }
 
-void log_finished(const TrialEngineOptions& options, const TrialResult& t) {
-  const auto& r = t.record;
-  if (r["status"] != "ok") {
-    spdlog::warn("{}: {} failed: {}", options.name, t.spec.id, r["error"].get<std::string>());
-    return;
-  }
-  auto number = [](const Json& obj, const char* k) {
-    return obj.contains(k) && obj[k].is_number() ? obj[k].get<double>() : NAN;
-  };
-  spdlog::info("{}: {} in {}: angular score {:.3f} deg, MAPE {:.2f} %", options.name, t.spec.id,
-               duration_text(number(r["timings"], "train_s")), number(r["metrics"], "angular_score_deg"),
-               number(r["metrics"], "mape_pct"));
-}
-
 }  // namespace
-
-std::vector<MetricRange> paper_metric_ranges() {
-  return {{"angular_score_deg", 0.0, 180.0}, {"mape_pct", 0.0, std::numeric_limits<double>::max()}};
-}
 
 std::string trial_hash(const TrialSpec& spec, const TrialEngineOptions& options) {
   return sha256_hex(io::canonical_dump(Json{{"format", options.format},
@@ -286,9 +267,7 @@ TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOp
         if (callbacks.on_work && t.spec.work != reported) callbacks.on_work(work_done, work_total);
         t.record = std::move(record);
         ++out.run;
-        if (t.record["timings"].contains("train_s") && t.record["timings"]["train_s"].is_number())
-          out.run_train_s += t.record["timings"]["train_s"].get<double>();
-        log_finished(options, t);
+        if (callbacks.on_finished) callbacks.on_finished(t);
         if (callbacks.on_trial) callbacks.on_trial(++done, out.trials.size(), t.spec.id, false);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
@@ -306,61 +285,6 @@ TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOp
     for (auto& th : pool) th.join();
   }
   if (failure) std::rethrow_exception(failure);
-  return out;
-}
-
-MeanStd mean_std(const std::vector<double>& values) {
-  MeanStd out;
-  out.count = values.size();
-  if (values.empty()) return out;
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  const double mean = sum / static_cast<double>(values.size());
-  out.mean = mean;
-  if (values.size() >= 2) {
-    double ss = 0.0;
-    for (double v : values) ss += (v - mean) * (v - mean);
-    out.std = std::sqrt(ss / static_cast<double>(values.size() - 1));
-  }
-  return out;
-}
-
-Json stat_json(const std::vector<double>& values) {
-  const auto ms = mean_std(values);
-  Json j = {{"mean", ms.mean ? Json(*ms.mean) : Json()}, {"std", ms.std ? Json(*ms.std) : Json()}, {"values", values}};
-  if (!ms.mean)
-    j["null_reason"] = "no trial produced this value";
-  else if (!ms.std)
-    j["std_null_reason"] = "fewer than two values";
-  return j;
-}
-
-Json aggregate_group(const TrialRun& run, const std::string& group, const std::vector<std::string>& metric_keys,
-                     const std::vector<std::string>& timing_keys) {
-  std::map<std::string, std::vector<double>> metrics, timings;
-  Json seeds = Json::array(), failed = Json::array();
-  int ok = 0;
-  for (const auto& t : run.trials) {
-    if (t.spec.group != group) continue;
-    seeds.push_back(t.spec.seed);
-    const auto& r = t.record;
-    if (r.value("status", "") != "ok") {
-      failed.push_back({{"seed", t.spec.seed}, {"error", r.value("error", Json())}});
-      continue;
-    }
-    ++ok;
-    for (const auto& k : metric_keys) {
-      const Json v = r["metrics"].value(k, Json());
-      if (v.is_number()) metrics[k].push_back(v.get<double>());
-    }
-    for (const auto& k : timing_keys) {
-      const Json v = r["timings"].value(k, Json());
-      if (v.is_number()) timings[k].push_back(v.get<double>());
-    }
-  }
-  Json out = {{"seeds", seeds}, {"trials_ok", ok}, {"failed", failed}, {"metrics", Json::object()}, {"timings", Json::object()}};
-  for (const auto& k : metric_keys) out["metrics"][k] = stat_json(metrics[k]);
-  for (const auto& k : timing_keys) out["timings"][k] = stat_json(timings[k]);
   return out;
 }
 

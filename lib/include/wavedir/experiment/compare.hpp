@@ -4,9 +4,10 @@
 // scored on DIR/test.safetensors, beside the training-free rows (constant predictor, heading
 // shortcut), aggregated as mean and sample standard deviation over the seeds.
 //
-// compare is a front end of the trial engine (trial_engine.hpp): a trial is one model and one
-// seed, determined by its train section, the eval section and the windows' sha256; the engine
-// runs the trials on `jobs` threads, resumes finished ones and keeps them on Ctrl-C.
+// compare is a front end of the trial engine (trial_engine.hpp, trial_front_end.hpp): a trial is
+// one model and one seed, determined by its train section, the eval section and the windows'
+// sha256; the engine runs the trials on `jobs` threads, resumes finished ones and keeps them on
+// Ctrl-C.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -14,29 +15,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wavedir/experiment/trial_engine.hpp"
+#include "wavedir/experiment/results_table.hpp"
+#include "wavedir/experiment/trial_front_end.hpp"
 #include "wavedir/io/report.hpp"
 
 namespace wavedir::experiment {
 
-struct CompareCallbacks {
-  // After each trial (trained or reused): trials done so far, total, "<key>-seed<k>", reused.
-  // Called under a lock, from the worker threads.
-  std::function<void(std::size_t done, std::size_t total, const std::string& trial, bool reused)> on_trial;
-  // After every training epoch of any trial, for progress bars: epochs done and the total over
-  // all trials (a reused trial counts all its epochs). Called under the same lock.
-  std::function<void(std::int64_t done, std::int64_t total)> on_epoch;
-};
+using CompareCallbacks = TrialCallbacks;
 
-// A table row: {key, label, type, training_free, features, seeds, trials_ok, failed [{seed,
-// error}], overrides {lr, epochs, batch_size}, note (training-free rows),
-//   metrics {<metric key>: {mean, std, values}} for the metrics::MetricLevel::Seeds metrics,
-//   timings {train_s, windows_per_s: {mean, std, values}} (null for training-free rows),
-//   model {parameters, <hyperparameters>}}.
-// Metrics and timings are apart, so two runs' `metrics` compare equal.
+// The table: one TableRow per model, then the training-free rows (results_table.hpp), as JSON
+// in `table`; `rows` typed.
 struct CompareRun {
   io::Report report{"compare"};  // compare.json: the table and the trials in results
-  nlohmann::json table = nlohmann::json::array();  // one row per model, then the training-free rows
+  nlohmann::json table = nlohmann::json::array();
+  std::vector<TableRow> rows;
   std::size_t trained = 0, reused = 0;
   nlohmann::json to_report() const { return report.to_json(); }
 };
@@ -58,7 +50,7 @@ std::string trial_file_name(const std::string& key, std::uint64_t seed);
 
 // The table as CSV (one row per table row) and as Markdown in the style of the paper's Table III
 // plus the extra columns and the training-free rows; `context` is compare.json's results.
-std::string compare_csv(const nlohmann::json& table);
-std::string compare_markdown(const nlohmann::json& table, const nlohmann::json& context);
+std::string compare_csv(const std::vector<TableRow>& rows);
+std::string compare_markdown(const std::vector<TableRow>& rows, const nlohmann::json& context);
 
 }  // namespace wavedir::experiment

@@ -13,13 +13,6 @@ std::string fixed_text(const nlohmann::json& v, int decimals);
 std::string grouped_text(double x);
 // A CSV cell: empty for null, strings quoted when they hold a comma, a quote or a newline.
 std::string csv_cell(const nlohmann::json& v);
-// row[block][name][field], null when any level is missing.
-nlohmann::json stat_field(const nlohmann::json& row, const char* block, const std::string& name, const char* field);
-
-// The columns every compare and sweep CSV row ends with: each summary metric's mean and std,
-// the parameter count, the mean training time and windows/s. The header part starts with ",".
-std::string statistics_csv_header();
-void append_statistics_cells(std::vector<nlohmann::json>& cells, const nlohmann::json& row);
 // The cells as one CSV line (csv_cell each), with its newline.
 std::string csv_line(const std::vector<nlohmann::json>& cells);
 

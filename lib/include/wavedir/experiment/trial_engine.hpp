@@ -11,8 +11,8 @@
 //     not depend on the order or on `jobs`: each trial is seeded on its own);
 //   - writes each finished trial atomically at once, so Ctrl-C (wavedir::Interrupted, rethrown
 //     after the running trials stop) keeps every finished one;
-//   - aggregates the trials of a group (one row) into mean and sample std over the seeds,
-//     metrics and timings kept apart.
+//   - reports progress and each finished trial through callbacks: what a trial's metrics and
+//     timings mean (its log line, a row's aggregate) is the front end's (trial_front_end.hpp).
 // A trial file: {format, format_version, id, group, seed, config_hash, sections, status
 // ("ok" | "failed"), error, metrics, timings, ..., created_at}; RunTrial fills in the rest.
 #include <cstddef>
@@ -63,8 +63,6 @@ struct MetricRange {
   std::string key;
   double lo, hi;
 };
-// The two metrics of the paper that every compare and sweep table shows.
-std::vector<MetricRange> paper_metric_ranges();
 
 struct TrialEngineOptions {
   std::string name = "trials";   // log prefix: "compare"
@@ -82,14 +80,6 @@ struct TrialEngineOptions {
   std::vector<MetricRange> required_metrics;
 };
 
-struct TrialEngineCallbacks {
-  // After each trial (run or reused): trials done so far, total, its id, reused. Under a lock.
-  std::function<void(std::size_t done, std::size_t total, const std::string& id, bool reused)> on_trial;
-  // After each unit of work of any trial: done and total over all trials (a reused trial counts
-  // all its work). Under the same lock.
-  std::function<void(std::int64_t done, std::int64_t total)> on_work;
-};
-
 struct TrialResult {
   TrialSpec spec;
   std::string hash;
@@ -98,10 +88,20 @@ struct TrialResult {
   bool reused = false;
 };
 
+struct TrialEngineCallbacks {
+  // After each trial (run or reused): trials done so far, total, its id, reused. Under a lock.
+  std::function<void(std::size_t done, std::size_t total, const std::string& id, bool reused)> on_trial;
+  // After each unit of work of any trial: done and total over all trials (a reused trial counts
+  // all its work). Under the same lock.
+  std::function<void(std::int64_t done, std::int64_t total)> on_work;
+  // After each trial run now (not reused), its file written: for its log line. Under the same
+  // lock, before on_trial.
+  std::function<void(const TrialResult& trial)> on_finished;
+};
+
 struct TrialRun {
   std::vector<TrialResult> trials;  // plan order
   std::size_t run = 0, reused = 0;
-  double run_train_s = 0.0;         // sum of timings.train_s of the trials run now
 };
 
 // The content hash of a trial (sha256 over its format, sections, seed and data hash).
@@ -134,22 +134,5 @@ TrialRun run_trials(const std::vector<TrialSpec>& specs, const TrialEngineOption
 // any file is written or options.trials_dir created.
 TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
                         const std::vector<std::string>& source_dirs);
-
-// Mean and sample standard deviation (n - 1); std is nullopt for fewer than two values, both
-// for none.
-struct MeanStd {
-  std::optional<double> mean, std;
-  std::size_t count = 0;
-};
-MeanStd mean_std(const std::vector<double>& values);
-
-// {"mean", "std", "values"}, with "null_reason" / "std_null_reason" when they are null.
-nlohmann::json stat_json(const std::vector<double>& values);
-
-// One row's aggregate over the ok trials of `group`: {"metrics": {key: stat} for `metric_keys`,
-// "timings": {key: stat} for `timing_keys`, "seeds" (all of the group's), "trials_ok",
-// "failed": [{seed, error}]}. Trials appear in plan order, so `values` follow the seeds.
-nlohmann::json aggregate_group(const TrialRun& run, const std::string& group, const std::vector<std::string>& metric_keys,
-                               const std::vector<std::string>& timing_keys);
 
 }  // namespace wavedir::experiment
