@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -64,7 +65,10 @@ int interrupt_after_first_trial(const std::string& args, const std::string& out,
 TEST_CASE("wavedir sweep: the table, --jobs 1 = --jobs 2, shards merged = the unsharded run", "[e2e][sweep]") {
   TempDir dir;
   const auto inputs = pool_small_segments(dir);
-  const Json full = run_ok(smoke(inputs) + " --jobs 2 --out " + dir.file("full"));
+  const auto first = run_wavedir(smoke(inputs) + " --jobs 2 --out " + dir.file("full"));
+  INFO(first.err);
+  REQUIRE(first.exit_code == 0);
+  const Json full = Json::parse(first.out);
   CHECK(full["command"] == "sweep");
   CHECK(full["threads"] == 2);
   const auto& results = full["results"];
@@ -92,11 +96,16 @@ TEST_CASE("wavedir sweep: the table, --jobs 1 = --jobs 2, shards merged = the un
   // Fewer windows fit with the longer sequence.
   CHECK(table[2]["windows"]["train"].get<int>() < table[0]["windows"]["train"].get<int>());
   CHECK(results["best"]["angular_score_deg"]["params"].is_object());
-  // Two window sets (n = 6 and 10) for four configurations.
+  // Two window sets (n = 6 and 10) for four configurations, each windowed once, in memory.
   CHECK(results["window_sets"].size() == 2);
-  int sets = 0;
-  for (const auto& e : fs::directory_iterator(dir.file("full/windows"))) sets += e.path().filename().string()[0] != '.';
-  CHECK(sets == 2);
+  std::set<int> set_n;
+  for (const auto& e : results["window_sets"]) set_n.insert(e["n"].get<int>());
+  CHECK(set_n == std::set<int>{6, 10});
+  std::size_t windowings = 0;
+  for (auto at = first.err.find("sweep: windowing"); at != std::string::npos; at = first.err.find("sweep: windowing", at + 1))
+    ++windowings;
+  CHECK(windowings == 2);
+  CHECK_FALSE(fs::exists(dir.file("full/windows")));
   for (const char* f : {"sweep.json", "sweep.csv", "sweep.md"}) CHECK(fs::exists(dir.file("full/" + std::string(f))));
   const auto md = wavedir::test::read_text(dir.file("full/sweep.md"));
   CHECK(md.find("| Sequence size n | Hidden | MAPE (%) | Angular score") != std::string::npos);
