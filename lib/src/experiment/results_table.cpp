@@ -152,7 +152,8 @@ TableRow table_row_from_json(const Json& j) {
     }
     row.seeds = field(j, "seeds").get<std::vector<std::uint64_t>>();
     row.trials_ok = field(j, "trials_ok").get<int>();
-    for (const auto& f : j.value("failed", Json::array())) row.failed.push_back({f.at("seed").get<std::uint64_t>(), f.value("error", Json())});
+    for (const auto& f : j.value("failed", Json::array()))
+      row.failed.push_back({f.at("seed").get<std::uint64_t>(), f.value("error", Json())});
     for (const auto& [key, stat] : field(j, "metrics").items()) row.metrics[key] = stat_from_json(stat);
     const Json& timings = field(j, "timings");
     if (timings.contains("train_s") && !timings["train_s"].is_null()) row.train_s = stat_from_json(timings["train_s"]);

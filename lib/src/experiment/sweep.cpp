@@ -80,12 +80,16 @@ const WindowSetEntry& window_set(WindowSetEntry& e, const std::vector<std::strin
   return e;
 }
 
+// A sweep row's model: its type, hyperparameters and size.
+Json sweep_model(const Json& model_config, const Json& parameters) {
+  Json model = row_model(model_config, parameters);
+  model["type"] = model_config.value("type", Json());
+  return model;
+}
+
 // A configuration of the plan: what its row shows besides the aggregate.
 Json configuration_info(const std::string& id, const SweepPoint& point, const Json& model_config, std::int64_t parameters) {
-  Json model = model_hyperparameters(model_config);
-  model["type"] = model_config.value("type", Json());
-  model["parameters"] = parameters;
-  return {{"id", id}, {"index", point.index}, {"params", point.params}, {"model", model}};
+  return {{"id", id}, {"index", point.index}, {"params", point.params}, {"model", sweep_model(model_config, parameters)}};
 }
 
 // One row per configuration with at least one trial in `run` (a shard: only its own).
@@ -104,10 +108,8 @@ std::vector<TableRow> sweep_rows(const Json& configurations, const TrialRun& run
     row.model = c.at("model");
     // The trained model's config and size (what a trial recorded), else the probe's.
     if (const auto trial = last_ok_trial(run, id)) {
-      if (!trial->model.is_null()) {
-        row.model = row_model(trial->model, trial->model.value("parameters", c["model"]["parameters"]));
-        row.model["type"] = trial->model.value("type", Json());
-      }
+      if (!trial->model.is_null())
+        row.model = sweep_model(trial->model, trial->model.value("parameters", c["model"]["parameters"]));
       if (trial->training) info.train_windows = trial->training->train_windows;
       info.test_windows = trial->test_windows;
     }

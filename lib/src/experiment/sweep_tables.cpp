@@ -50,7 +50,8 @@ std::string sweep_markdown(const std::vector<TableRow>& rows, const Json& result
   const auto metric_columns = markdown_metrics();
   std::vector<Column> columns;
   for (const auto& k : varied)
-    columns.push_back(markdown_column(param_title(k), true, [k](const TableRow& r) { return value_text(r.sweep->params.value(k, Json())); }));
+    columns.push_back(
+        markdown_column(param_title(k), true, [k](const TableRow& r) { return value_text(r.sweep->params.value(k, Json())); }));
   for (const auto& m : metric_columns) columns.push_back(metric_markdown_column(m.key));
   for (auto& c : cost_markdown_columns()) columns.push_back(std::move(c));
   std::string seeds;

@@ -3,10 +3,10 @@
 // `sweep` grid trained (experiment::run_train) once per seed and scored on its test windows,
 // aggregated as mean and sample standard deviation over the seeds; and `sweep merge`.
 //
-// sweep is the second front end of the trial engine (trial_engine.hpp, trial_front_end.hpp), beside compare: a
-// trial is one configuration and one seed, determined by its train, eval (and window) sections
-// and its data; the engine runs the trials on `jobs` threads, costliest first, resumes finished
-// ones, keeps them on Ctrl-C and runs one shard of them for cluster job arrays.
+// sweep is the second front end of the trial engine (trial_engine.hpp, trial_front_end.hpp),
+// beside compare: a trial is one configuration and one seed, determined by its train, eval (and
+// window) sections and its data; the engine runs the trials on `jobs` threads, costliest first,
+// resumes finished ones, keeps them on Ctrl-C and runs one shard of them for cluster job arrays.
 //
 // Data: a window folder (`data_dir`, grids over train and eval keys only), or the segmented
 // logs (`inputs`): each distinct window section is windowed once, in memory, when a trial first
@@ -46,10 +46,10 @@ struct SweepRun {
 
 // `config`: the resolved sweep, train and eval sections, and window (with `inputs`); clean and
 // segment, when given, are passed to training. Writes OUT/trials/<id>.json (format
-// wavedir.sweep.trial), OUT/sweep.json, sweep.csv and sweep.md; a shard (sweep.shard K/N) writes only its own trials and rows. ConfigError before
-// any work (and before OUT is created) for a grid key or value that does not validate, a
-// window key with `data_dir`, or a configuration whose model is not valid; DataError for data
-// that cannot be read.
+// wavedir.sweep.trial), OUT/sweep.json, sweep.csv and sweep.md; a shard (sweep.shard K/N)
+// writes only its own trials and rows. ConfigError before any work (and before OUT is created)
+// for a grid key or value that does not validate, a window key with `data_dir`, or a
+// configuration whose model is not valid; DataError for data that cannot be read.
 SweepRun run_sweep(const nlohmann::json& config, const SweepData& data, const std::string& out_dir,
                    const SweepCallbacks& callbacks = {});
 
