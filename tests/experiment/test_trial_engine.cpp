@@ -80,7 +80,14 @@ TEST_CASE("the engine runs the costliest trials first and writes one file per tr
     last_done = done;
     total = t;
   };
+  std::vector<std::string> finished;  // the log callback: each trial run, its file written
+  callbacks.on_finished = [&](const TrialResult& t) {
+    CHECK(fs::exists(t.path));
+    CHECK(t.record["status"] == "ok");
+    finished.push_back(t.spec.id);
+  };
   const auto run = run_trials(specs(), options(dir), fake.fn(), callbacks);
+  CHECK(finished.size() == 6);
   CHECK(run.run == 6);
   CHECK(run.reused == 0);
   CHECK(trials_train_s(run) == Approx(3.0));  // the trials run now
@@ -108,7 +115,11 @@ TEST_CASE("a rerun reuses the trials whose file holds the same hash", "[trial_en
   auto changed = specs();
   changed[1].sections["train"]["lr"] = 0.2;  // small-seed1 changes
   changed[5].data_hash = "def";              // big-seed2's data changes
-  const auto run = run_trials(changed, options(dir), second.fn());
+  std::size_t finished = 0;  // reused trials are not logged as finished
+  TrialEngineCallbacks callbacks;
+  callbacks.on_finished = [&](const TrialResult&) { ++finished; };
+  const auto run = run_trials(changed, options(dir), second.fn(), callbacks);
+  CHECK(finished == 2);
   CHECK(run.reused == 4);
   CHECK(run.run == 2);
   CHECK(second.calls.size() == 2);
