@@ -1,6 +1,6 @@
 #pragma once
 // One writer per output folder (docs/reliability.md "Outputs"): a command that builds shared
-// state in its output folder (a sweep's window sets and trials) holds an exclusive flock(2) on
+// state in its output folder (a sweep's trials) holds an exclusive flock(2) on
 // "<folder>/.wavedir.lock" while it writes there, so that a second run on the same folder fails
 // at once instead of building the same files beside the first. The lock file is removed when the
 // lock is released; a flock dies with its process, so a run killed with SIGKILL leaves at most

@@ -68,8 +68,9 @@ class OutputPlan {
 // it; for a folder, every ".<any>.<pid>.<n>.tmp" file directly inside it. Only files whose pid is
 // not a live process; returns how many were removed. Errors are ignored (a later run retries).
 int remove_stale_temporaries(const std::string& output, bool folder);
-// The same for the temporary folders ".tmp-<name>-<pid>" that `parent` holds (the sweep builds
-// its window sets in them): removed with their contents when the pid is not a live process.
+// The same for the temporary folders ".tmp-<name>-<pid>" that `parent` holds (a sweep of an
+// older wavedir built its window sets in them): removed with their contents when the pid is not
+// a live process.
 int remove_stale_temp_folders(const std::string& parent);
 // Whether `pid` is a live process (ours included).
 bool process_alive(long pid);
