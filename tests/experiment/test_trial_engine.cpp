@@ -1,5 +1,5 @@
 // The trial engine alone, with a fake trial: hashing and resuming, the costliest-first order,
-// shards, failures, and the aggregate of a group over seeds.
+// shards, failures; and the front end's aggregate of a group over seeds (trial_front_end.hpp).
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -9,6 +9,7 @@
 #include "temp_dir.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/experiment/trial_engine.hpp"
+#include "wavedir/experiment/trial_front_end.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
@@ -79,10 +80,17 @@ TEST_CASE("the engine runs the costliest trials first and writes one file per tr
     last_done = done;
     total = t;
   };
+  std::vector<std::string> finished;  // the log callback: each trial run, its file written
+  callbacks.on_finished = [&](const TrialResult& t) {
+    CHECK(fs::exists(t.path));
+    CHECK(t.record["status"] == "ok");
+    finished.push_back(t.spec.id);
+  };
   const auto run = run_trials(specs(), options(dir), fake.fn(), callbacks);
+  CHECK(finished.size() == 6);
   CHECK(run.run == 6);
   CHECK(run.reused == 0);
-  CHECK(run.run_train_s == Approx(3.0));
+  CHECK(trials_train_s(run) == Approx(3.0));  // the trials run now
   CHECK(total == 12);
   CHECK(last_done == 12);
   REQUIRE(fake.calls.size() == 6);
@@ -107,7 +115,11 @@ TEST_CASE("a rerun reuses the trials whose file holds the same hash", "[trial_en
   auto changed = specs();
   changed[1].sections["train"]["lr"] = 0.2;  // small-seed1 changes
   changed[5].data_hash = "def";              // big-seed2's data changes
-  const auto run = run_trials(changed, options(dir), second.fn());
+  std::size_t finished = 0;  // reused trials are not logged as finished
+  TrialEngineCallbacks callbacks;
+  callbacks.on_finished = [&](const TrialResult&) { ++finished; };
+  const auto run = run_trials(changed, options(dir), second.fn(), callbacks);
+  CHECK(finished == 2);
   CHECK(run.reused == 4);
   CHECK(run.run == 2);
   CHECK(second.calls.size() == 2);
@@ -164,7 +176,7 @@ TEST_CASE("a failed trial is kept apart, and a thrown error stops the run", "[tr
     return out;
   };
   const auto run = run_trials(specs(), options(dir), failing);
-  const auto row = aggregate_group(run, "small", {"angular_score_deg"}, {"train_s"});
+  const auto row = to_json(aggregate_row(run, "small"));
   CHECK(row["trials_ok"] == 2);
   CHECK(row["seeds"] == Json::array({0, 1, 2}));
   CHECK(row["failed"] == Json::array({{{"seed", 1}, {"error", "non-finite loss"}}}));
