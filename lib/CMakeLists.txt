@@ -37,6 +37,7 @@ wavedir_area(models DEPS wavedir_nn wavedir_io)
 wavedir_area(train DEPS wavedir_models wavedir_data)
 wavedir_area(spectral DEPS wavedir_data)
 wavedir_area(experiment DEPS wavedir_train wavedir_sim wavedir_metrics wavedir_spectral)
+wavedir_area(review DEPS wavedir_metrics)
 
 add_library(wavedir_lib INTERFACE)
-target_link_libraries(wavedir_lib INTERFACE wavedir_experiment)
+target_link_libraries(wavedir_lib INTERFACE wavedir_experiment wavedir_review)

@@ -60,7 +60,7 @@ function(wavedir_test_area area link_target)
   endif()
 endfunction()
 
-foreach(area core io metrics data sim nn models train spectral experiment)
+foreach(area core io metrics data sim nn models train spectral experiment review)
   wavedir_test_area(${area} wavedir_${area})
 endforeach()
 # End-to-end tests run the built CLI on files they write.
@@ -72,7 +72,7 @@ endif()
 # What the fast label runs, to build alone (the sanitizer build of .ci/run): every test
 # executable and the CLI, not the benchmarks or the regression tools.
 add_custom_target(wavedir_fast_tests)
-foreach(area core io metrics data sim nn models train spectral experiment e2e)
+foreach(area core io metrics data sim nn models train spectral experiment review e2e)
   if(TARGET test_${area})
     add_dependencies(wavedir_fast_tests test_${area})
   endif()

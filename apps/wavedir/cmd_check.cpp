@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "wavedir/core/error.hpp"
-#include "wavedir/experiment/check_run.hpp"
+#include "wavedir/review/check_run.hpp"
 #include "wavedir/experiment/sections.hpp"
 
 namespace wavedir::app {
@@ -15,7 +15,7 @@ void add_check_command(CLI::App& app) {
     CommonOptions common;
     bool params_doc = false;
     std::string section;
-    experiment::CheckOptions regression;
+    review::CheckOptions regression;
     std::string out;
   };
   auto o = std::make_shared<Options>();
@@ -62,7 +62,7 @@ void add_check_command(CLI::App& app) {
       plan.input("--tolerances", o->regression.tolerances);
       plan.output_file("--out", o->out);
       io::OutputTransaction outputs(plan);
-      const auto run = experiment::run_check(o->regression);
+      const auto run = review::run_check(o->regression);
       if (run.compared) std::cerr << run.comparison.table();
       if (run.updated) std::cerr << "baseline " << o->regression.baseline << " updated: " << o->regression.reason << "\n";
       if (!o->out.empty()) run.report.write(o->out);

@@ -8,10 +8,11 @@
 # The allowed-include table: the ONE place where the layering is written down. An area may
 # include its own headers and those of the areas listed for it (the transitive closure of
 # core <- io <- {data, sim, metrics}; nn (core only) <- models (also io) <- train (also data)
-# <- experiment <- apps; spectral (core, io, data) below experiment).
+# <- experiment <- apps; spectral (core, io, data) below experiment; review (core, io, metrics)
+# below apps).
 cmake_minimum_required(VERSION 3.22)
 
-set(WAVEDIR_AREAS core io data sim metrics nn models train spectral experiment apps)
+set(WAVEDIR_AREAS core io data sim metrics nn models train spectral experiment review apps)
 set(ALLOWED_core)
 set(ALLOWED_io         core)
 set(ALLOWED_data       core io)
@@ -22,7 +23,8 @@ set(ALLOWED_models     core io nn)
 set(ALLOWED_train      core io nn models data)
 set(ALLOWED_spectral   core io data)
 set(ALLOWED_experiment core io data sim metrics nn models train spectral)
-set(ALLOWED_apps       core io data sim metrics nn models train spectral experiment)
+set(ALLOWED_review     core io metrics)
+set(ALLOWED_apps       core io data sim metrics nn models train spectral experiment review)
 
 if(NOT SOURCE_DIR)
   message(FATAL_ERROR "layering.cmake: pass -DSOURCE_DIR=<repository root>")

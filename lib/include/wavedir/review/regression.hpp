@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wavedir/experiment/tolerances.hpp"
+#include "wavedir/review/tolerances.hpp"
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 enum class Verdict {
   Ok,        // within tolerance
@@ -66,4 +66,4 @@ RegressionResult compare_reports(const nlohmann::json& baseline, const nlohmann:
 // when they agree.
 std::vector<std::string> report_differences(const nlohmann::json& baseline, const nlohmann::json& current);
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review

@@ -1,4 +1,4 @@
-// wavedir check's comparison (experiment/regression.hpp, tolerances.hpp, check_run.hpp) on
+// wavedir check's comparison (review/regression.hpp, tolerances.hpp, check_run.hpp) on
 // hand-written reports whose verdicts are worked out by hand.
 #include <catch2/catch.hpp>
 
@@ -6,12 +6,12 @@
 
 #include "temp_dir.hpp"
 #include "wavedir/core/error.hpp"
-#include "wavedir/experiment/check_run.hpp"
-#include "wavedir/experiment/regression.hpp"
-#include "wavedir/experiment/tolerances.hpp"
+#include "wavedir/review/check_run.hpp"
+#include "wavedir/review/regression.hpp"
+#include "wavedir/review/tolerances.hpp"
 
 using namespace wavedir;
-using namespace wavedir::experiment;
+using namespace wavedir::review;
 using Json = nlohmann::json;
 
 namespace {

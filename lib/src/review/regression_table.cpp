@@ -3,9 +3,9 @@
 #include <array>
 #include <cstdio>
 
-#include "wavedir/experiment/regression.hpp"
+#include "wavedir/review/regression.hpp"
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 namespace {
 
@@ -85,4 +85,4 @@ std::string RegressionResult::table() const {
   return out + buf;
 }
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review

@@ -1,4 +1,4 @@
-#include "wavedir/experiment/check_run.hpp"
+#include "wavedir/review/check_run.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include "wavedir/core/text_file.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 using Json = nlohmann::json;
 
@@ -110,4 +110,4 @@ CheckRun run_check(const CheckOptions& o) {
   return run;
 }
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review

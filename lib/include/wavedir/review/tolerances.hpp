@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 // What a compared number is; decides its default tolerance and whether it has a direction.
 enum class QuantityKind {
@@ -69,4 +69,4 @@ class Tolerances {
 // matches the end of the pointer on a segment boundary ("mae_deg" matches ".../mae_deg").
 bool pointer_matches(const std::string& pattern, const std::string& pointer);
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review

@@ -1,11 +1,11 @@
-#include "wavedir/experiment/regression.hpp"
+#include "wavedir/review/regression.hpp"
 
 #include <cmath>
 #include <map>
 
 #include "wavedir/metrics/metric_table.hpp"
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 using Json = nlohmann::json;
 
@@ -344,4 +344,4 @@ std::vector<std::string> report_differences(const Json& baseline, const Json& cu
   return out;
 }
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review

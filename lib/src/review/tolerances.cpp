@@ -1,4 +1,4 @@
-#include "wavedir/experiment/tolerances.hpp"
+#include "wavedir/review/tolerances.hpp"
 
 #include <cmath>
 
@@ -6,7 +6,7 @@
 #include "wavedir/core/json_text.hpp"
 #include "wavedir/core/suggest.hpp"
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 using Json = nlohmann::json;
 
@@ -200,4 +200,4 @@ Json Tolerances::to_json() const {
   return out;
 }
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review

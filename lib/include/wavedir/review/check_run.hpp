@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wavedir/experiment/regression.hpp"
+#include "wavedir/review/regression.hpp"
 #include "wavedir/io/report.hpp"
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 struct CheckOptions {
   std::string new_report, baseline, tolerances;  // tolerances: "" = the defaults
@@ -44,4 +44,4 @@ CheckRun run_check(const CheckOptions& options);
 // and `schema_version`.
 nlohmann::json read_report(const std::string& path);
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review
