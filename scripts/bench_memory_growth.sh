@@ -34,7 +34,7 @@ for k in "${copies[@]}"; do
   rows=$(($(wc -l < "$dir/s_$k.csv") - 1))
   wrss=$( { /usr/bin/time -f "%M" $W --log-level error window --config configs/window/paper-n10.json --input "$dir/s_$k.csv" \
             --out "$dir/w_$k" >"$dir/w_$k.json"; } 2>&1 | tail -1)
-  windows=$(/usr/bin/python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['metrics']; print(m['windows']['total'])" "$dir/w_$k.json" 2>/dev/null || echo "?")
+  windows=$(/usr/bin/python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['counts']; print(m['windows']['total'])" "$dir/w_$k.json" 2>/dev/null || echo "?")
   trss=$( { /usr/bin/time -f "%M" $W --log-level error train --config configs/train/paper-lstm.json --set train.epochs=1 \
             --data "$dir/w_$k" --out "$dir/m_$k.safetensors" >/dev/null; } 2>&1 | tail -1)
   echo "| $rows | $windows | $wrss | $trss |"

@@ -9,6 +9,7 @@
 #include "json_schema.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
+#include "wavedir/io/report.hpp"
 #include "wavedir/metrics/metric_table.hpp"
 
 using wavedir::test::run_wavedir;
@@ -18,7 +19,7 @@ using Json = nlohmann::json;
 namespace {
 
 Json envelope(const std::string& command) {
-  return {{"schema_version", 2},
+  return {{"schema_version", wavedir::io::kReportSchemaVersion},
           {"wavedir_version", {{"version", "0.1.0"}, {"git_commit", "abc"}, {"build_flags", "Release"}}},
           {"command", command},
           {"config", {{"eval", {{"mape_floor", 0.05}}}}},
@@ -178,9 +179,9 @@ TEST_CASE("check: a report of another command or config is exit 2 naming the dif
   r = run_wavedir("check --new " + cfg + " --baseline " + base + " --allow-config-change");
   CHECK(r.exit_code == 0);
 
-  Json v3 = eval_report(10.0);
-  v3["schema_version"] = 3;
-  r = run_wavedir("check --new " + dir.write("v3.json", v3.dump()) + " --baseline " + base);
+  Json next_version = eval_report(10.0);
+  next_version["schema_version"] = wavedir::io::kReportSchemaVersion + 1;
+  r = run_wavedir("check --new " + dir.write("next_version.json", next_version.dump()) + " --baseline " + base);
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("schema_version"));
   // --new without --baseline is a usage error.

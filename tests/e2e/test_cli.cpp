@@ -156,18 +156,18 @@ TEST_CASE("clean, segment and window on real files", "[e2e]") {
     REQUIRE(r.exit_code == 0);
     const auto report = read_json(dir.file(k + "_clean.json"));
     CHECK(report["command"] == "clean");
-    CHECK(report["metrics"]["rows_in"] == 8 * 85);
+    CHECK(report["counts"]["rows_in"] == 8 * 85);
     // The 10 s at rest are stationary: the centred 3 s mean speed stays below 0.2 m/s until
     // t = 10 - 1.5 + 0.6 = 9.1 s, rows 0..72.
-    CHECK(report["metrics"]["rows_dropped"]["stationary"].get<int>() == Approx(73).margin(1));
+    CHECK(report["counts"]["rows_dropped"]["stationary"].get<int>() == Approx(73).margin(1));
     CHECK(report["inputs"][0]["sha256"].get<std::string>().size() == 64);
     CHECK(nlohmann::json::parse(r.out) == report);
     r = run_wavedir("segment --input " + dir.file(k + "_clean.csv") + " --out " + dir.file(k + "_seg.csv") +
                     " --report " + dir.file(k + "_seg.json"));
     REQUIRE(r.exit_code == 0);
     const auto seg = read_json(dir.file(k + "_seg.json"));
-    REQUIRE(seg["metrics"]["transects"].size() == 3);
-    CHECK(seg["metrics"]["transects"][1]["mean_heading_deg"].get<double>() ==
+    REQUIRE(seg["results"]["transects"].size() == 3);
+    CHECK(seg["results"]["transects"][1]["mean_heading_deg"].get<double>() ==
           Approx(k == "a" ? 120.0 : 165.0).margin(0.5));
   }
   CHECK(wavedir::test::read_text(raw_a) == raw_a_text);  // inputs are never modified
@@ -178,8 +178,8 @@ TEST_CASE("clean, segment and window on real files", "[e2e]") {
                              " --set window.split.test_trajectories=[1] --set window.features=body");
   REQUIRE(r.exit_code == 0);
   const auto report = read_json(dir.file("win/report.json"));
-  CHECK(report["metrics"]["rate_hz"].get<double>() == Approx(8.0));
-  CHECK(report["metrics"]["test_trajectories"] == nlohmann::json::array({1}));
+  CHECK(report["results"]["rate_hz"].get<double>() == Approx(8.0));
+  CHECK(report["results"]["test_trajectories"] == nlohmann::json::array({1}));
   CHECK(report["config"]["window"]["features"] == "body");
   CHECK(wavedir::test::file_exists(dir.file("win/train.safetensors")));
   CHECK(wavedir::test::file_exists(dir.file("win/test.safetensors")));

@@ -179,8 +179,8 @@ TEST_CASE("sbgecom-binary.json: an Ellipse binary log through spectral and clean
   REQUIRE(r.exit_code == 0);
   const auto report = nlohmann::json::parse(wavedir::test::read_text(dir.file("c.json")));
   // 240 s on the 40 Hz grid from the first common time: 9600 rows less the last.
-  CHECK(report["metrics"]["rows_in"].get<int>() == Approx(9600).margin(1));
-  CHECK(report["metrics"]["rows_out"].get<int>() > 9000);
+  CHECK(report["counts"]["rows_in"].get<int>() == Approx(9600).margin(1));
+  CHECK(report["counts"]["rows_out"].get<int>() > 9000);
 
   // The same log with one CRC error, stray bytes and a truncated last frame.
   std::string damaged = vessel_sbgecom_log();

@@ -158,5 +158,5 @@ TEST_CASE("clean reads a FIFO once, as it streams: the report gives it no hash",
   const auto report = nlohmann::json::parse(r.out);
   CHECK(report["inputs"][0]["sha256"] == "");
   CHECK(report["inputs"][0]["rows"] == 200);
-  CHECK(report["metrics"]["rows_out"] == 200);
+  CHECK(report["counts"]["rows_out"] == 200);
 }

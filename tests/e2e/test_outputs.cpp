@@ -351,7 +351,7 @@ TEST_CASE("a folder input is hashed as its files: clean --format on an sbgBasicL
   const auto report = Json::parse(read_text(dir.file("sbg.clean.json")));
   CHECK(report["inputs"][0]["path"] == folder);
   CHECK(report["inputs"][0]["sha256"] == wavedir::sha256_folder_hex(folder));
-  CHECK(report["metrics"]["rows_in"].get<int>() > 3000);
+  CHECK(report["counts"]["rows_in"].get<int>() > 3000);
   // eval scores the folder like a log, with the model trained on the same legs as a CSV.
   r = run_wavedir("eval --model " + p.model + " --format " + format + " --data " + folder + " --reference-dir 30 --out " +
                   dir.file("sbg.eval.json"));
@@ -422,7 +422,7 @@ TEST_CASE("every command line of docs/formats.md runs on the shipped formats and
                   dir.file("run1.json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(Json::parse(read_text(dir.file("run1.json")))["metrics"]["rows_in"] == 3000);
+  CHECK(Json::parse(read_text(dir.file("run1.json")))["counts"]["rows_in"] == 3000);
   // By hand, at the first cleaned row's time t0: yaw 0 rad; alt (feet times 0.3048) 12 m plus
   // the heave 0.05 sin(w t0) plus 0.01 t0; accel_z (g times 9.80665) -9.81 + w^2 heave, within
   // the fixture's noise of 0.002.

@@ -113,8 +113,8 @@ TEST_CASE("configs/clean/moored.json: a moored hull fails the default clean nami
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto report = nlohmann::json::parse(wavedir::test::read_text(dir.file("moored.json")));
-  CHECK(report["metrics"]["rows_in"] == kRows);
-  CHECK(report["metrics"]["rows_out"] == kRows);
-  CHECK(report["metrics"]["rows_dropped"]["stationary"] == 0);
+  CHECK(report["counts"]["rows_in"] == kRows);
+  CHECK(report["counts"]["rows_out"] == kRows);
+  CHECK(report["counts"]["rows_dropped"]["stationary"] == 0);
   CHECK(yaw_deg(dir.file("moored.csv")).size() == static_cast<std::size_t>(kRows));
 }

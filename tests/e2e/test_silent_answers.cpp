@@ -140,8 +140,8 @@ TEST_CASE("a split of whole trajectories says what share it could hold out", "[e
                              dir.file("win"));
   REQUIRE(r.exit_code == 0);
   const Json report = Json::parse(read_text(dir.file("win/report.json")));
-  const double share = report["metrics"]["test_share"].get<double>();
-  const double asked = report["metrics"]["split"]["test_fraction"].get<double>();
+  const double share = report["results"]["test_share"].get<double>();
+  const double asked = report["results"]["split"]["test_fraction"].get<double>();
   if (std::abs(share - asked) > 0.05) {
     CHECK_THAT(r.err, Catch::Contains("the split holds out") && Catch::Contains("it holds out whole input files") &&
                           Catch::Contains("the closest share 3 input files allow is") &&

@@ -40,7 +40,7 @@ TEST_CASE("simulate pool-small then clean removes the injected faults", "[e2e][s
     r = run_wavedir("clean --config " + source_path("configs/clean/pool.json") + " --input " + dir.file("sim/" + file) +
                     " --out " + dir.file(name + ".clean.csv"));
     REQUIRE(r.exit_code == 0);
-    const auto report = nlohmann::json::parse(r.out)["metrics"];
+    const auto report = nlohmann::json::parse(r.out)["counts"];
     std::int64_t dropped = 0;
     for (const auto& kv : report["rows_dropped"].items()) dropped += kv.value().get<std::int64_t>();
     CHECK(report["rows_in"].get<std::int64_t>() - report["rows_out"].get<std::int64_t>() == dropped);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <initializer_list>
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/data/clean.hpp"
@@ -31,6 +32,18 @@ StageResult finished(io::Report report, const std::string& report_path) {
   report.finish();
   if (!report_path.empty()) report.write(report_path);
   return {std::move(report)};
+}
+
+// A data stage scores nothing, so its `metrics` stay empty (docs/design.md §10.3): the counts of
+// its work (`count_keys` of what the stage reports) go under `counts`, the rest (the settings it
+// applied, durations and statistics of the data, transects) under `results`.
+void file_stage_report(io::Report& report, nlohmann::json stage, std::initializer_list<const char*> count_keys) {
+  report.counts() = nlohmann::json::object();
+  for (const char* key : count_keys) {
+    report.counts()[key] = stage.at(key);
+    stage.erase(key);
+  }
+  report.results() = std::move(stage);
 }
 
 }  // namespace
@@ -67,7 +80,7 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   data::write_provenance(output, {{"clean", config["clean"]}});
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
-  report.metrics() = result.to_json();
+  file_stage_report(report, result.to_json(), {"rows_in", "rows_out", "rows_dropped", "pieces"});
   report.timings()["rows_per_s"] = static_cast<double>(result.rows_in) / std::max(1e-9, seconds_since(start));
   return finished(std::move(report), report_path);
 }
@@ -87,7 +100,7 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
   if (!transects_path.empty()) report.add_input(transects_path, static_cast<std::int64_t>(result.transects.size()));
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
-  report.metrics() = result.to_json();
+  file_stage_report(report, result.to_json(), {"rows_in", "rows_out"});
   return finished(std::move(report), report_path);
 }
 
@@ -103,10 +116,11 @@ StageResult run_window_command(const nlohmann::json& config, const std::vector<s
   for (std::size_t k = 0; k < inputs.size(); ++k)
     report.add_input(inputs[k], result.report["sources"][k]["rows"].get<std::int64_t>());
   report.set_seed(win.seed);
-  // The stage's timings go with the other timings, not among its metrics.
-  report.metrics() = result.report;
-  report.metrics().erase("timings");
+  // The stage's timings go with the other timings, not among its results.
   report.timings() = result.report.value("timings", nlohmann::json::object());
+  nlohmann::json stage = result.report;
+  stage.erase("timings");
+  file_stage_report(report, std::move(stage), {"windows"});
   const auto write_start = std::chrono::steady_clock::now();
   data::write_window_outputs(result, out_dir);
   report.timings()["write_s"] = seconds_since(write_start);

@@ -94,6 +94,7 @@ Json Report::to_json() const {
       {"timings", std::move(timings)},
       {"created_at", created_at_},
   };
+  if (!counts_.is_null()) out["counts"] = counts_;
   if (!results_.is_null()) out["results"] = results_;
   return sanitized(std::move(out));
 }

@@ -314,7 +314,7 @@ void config_differences(const Json& a, const Json& b, const std::string& ptr, st
 RegressionResult compare_reports(const Json& baseline, const Json& current, const Tolerances& tolerances) {
   RegressionResult result;
   Walker walker(tolerances, result);
-  for (const char* part : {"metrics", "results"}) {
+  for (const char* part : {"metrics", "counts", "results"}) {
     const Json b = baseline.is_object() ? baseline.value(part, Json()) : Json();
     const Json n = current.is_object() ? current.value(part, Json()) : Json();
     walker.walk(std::string("/") + part, part, "", b, n);

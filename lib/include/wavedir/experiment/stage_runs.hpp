@@ -2,7 +2,8 @@
 // The commands that produce data, as library functions returning their report: simulate, and
 // the pipeline's clean, segment and window (docs/design.md §4, §6). Each takes the resolved config
 // of the sections it reads, does the work, writes its outputs atomically and returns the
-// report (metrics: what the stage measured; timings: seconds and rates, total_s once).
+// report. clean, segment and window score nothing: their `metrics` are empty, `counts` hold the
+// rows, drops and windows, `results` the rest; timings: seconds and rates, total_s once.
 #include <string>
 #include <vector>
 

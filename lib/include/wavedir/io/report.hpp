@@ -1,8 +1,11 @@
 #pragma once
 // The report envelope every subcommand writes (docs/design.md §4):
 //   schema_version, wavedir_version {version, git_commit, build_flags}, command, config,
-//   config_sha256, inputs [{path, sha256, rows}], seed, threads, metrics, [results],
+//   config_sha256, inputs [{path, sha256, rows}], seed, threads, metrics, [counts], [results],
 //   timings {..., total_s}, created_at.
+// metrics: scores of the estimate only (keys of metrics/metric_table.hpp and their blocks);
+// counts: integers of work done (rows, drops, windows); timings: seconds and rates of the run;
+// results: everything else the command produced or decided (docs/design.md §4).
 // Numbers keep full precision (shortest text that parses back to the same double); NaN and
 // infinities become null, so the file is always valid JSON.
 #include <chrono>
@@ -16,7 +19,9 @@ namespace wavedir::io {
 
 // 2: timings (train_s, windows_per_s) never among metrics or results; compare rows hold
 // metrics {...}, timings {...} and model {parameters, ...}.
-constexpr int kReportSchemaVersion = 2;
+// 3: clean, segment and window put their counts under `counts` and the rest of what they
+// report under `results`; their `metrics` are empty (they score nothing).
+constexpr int kReportSchemaVersion = 3;
 
 // A copy of `value` with every NaN or infinite number replaced by null.
 nlohmann::json sanitized(nlohmann::json value);
@@ -46,8 +51,9 @@ class Report {
   // Overrides the creation time (taken when the Report is constructed).
   void set_created_at(std::string iso8601);
 
-  // Open objects the command fills in. results() is written only once it has been used.
+  // Open objects the command fills in. counts() and results() are written only once used.
   nlohmann::json& metrics() { return metrics_; }
+  nlohmann::json& counts() { return counts_; }
   nlohmann::json& results() { return results_; }
   nlohmann::json& timings() { return timings_; }
   // timings()[name] = seconds.
@@ -71,6 +77,7 @@ class Report {
   nlohmann::json seed_;     // null until set
   nlohmann::json threads_;  // null until set
   nlohmann::json metrics_ = nlohmann::json::object();
+  nlohmann::json counts_;   // null until used
   nlohmann::json results_;  // null until used
   nlohmann::json timings_ = nlohmann::json::object();
   std::string created_at_;
