@@ -1,7 +1,7 @@
 #pragma once
 // The comparison of a new report with a baseline report of the same kind (docs/regression.md):
-// every number under `metrics`, `counts` and `results` is matched by its location and judged against its
-// tolerance, with the direction of each metric from metrics/metric_table.hpp. Rows of tables
+// every number under `metrics`, `counts` and `results` is matched by its location and judged
+// against its tolerance, with the direction of each metric from metrics/metric_table.hpp. Rows of tables
 // (compare's and sweep's `results.table`, eval's sectors, segment's transects, ...) are matched
 // by what identifies them (key, params, seed, sector, id), not by their position.
 #include <string>
@@ -55,8 +55,8 @@ struct RegressionResult {
   std::string table() const;
 };
 
-// Compares the `metrics`, `counts` and `results` of two reports (timings, inputs, config, versions and
-// per-epoch history are never compared; strings and booleans neither). The envelope (command,
+// Compares the `metrics`, `counts` and `results` of two reports (timings, inputs, config,
+// versions and per-epoch history are never compared; strings and booleans neither). The envelope (command,
 // schema_version, config_sha256) is the caller's concern: report_differences().
 RegressionResult compare_reports(const nlohmann::json& baseline, const nlohmann::json& current,
                                  const Tolerances& tolerances);
