@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "common.hpp"
+#include "driver.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/review/check_run.hpp"
 #include "wavedir/experiment/sections.hpp"
@@ -50,24 +50,21 @@ void add_check_command(CLI::App& app) {
     if (!o->regression.new_report.empty()) {
       if (o->params_doc || !o->section.empty() || !o->common.config.empty() || !o->common.sets.empty())
         throw ConfigError("--new compares reports: --config, --set, --params and --params-doc do not go with it");
-      auto plan = file_plan(o->common);
-      plan.input("--new", o->regression.new_report);
-      // With --update the baseline is also written, so it must be no other input (--new a.json
-      // --baseline a.json --update would rewrite the report it reads); it is staged with --out.
-      if (o->regression.update) {
-        plan.output_file("--baseline (--update)", o->regression.baseline);
-      } else {
-        plan.input("--baseline", o->regression.baseline);
-      }
-      plan.input("--tolerances", o->regression.tolerances);
-      plan.output_file("--out", o->out);
-      io::OutputTransaction outputs(plan);
-      const auto run = review::run_check(o->regression);
-      if (run.compared) std::cerr << run.comparison.table();
-      if (run.updated) std::cerr << "baseline " << o->regression.baseline << " updated: " << o->regression.reason << "\n";
-      if (!o->out.empty()) run.report.write(o->out);
-      outputs.commit();
-      print_result(run.to_report());
+      const bool update = o->regression.update;
+      review::CheckRun run;
+      run_command(experiment::command_spec("check --new"), o->common,
+                  {{"--new", {o->regression.new_report}},
+                   {update ? "--baseline (--update)" : "--baseline", {o->regression.baseline}},
+                   {"--tolerances", {o->regression.tolerances}},
+                   {"--out", {o->out}}},
+                  [&](const nlohmann::json&) {
+                    run = review::run_check(o->regression);
+                    if (run.compared) std::cerr << run.comparison.table();
+                    if (run.updated)
+                      std::cerr << "baseline " << o->regression.baseline << " updated: " << o->regression.reason << "\n";
+                    if (!o->out.empty()) run.report.write(o->out);
+                    return run.to_report();
+                  });
       if (run.exit_code != 0) throw Error(run.summary(), run.exit_code);
       return;
     }

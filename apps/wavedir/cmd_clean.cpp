@@ -1,9 +1,6 @@
 // clean: the first stage of the data pipeline (docs/design.md §4).
 #include "commands.hpp"
-#include "common.hpp"
-#include "wavedir/io/format_params.hpp"
-#include "wavedir/data/clean.hpp"
-#include "wavedir/data/provenance.hpp"
+#include "driver.hpp"
 #include "wavedir/experiment/stage_runs.hpp"
 
 namespace wavedir::app {
@@ -14,27 +11,19 @@ void add_clean_command(CLI::App& app) {
     std::string input, format, out, report;
   };
   auto o = std::make_shared<Options>();
-  const Sections sections = {&data::clean_section(), &io::format_section()};
-  auto* cmd = app.add_subcommand("clean", "drop bad rows and stationary periods, add sin/cos of the Euler angles");
-  add_config_options(cmd, o->common, sections);
+  const auto& spec = experiment::command_spec("clean");
+  auto* cmd = add_command(app, spec, "drop bad rows and stationary periods, add sin/cos of the Euler angles", o->common);
   cmd->add_option("--input,-i", o->input, "raw log: canonical CSV, or an export read through --format")
       ->required()
       ->check(CLI::ExistingPath);
   cmd->add_option("--format", o->format, "format file for another export (configs/formats/)")->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", o->out, "cleaned CSV to write")->required();
   cmd->add_option("--report", o->report, "also write the report JSON here");
-  cmd->callback([o, sections] {
-    const auto config = resolve_config(sections, o->common);
-    auto plan = file_plan(o->common);
-    plan.input("--input", o->input);
-    plan.input("--format", o->format);
-    plan.output_file("--out", o->out);
-    plan.output_file("--out (its provenance)", data::provenance_path(o->out));
-    plan.output_file("--report", o->report);
-    io::OutputTransaction outputs(plan);
-    const auto result = experiment::run_clean_command(config, o->input, o->format, o->out, o->report);
-    outputs.commit();
-    print_result(result.to_report());
+  cmd->callback([o, &spec] {
+    run_command(spec, o->common, {{"--input", {o->input}}, {"--format", {o->format}}, {"--out", {o->out}}, {"--report", {o->report}}},
+                [&](const nlohmann::json& config) {
+                  return experiment::run_clean_command(config, o->input, o->format, o->out, o->report).to_report();
+                });
   });
 }
 

@@ -1,8 +1,6 @@
 // segment: cuts a cleaned log into transects (docs/design.md §4).
 #include "commands.hpp"
-#include "common.hpp"
-#include "wavedir/data/provenance.hpp"
-#include "wavedir/data/segment.hpp"
+#include "driver.hpp"
 #include "wavedir/experiment/stage_runs.hpp"
 
 namespace wavedir::app {
@@ -13,26 +11,19 @@ void add_segment_command(CLI::App& app) {
     std::string input, transects, out, report;
   };
   auto o = std::make_shared<Options>();
-  const Sections sections = {&data::segment_section()};
-  auto* cmd = app.add_subcommand("segment", "cut a cleaned log into transects (straight runs at a steady heading)");
-  add_config_options(cmd, o->common, sections);
+  const auto& spec = experiment::command_spec("segment");
+  auto* cmd = add_command(app, spec, "cut a cleaned log into transects (straight runs at a steady heading)", o->common);
   cmd->add_option("--input,-i", o->input, "cleaned CSV")->required()->check(CLI::ExistingFile);
   cmd->add_option("--transects", o->transects, "manual transects JSON [[start_s, end_s], ...]; wins over automatic")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", o->out, "segmented CSV to write")->required();
   cmd->add_option("--report", o->report, "also write the report JSON here");
-  cmd->callback([o, sections] {
-    const auto config = resolve_config(sections, o->common);
-    auto plan = file_plan(o->common);
-    plan.input("--input", o->input);
-    plan.input("--transects", o->transects);
-    plan.output_file("--out", o->out);
-    plan.output_file("--out (its provenance)", data::provenance_path(o->out));
-    plan.output_file("--report", o->report);
-    io::OutputTransaction outputs(plan);
-    const auto result = experiment::run_segment_command(config, o->input, o->transects, o->out, o->report);
-    outputs.commit();
-    print_result(result.to_report());
+  cmd->callback([o, &spec] {
+    run_command(spec, o->common,
+                {{"--input", {o->input}}, {"--transects", {o->transects}}, {"--out", {o->out}}, {"--report", {o->report}}},
+                [&](const nlohmann::json& config) {
+                  return experiment::run_segment_command(config, o->input, o->transects, o->out, o->report).to_report();
+                });
   });
 }
 

@@ -1,6 +1,5 @@
 #include "common.hpp"
 
-#include <filesystem>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -67,24 +66,6 @@ io::OutputPlan file_plan(const CommonOptions& options) {
   io::OutputPlan plan;
   plan.input("--config", options.config);
   return plan;
-}
-
-OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
-  std::error_code ec;
-  if (!std::filesystem::exists(dir_)) {
-    std::filesystem::create_directories(dir_, ec);
-    if (ec) throw DataError(dir_ + ": cannot create the output folder (" + ec.message() + ")");
-    created_ = true;
-  } else if (!std::filesystem::is_directory(dir_)) {
-    throw DataError(dir_ + ": exists and is not a folder");
-  }
-}
-
-OutputDir::~OutputDir() {
-  if (created_ && !keep_) {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
 }
 
 // A path that is not UTF-8 (legal on Linux) is printed with U+FFFD, as in the report file.

@@ -1,7 +1,7 @@
 #pragma once
 // What every subcommand shares: --config/--set, flags that are aliases of declared parameters,
-// the parameter reference at the end of --help, config resolution, output folders, printing.
-// Apps only parse arguments and print; the work and the reports are in lib/.
+// the parameter reference at the end of --help, config resolution, printing. Apps only parse
+// arguments and print; the work and the reports are in lib/, each command run by driver.hpp.
 #include <memory>  // every command keeps its options in a shared_ptr its callback holds
 #include <string>
 #include <vector>
@@ -38,23 +38,10 @@ CLI::Option* add_param_alias(CLI::App* command, CommonOptions& options, const st
 // is validated too, so a typo anywhere is an error. Throws ConfigError listing every problem.
 nlohmann::json resolve_config(const Sections& sections, const CommonOptions& options);
 
-// The plan of a command's files (io/output_plan.hpp), with its --config as the first input; the
-// command adds its own inputs and outputs, then opens an io::OutputTransaction on it before any
-// work and commits it once everything is written.
+// The plan of a command's files (io/output_plan.hpp), with its --config as the first input, for
+// a command that is not yet run by the driver (driver.hpp; predict): it adds its own inputs and
+// outputs, then opens an io::OutputTransaction on it before any work and commits it at the end.
 io::OutputPlan file_plan(const CommonOptions& options);
-
-// Creates `dir` when missing and removes it again on destruction unless keep() was called, so
-// a failed command leaves nothing behind.
-class OutputDir {
- public:
-  explicit OutputDir(const std::string& dir);
-  ~OutputDir();
-  void keep() { keep_ = true; }
-
- private:
-  std::string dir_;
-  bool created_ = false, keep_ = false;
-};
 
 // Prints a JSON result to stdout (the only thing commands print there); print_text prints text.
 // Both throw DataError (exit 1) when standard output cannot be written (`> /dev/full`).

@@ -1,0 +1,32 @@
+#pragma once
+// The one way a command runs (docs/design.md §10.3): its declaration in the library
+// (experiment/command_spec.hpp) says which config sections it reads and what each of its files
+// is; the driver resolves the config, plans the files, creates the output folders (removed again
+// on failure, except what survives), takes the folder locks, opens the output transaction, calls
+// the command's library function, commits and prints the report. A cmd_*.cpp parses its flags,
+// gives the driver their paths and names the function.
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "common.hpp"
+#include "wavedir/experiment/command_spec.hpp"
+
+namespace wavedir::app {
+
+// The command's work: the library function called with the resolved config, returning the
+// report to print (its to_report()).
+using CommandRun = std::function<nlohmann::json(const nlohmann::json& config)>;
+
+// Adds the subcommand `spec.name` (its last word, under `parent`) with --config and --set and
+// the parameter reference of its sections at the end of its --help.
+CLI::App* add_command(CLI::App& parent, const experiment::CommandSpec& spec, const std::string& summary,
+                      CommonOptions& common);
+
+// Runs `spec` on the paths its flags gave: every step above, in that order; on any error the
+// staged outputs and the folders the command made are removed (what survives stays).
+void run_command(const experiment::CommandSpec& spec, const CommonOptions& common,
+                 const experiment::CommandPaths& paths, const CommandRun& run);
+
+}  // namespace wavedir::app

@@ -1,0 +1,171 @@
+#include "wavedir/experiment/command_spec.hpp"
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "wavedir/data/clean.hpp"
+#include "wavedir/data/provenance.hpp"
+#include "wavedir/data/segment.hpp"
+#include "wavedir/data/window.hpp"
+#include "wavedir/experiment/compare_params.hpp"
+#include "wavedir/experiment/sweep_params.hpp"
+#include "wavedir/io/format_params.hpp"
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/sim/sim_params.hpp"
+#include "wavedir/spectral/spectral_params.hpp"
+#include "wavedir/train/train_params.hpp"
+
+namespace wavedir::experiment {
+namespace fs = std::filesystem;
+
+namespace {
+
+FileRole in(std::string option, FileKind kind = FileKind::File) {
+  FileRole role;
+  role.option = std::move(option);
+  role.kind = kind;
+  return role;
+}
+
+FileRole out(std::string option, FileKind kind = FileKind::File) {
+  FileRole role = in(std::move(option), kind);
+  role.output = true;
+  return role;
+}
+
+// A folder inside --out that the command writes: `survival` says whether its files outlive a
+// failure.
+FileRole out_subfolder(std::string name, Survival survival) {
+  FileRole role = out("--out", FileKind::Subfolder);
+  role.subfolder = std::move(name);
+  role.survival = survival;
+  return role;
+}
+
+std::vector<CommandSpec> declare() {
+  FileRole sweep_out = out("--out", FileKind::Folder);
+  sweep_out.locked = true;  // two sweeps on one folder would build its window sets twice at once
+  FileRole merge_out = sweep_out;
+  merge_out.staged = {"sweep.json", "sweep.csv", "sweep.md"};
+  return {
+      {"simulate", {&sim::simulate_section()}, {out("--out", FileKind::Folder)}},
+      {"clean",
+       {&data::clean_section(), &io::format_section()},
+       {in("--input"), in("--format"), out("--out"), out("--out", FileKind::Provenance), out("--report")}},
+      {"segment",
+       {&data::segment_section()},
+       {in("--input"), in("--transects"), out("--out"), out("--out", FileKind::Provenance), out("--report")}},
+      {"window", {&data::window_section()}, {in("--input"), out("--out", FileKind::Folder)}},
+      // clean and segment go into the checkpoint: what a raw log must go through before the model.
+      {"train",
+       {&train::train_section(), &data::clean_section(), &data::segment_section()},
+       {in("--data", FileKind::TrainWindows), out("--out"), out("--report"), out("--epochs-log")}},
+      {"eval",
+       {&metrics::eval_section(), &io::format_section()},
+       {in("--model"), in("--data"), in("--format"), out("--out"), out("--predictions")}},
+      // The tables are staged; every finished trial file and window set stays where it is, so
+      // that a sweep stopped by Ctrl-C (or killed on a cluster node) resumes from them.
+      {"sweep",
+       {&sweep_section(), &data::window_section(), &train::train_section(), &metrics::eval_section()},
+       {in("--data", FileKind::WindowFolder), in("--input"), sweep_out, out_subfolder("trials", Survival::Finished),
+        out_subfolder("windows", Survival::Finished)}},
+      // merge copies the shards' trial files: copies go with a failed merge.
+      {"sweep merge", {}, {in("shard"), merge_out, out_subfolder("trials", Survival::Never)}},
+      {"compare",
+       {&compare_section(), &train::train_section(), &metrics::eval_section()},
+       {in("--data", FileKind::WindowFolder), out("--out", FileKind::Folder),
+        out_subfolder("trials", Survival::Finished)}},
+      {"spectral",
+       {&spectral::spectral_section(), &io::format_section()},
+       {in("--input"), in("--format"), out("--out"), out("--series"), out("--spectrum")}},
+      // With --update the baseline is written too, so it must be no other input (--new a.json
+      // --baseline a.json --update would rewrite the report it reads).
+      {"check --new",
+       {},
+       {in("--new"), in("--baseline"), out("--baseline (--update)"), in("--tolerances"), out("--out")}},
+  };
+}
+
+}  // namespace
+
+std::vector<const FileRole*> CommandSpec::surviving() const {
+  std::vector<const FileRole*> out;
+  for (const auto& role : files)
+    if (role.survival == Survival::Finished) out.push_back(&role);
+  return out;
+}
+
+const std::vector<CommandSpec>& command_specs() {
+  static const std::vector<CommandSpec> specs = declare();
+  return specs;
+}
+
+const CommandSpec& command_spec(const std::string& name) {
+  for (const auto& spec : command_specs())
+    if (spec.name == name) return spec;
+  throw std::logic_error("command_spec: no command '" + name + "' is declared");
+}
+
+CommandFiles plan_command_files(const CommandSpec& spec, const std::string& config_path, const CommandPaths& paths) {
+  std::set<std::string> declared;
+  for (const auto& role : spec.files) declared.insert(role.option);
+  for (const auto& [option, given] : paths)
+    if (!declared.count(option))
+      throw std::logic_error("plan_command_files: " + spec.name + " was given " + option + ", which it does not declare");
+
+  CommandFiles files;
+  files.plan.input("--config", config_path);
+  const auto given = [&](const std::string& option) {
+    const auto it = paths.find(option);
+    return it == paths.end() ? std::vector<std::string>{} : it->second;
+  };
+  // A folder the command makes is removed whole on failure unless something in it survives.
+  const auto survivors_inside = [&](const std::string& option) {
+    for (const auto* role : spec.surviving())
+      if (role->option == option) return true;
+    return false;
+  };
+  for (const auto& role : spec.files) {
+    for (const auto& path : given(role.option)) {
+      if (path.empty()) continue;
+      switch (role.kind) {
+        case FileKind::File:
+          if (role.output) files.plan.output_file(role.option, path);
+          else files.plan.input(role.option, path);
+          break;
+        case FileKind::Provenance:
+          files.plan.output_file(role.option + " (its provenance)", data::provenance_path(path));
+          break;
+        case FileKind::WindowFolder:
+          files.plan.input(role.option, path + "/train.safetensors");
+          files.plan.input(role.option, path + "/test.safetensors");
+          break;
+        case FileKind::TrainWindows:
+          // The file train reads, so that --out beside it in the window folder is fine.
+          files.plan.input(role.option, fs::is_directory(path) ? path + "/train.safetensors" : path);
+          break;
+        case FileKind::Folder:
+          if (!role.output) {
+            files.plan.input(role.option, path);
+            break;
+          }
+          if (!role.staged.empty() && fs::is_directory(path)) {
+            for (const auto& name : role.staged) files.plan.output_file(role.option, (fs::path(path) / name).string());
+          } else {
+            files.plan.output_folder(role.option, path);
+          }
+          files.folders.push_back({path, !survivors_inside(role.option)});
+          files.output_folders.push_back(path);
+          if (role.locked) files.locked.push_back(path);
+          break;
+        case FileKind::Subfolder:
+          files.folders.push_back({(fs::path(path) / role.subfolder).string(), role.survival == Survival::Never});
+          break;
+      }
+    }
+  }
+  return files;
+}
+
+}  // namespace wavedir::experiment
