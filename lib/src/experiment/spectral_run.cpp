@@ -44,12 +44,12 @@ std::string series_text(const spectral::Analysis& analysis) {
 
 }  // namespace
 
-SpectralCommandResult run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
+SpectralRun run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                                            const SpectralOutputs& outputs) {
   const auto c = spectral::spectral_config_from_json(config.at("spectral"));
   if (!outputs.series.empty() && c.window_s <= 0)
     throw ConfigError("--series needs spectral.window_s (the series has one row per sliding window)");
-  SpectralCommandResult result;
+  SpectralRun result;
   io::Report& report = result.report;
   report.set_config(config);
   const auto record = spectral::load_record(input, format_path, c, io::format_overrides_from_config(config));

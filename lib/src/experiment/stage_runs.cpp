@@ -28,7 +28,7 @@ void check_not_an_input(const std::string& out, const std::vector<std::string>& 
   }
 }
 
-StageResult finished(io::Report report, const std::string& report_path) {
+StageRun finished(io::Report report, const std::string& report_path) {
   report.finish();
   if (!report_path.empty()) report.write(report_path);
   return {std::move(report)};
@@ -48,7 +48,7 @@ void file_stage_report(io::Report& report, nlohmann::json stage, std::initialize
 
 }  // namespace
 
-StageResult run_simulate_command(const nlohmann::json& config, const std::string& out_dir,
+StageRun run_simulate_command(const nlohmann::json& config, const std::string& out_dir,
                                  const sim::ProgressCallback& progress) {
   io::Report report("simulate");
   const auto sim_config = sim::sim_config_from_json(config.at("simulate"));
@@ -65,7 +65,7 @@ StageResult run_simulate_command(const nlohmann::json& config, const std::string
   return finished(std::move(report), out_dir + "/report.json");
 }
 
-StageResult run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
+StageRun run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                               const std::string& output, const std::string& report_path) {
   const auto clean = data::clean_config_from_json(config.at("clean"));
   check_not_an_input(output, {input});
@@ -85,7 +85,7 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   return finished(std::move(report), report_path);
 }
 
-StageResult run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
+StageRun run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
                                 const std::string& output, const std::string& report_path) {
   const auto seg = data::segment_config_from_json(config.at("segment"));
   check_not_an_input(output, {input});
@@ -104,7 +104,7 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
   return finished(std::move(report), report_path);
 }
 
-StageResult run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
+StageRun run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
                                const std::string& out_dir) {
   const auto win = data::window_config_from_json(config.at("window"));
   io::Report report("window");

@@ -107,10 +107,10 @@ nlohmann::json stage_settings(const nlohmann::json& config, const data::WindowSe
 
 }  // namespace
 
-TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set, const train::TrainCallbacks& callbacks,
+TrainingResult run_train(const nlohmann::json& config, const data::WindowSet& train_set, const train::TrainCallbacks& callbacks,
                    const TrainResume& resume) {
   const auto train_config = train::train_config_from_json(config.at("train"));
-  TrainRun run;
+  TrainingResult run;
   const auto dirs = training_directions(train_set);
   nlohmann::json window_config = train_set.info.contains("window_config") ? train_set.info["window_config"] : nlohmann::json();
   run.checkpoint_meta = {
@@ -205,13 +205,13 @@ TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_se
   return run;
 }
 
-void save_train_run(const TrainRun& run, const std::string& path) {
+void save_train_run(const TrainingResult& run, const std::string& path) {
   models::save_checkpoint(*run.model, path, as_metadata(run.checkpoint_meta));
 }
 
 std::string resume_path(const std::string& checkpoint) { return checkpoint + ".resume"; }
 
-TrainCommandResult run_train_command(const nlohmann::json& config, const std::string& data, const TrainOutputs& outputs,
+TrainRun run_train_command(const nlohmann::json& config, const std::string& data, const TrainOutputs& outputs,
                                      const train::TrainCallbacks& callbacks) {
   train::train_config_from_json(config.at("train"));  // every config error before any work
   const std::string path = std::filesystem::is_directory(data) ? data + "/train.safetensors" : data;
@@ -229,7 +229,7 @@ TrainCommandResult run_train_command(const nlohmann::json& config, const std::st
     spdlog::warn("{} holds an interrupted training (continue it with --resume); this run starts afresh and replaces it "
                  "if it is interrupted too",
                  resume.path);
-  TrainCommandResult out;
+  TrainRun out;
   const auto run = run_train(config, set, callbacks, resume);
   std::string epoch_lines;  // every epoch, those before a resume included
   for (const auto& e : run.result.history) epoch_lines += train::epoch_record(e).dump() + "\n";

@@ -15,7 +15,7 @@ struct SpectralOutputs {
   std::string report, series, spectrum;  // series, spectrum: "" = not written
 };
 
-struct SpectralCommandResult {
+struct SpectralRun {
   spectral::Analysis analysis;
   io::Report report{"spectral"};  // results: the estimates; metrics: errors against spectral.reference_dir_deg
   nlohmann::json to_report() const { return report.to_json(); }
@@ -27,7 +27,7 @@ struct SpectralCommandResult {
 // window's numbers empty), outputs.spectrum (the whole
 // record's S(f, theta) by spectral.method, docs/spectral.md) and outputs.report, each atomically. ConfigError for a bad section or --series without spectral.window_s; DataError
 // for a log without the mode's columns or shorter than one segment.
-SpectralCommandResult run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
+SpectralRun run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                                            const SpectralOutputs& outputs);
 
 }  // namespace wavedir::experiment

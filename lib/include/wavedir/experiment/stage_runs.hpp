@@ -15,28 +15,28 @@
 namespace wavedir::experiment {
 
 // A command's outcome: the report it wrote (or would write) and prints.
-struct StageResult {
+struct StageRun {
   io::Report report;
   nlohmann::json to_report() const { return report.to_json(); }
 };
 
 // simulate: the `simulate` section; one CSV per trajectory, truth.json and report.json in
 // out_dir (which must exist).
-StageResult run_simulate_command(const nlohmann::json& config, const std::string& out_dir,
+StageRun run_simulate_command(const nlohmann::json& config, const std::string& out_dir,
                                  const sim::ProgressCallback& progress = {});
 
 // clean: `input` (read through `format_path` when given) to `output`; the report goes to
 // `report_path` when not empty. ConfigError when `output` is the input.
-StageResult run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
+StageRun run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                               const std::string& output, const std::string& report_path);
 
 // segment: `input` to `output`, with manual transects from `transects_path` when given.
-StageResult run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
+StageRun run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
                                 const std::string& output, const std::string& report_path);
 
 // window: the segmented `inputs` to out_dir/{train,test}.safetensors and out_dir/report.json
 // (out_dir must exist).
-StageResult run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
+StageRun run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
                                const std::string& out_dir);
 
 }  // namespace wavedir::experiment

@@ -13,7 +13,10 @@
 
 namespace wavedir::experiment {
 
-struct TrainRun {
+// One training as compare, sweep and train run it (a computation: no report; docs/design.md
+// §10.3 names `<Thing>Result` what a computation returns and `<Command>Run` what a command's
+// library function returns).
+struct TrainingResult {
   std::unique_ptr<models::Model<float>> model;
   train::TrainResult result;
   nlohmann::json checkpoint_meta;  // string values: what save_checkpoint stores
@@ -52,10 +55,10 @@ inline constexpr const char* kTestStopAfterStepEnv = "WAVEDIR_TEST_STOP_AFTER_ST
 // non-finite loss the last good parameters are saved there (metadata "incomplete" = the
 // reason, no state to continue) before the DataError propagates. With resume.resume the
 // training continues the state at resume.path to the same result as an uninterrupted run.
-TrainRun run_train(const nlohmann::json& config, const data::WindowSet& train_set,
+TrainingResult run_train(const nlohmann::json& config, const data::WindowSet& train_set,
                    const train::TrainCallbacks& callbacks = {}, const TrainResume& resume = {});
 
-void save_train_run(const TrainRun& run, const std::string& path);
+void save_train_run(const TrainingResult& run, const std::string& path);
 
 // `wavedir train`: where its outputs go (report and epochs_log optional: "" = not written), and
 // whether to continue the state at checkpoint + ".resume".
@@ -63,7 +66,8 @@ struct TrainOutputs {
   std::string checkpoint, report, epochs_log;
   bool resume = false;
 };
-struct TrainCommandResult {
+// What `wavedir train` returns: its report.
+struct TrainRun {
   io::Report report{"train"};  // results: history, checkpoint, ...; timings: train_s, windows_per_s, total_s
   nlohmann::json to_report() const { return report.to_json(); }
 };
@@ -77,7 +81,7 @@ std::string resume_path(const std::string& checkpoint);
 // naming the file when it is missing or of another config, data or build) and removes it when
 // done. ConfigError for a bad train section before any work; DataError for windows that cannot
 // be read.
-TrainCommandResult run_train_command(const nlohmann::json& config, const std::string& data, const TrainOutputs& outputs,
+TrainRun run_train_command(const nlohmann::json& config, const std::string& data, const TrainOutputs& outputs,
                                      const train::TrainCallbacks& callbacks = {});
 
 }  // namespace wavedir::experiment
