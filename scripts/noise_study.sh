@@ -27,7 +27,7 @@ for scale in $scales; do
       $W window --config $cfg "${inputs[@]}" --out "$dir/$setting" >/dev/null
       $W train --config configs/train/paper-lstm.json --set train.seed=$seed --data "$dir/$setting" \
         --out "$dir/$setting.safetensors" >/dev/null
-      $W eval --model "$dir/$setting.safetensors" --data "$dir/$setting/test.safetensors" --out "$dir/$setting.eval.json" >/dev/null
+      $W eval --model "$dir/$setting.safetensors" --data "$dir/$setting/test.safetensors" --report "$dir/$setting.eval.json" >/dev/null
       jq -c --argjson scale $scale --argjson seed $seed --arg setting $setting \
         '{scale: $scale, seed: $seed, setting: $setting, angular_score_deg: .metrics.angular_score_deg,
           mape_pct: .metrics.mape_pct, constant_deg: .results.baselines.constant.angular_score_deg,

@@ -23,7 +23,7 @@ for preset in "${presets[@]}"; do
       $W window --config configs/window/paper-n10.json --set window.features=$features --set window.split.method=$split \
         --set window.standardize=train "${inputs[@]}" --out "$out/$tag" >/dev/null
       $W train --config configs/train/paper-lstm.json --data "$out/$tag" --out "$out/$tag.safetensors" >/dev/null
-      $W eval --model "$out/$tag.safetensors" --data "$out/$tag/test.safetensors" --out "$out/$tag.eval.json" >/dev/null
+      $W eval --model "$out/$tag.safetensors" --data "$out/$tag/test.safetensors" --report "$out/$tag.eval.json" >/dev/null
       jq -r --arg p "$preset" --arg f "$features" --arg s "$split" --slurpfile w "$out/$tag/report.json" \
         '"| \($p) | \($f) | \($s) | \(.metrics.angular_score_deg*100|round/100) | \(.metrics.mape_pct*100|round/100) | \(.results.baselines.constant.angular_score_deg*100|round/100) | \(.results.baselines.heading_shortcut.angular_score_deg*100|round/100) | \($w[0].counts.windows.train)/\($w[0].counts.windows.test) |"' \
         "$out/$tag.eval.json"

@@ -17,7 +17,7 @@ pool_segments "$out"
 $W window --config configs/window/body-trajectory.json "${inputs[@]}" --out "$out/windows" >/dev/null
 $W train --config configs/train/paper-lstm.json --data "$out/windows" --out "$out/lstm.safetensors" \
   --report "$out/train.json" >/dev/null
-$W eval --model "$out/lstm.safetensors" --data "$out/windows/test.safetensors" --out "$out/eval.json" \
+$W eval --model "$out/lstm.safetensors" --data "$out/windows/test.safetensors" --report "$out/eval.json" \
   --predictions "$out/predictions.csv"
 # The figures of the run (scripts/plot.py, Debian's matplotlib): loss per epoch, direction over
 # time, predicted against true, error by sector, the track coloured by the estimate.

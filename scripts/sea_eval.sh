@@ -47,7 +47,7 @@ for setting in paper-random body-trajectory; do
     $W train --config configs/train/paper-lstm.json --data "$out/pool/$setting" --out "$out/pool/$setting.safetensors" >/dev/null
   fi
   $W eval --config configs/eval/sea.json --model "$out/pool/$setting.safetensors" "${sea_raw[@]}" \
-    --out "$out/sea-$setting.eval.json" --predictions "$out/sea-$setting.pred.csv" >/dev/null
+    --report "$out/sea-$setting.eval.json" --predictions "$out/sea-$setting.pred.csv" >/dev/null
   row "LSTM, $features features, pool-trained ($split split)" "$out/sea-$setting.eval.json" .metrics
 done
 # The training-free rows from the yaw of the same windows: the constant predictor's absolute
@@ -83,7 +83,7 @@ PY
 for ((i = 1; i < ${#sea_seg[@]}; i += 2)); do
   log=${sea_seg[$i]}
   name=$(basename "$log" .seg.csv)
-  $W spectral --config configs/eval/sea.json --input "$log" --out "$out/sea/$name.spectral.json" \
+  $W spectral --config configs/eval/sea.json --input "$log" --report "$out/sea/$name.spectral.json" \
     --series "$out/sea/$name.spectral.csv" >/dev/null
 done
 /usr/bin/python3 - "$out" <<'PY'
@@ -116,7 +116,7 @@ for features in paper body; do
     $W train --config configs/train/paper-lstm.json --data "$out/sea/train-$features" --out "$out/sea/train-$features.safetensors" >/dev/null
   fi
   $W eval --config configs/eval/sea.json --model "$out/sea/train-$features.safetensors" --data "$out/sea/train-$features/test.safetensors" \
-    --out "$out/sea/train-$features.eval.json" --predictions "$out/sea/train-$features.pred.csv" >/dev/null
+    --report "$out/sea/train-$features.eval.json" --predictions "$out/sea/train-$features.pred.csv" >/dev/null
   row "LSTM, $features features, sea-trained (trajectory split, test trajectories)" "$out/sea/train-$features.eval.json" .metrics
   jq -r '"  (angular score \(.metrics.angular_score_deg*100|round/100) deg; constant \(.results.baselines.constant.angular_score_deg*100|round/100), heading shortcut \(.results.baselines.heading_shortcut.angular_score_deg*100|round/100))"' "$out/sea/train-$features.eval.json"
 done

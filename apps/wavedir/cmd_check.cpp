@@ -16,7 +16,7 @@ void add_check_command(CLI::App& app) {
     bool params_doc = false;
     std::string section;
     review::CheckOptions regression;
-    std::string out;
+    ReportFlag report;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -25,7 +25,7 @@ void add_check_command(CLI::App& app) {
   add_config_options(cmd, o->common, {});
   cmd->footer(
       "\nThe parameters of every section: wavedir check --params SECTION, or docs/parameters.md.\n"
-      "Regression mode: wavedir check --new NEW.json --baseline OLD.json [--tolerances T.json] [--out DIFF.json];\n"
+      "Regression mode: wavedir check --new NEW.json --baseline OLD.json [--tolerances T.json] [--report DIFF.json];\n"
       "exit 0 ok, 1 regression, 2 usage or incomparable reports (docs/regression.md).");
   cmd->add_flag("--params-doc", o->params_doc, "print docs/parameters.md (Markdown) to stdout");
   cmd->add_option("--params", o->section, "print the parameters of one section");
@@ -37,7 +37,8 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("--tolerances", o->regression.tolerances, "tolerances JSON (defaults where it says nothing)")
       ->check(CLI::ExistingFile)
       ->needs(fresh);
-  cmd->add_option("--out,-o", o->out, "also write the findings (report JSON) here")->needs(fresh);
+  add_report_flag(cmd, o->report, "also write the findings (report JSON) here")->needs(fresh);
+  cmd->get_option("--out")->needs(fresh);
   cmd->add_flag("--strict", o->regression.strict, "an improvement beyond tolerance exits 1 too")->needs(fresh);
   cmd->add_flag("--allow-config-change", o->regression.allow_config_change,
                 "compare reports of different commands, schema versions or configs")
@@ -50,19 +51,20 @@ void add_check_command(CLI::App& app) {
     if (!o->regression.new_report.empty()) {
       if (o->params_doc || !o->section.empty() || !o->common.config.empty() || !o->common.sets.empty())
         throw ConfigError("--new compares reports: --config, --set, --params and --params-doc do not go with it");
+      check_report_flag(o->report, "check", false);
       const bool update = o->regression.update;
       review::CheckRun run;
       run_command(experiment::command_spec("check --new"), o->common,
                   {{"--new", {o->regression.new_report}},
                    {update ? "--baseline (--update)" : "--baseline", {o->regression.baseline}},
                    {"--tolerances", {o->regression.tolerances}},
-                   {"--out", {o->out}}},
+                   {"--report", {o->report.path}}},
                   [&](const nlohmann::json&) {
                     run = review::run_check(o->regression);
                     if (run.compared) std::cerr << run.comparison.table();
                     if (run.updated)
                       std::cerr << "baseline " << o->regression.baseline << " updated: " << o->regression.reason << "\n";
-                    if (!o->out.empty()) run.report.write(o->out);
+                    if (!o->report.path.empty()) run.report.write(o->report.path);
                     return run.to_report();
                   });
       if (run.exit_code != 0) throw Error(run.summary(), run.exit_code);

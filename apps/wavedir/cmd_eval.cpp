@@ -10,6 +10,7 @@ void add_eval_command(CLI::App& app) {
     CommonOptions common;
     std::string model, format;
     std::vector<std::string> data;
+    ReportFlag report;
     experiment::EvalOutputs outputs;
     bool causal = false;
   };
@@ -21,15 +22,17 @@ void add_eval_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingPath);
   cmd->add_option("--format", o->format, "format file for logs from another export")->check(CLI::ExistingFile);
-  cmd->add_option("--out,-o", o->outputs.report, "report JSON to write")->required();
+  add_report_flag(cmd, o->report, "REQUIRED: report JSON to write");
   cmd->add_option("--predictions", o->outputs.predictions, "per-window predictions CSV");
   cmd->add_flag("--causal", o->causal,
                  "score raw logs as `wavedir predict` streams them: causal cleaning, no segmentation, steady rows only");
   add_param_alias(cmd, o->common, "--reference-dir", "eval.reference_dir_deg");
   add_param_alias(cmd, o->common, "--smooth", "eval.smooth_s");
   cmd->callback([o, &spec] {
+    check_report_flag(o->report, "eval", true);
+    o->outputs.report = o->report.path;
     run_command(spec, o->common,
-                {{"--model", {o->model}}, {"--data", o->data}, {"--format", {o->format}}, {"--out", {o->outputs.report}},
+                {{"--model", {o->model}}, {"--data", o->data}, {"--format", {o->format}}, {"--report", {o->outputs.report}},
                  {"--predictions", {o->outputs.predictions}}},
                 [&](const nlohmann::json& config) {
                   return experiment::run_eval_command(o->model, o->data, o->format, config, o->outputs, o->causal)

@@ -48,6 +48,26 @@ CLI::Option* add_param_alias(CLI::App* command, CommonOptions& options, const st
       ->type_name(type_label(p->type));
 }
 
+CLI::Option* add_report_flag(CLI::App* command, ReportFlag& flag, const std::string& help) {
+  auto* report = command->add_option("--report", flag.path, help);
+  command
+      ->add_option_function<std::string>(
+          "--out,-o",
+          [&flag](const std::string& path) {
+            flag.path = path;
+            flag.old_spelling = true;
+          },
+          "deprecated spelling of --report (one release)")
+      ->excludes(report);
+  return report;
+}
+
+void check_report_flag(const ReportFlag& flag, const std::string& command, bool required) {
+  if (flag.old_spelling)
+    std::cerr << "wavedir " << command << ": warning: --out is deprecated for " << command << "'s report; use --report\n";
+  if (required && flag.path.empty()) throw ConfigError(command + ": --report is required (the report JSON to write)");
+}
+
 nlohmann::json resolve_config(const Sections& sections, const CommonOptions& options) {
   auto overrides = params::set_overrides(options.sets);
   overrides.insert(overrides.end(), options.aliases.begin(), options.aliases.end());

@@ -34,6 +34,19 @@ void add_config_options(CLI::App* command, CommonOptions& options, const Section
 // (exit 2) naming the flag and the key. Throws std::logic_error for an undeclared key.
 CLI::Option* add_param_alias(CLI::App* command, CommonOptions& options, const std::string& flags, const std::string& key);
 
+// One meaning per flag across commands: --out is a command's primary data output, --report
+// its JSON report. eval, spectral and check once took their report with --out; that spelling
+// stays for one release as a deprecated alias of --report.
+struct ReportFlag {
+  std::string path;
+  bool old_spelling = false;  // given as --out
+};
+// Adds --report (with `help`) and the deprecated --out,-o to `command`; returns --report.
+CLI::Option* add_report_flag(CLI::App* command, ReportFlag& flag, const std::string& help);
+// After parsing: says on stderr, in one line, that --out is deprecated (when it was used), and
+// throws ConfigError when `required` and neither spelling was given.
+void check_report_flag(const ReportFlag& flag, const std::string& command, bool required);
+
 // Defaults < --config < --set < aliases for `sections`; every other known section in the file
 // is validated too, so a typo anywhere is an error. Throws ConfigError listing every problem.
 nlohmann::json resolve_config(const Sections& sections, const CommonOptions& options);

@@ -111,10 +111,10 @@ TEST_CASE("/dev/zero, a sparse gigabyte and a file with no line break as a log f
       // With manual transects segment reads its input once, as it reads a device or a FIFO.
       {"segment --input", {"segment", "--input", "BAD", "--transects", transects, "--out", out}, 1, "not a text file",
        "not a text file"},
-      {"spectral --input", {"spectral", "--input", "BAD", "--out", report}, 1, "not a text file", "not a text file"},
+      {"spectral --input", {"spectral", "--input", "BAD", "--report", report}, 1, "not a text file", "not a text file"},
       {"predict --input", {"predict", "--model", model, "--input", "BAD", "--out", out}, 1, "not a text file",
        "not a text file"},
-      {"eval --data", {"eval", "--model", model, "--data", "BAD", "--out", report}, 1, "not a text file", "not a text file"},
+      {"eval --data", {"eval", "--model", model, "--data", "BAD", "--report", report}, 1, "not a text file", "not a text file"},
   };
   for (const auto& c : cases) {
     check_fails_fast(c, "/dev/zero", c.zero_message, logs);

@@ -78,7 +78,7 @@ TEST_CASE("check: a worse angular score beyond tolerance exits 1 and names the m
   const auto base = dir.write("base.json", eval_report(10.0).dump());
   // Allowed: 0.05 + 2 % of 10 = 0.25 deg; 10.5 is beyond.
   const auto worse = dir.write("new.json", eval_report(10.5).dump());
-  auto r = run_wavedir("check --new " + worse + " --baseline " + base + " --out " + dir.file("diff.json"));
+  auto r = run_wavedir("check --new " + worse + " --baseline " + base + " --report " + dir.file("diff.json"));
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("/metrics/angular_score_deg") && Catch::Contains("REGRESSION (worse)"));
   CHECK_THAT(r.err, Catch::Contains("error: ") && Catch::Contains("/metrics/angular_score_deg worse"));
@@ -261,4 +261,38 @@ TEST_CASE("report schemas: the validator, the metrics table, a hand-written swee
   Json no_command = eval_report(1.0);
   no_command["command"] = "frobnicate";
   CHECK(wavedir::test::validate_report(no_command).size() == 1);
+}
+
+TEST_CASE("the deprecated --out of eval, spectral and check still writes the report and says so once",
+          "[e2e][check]") {
+  TempDir dir;
+  const auto base = dir.write("base.json", eval_report(10.0).dump());
+  const auto fresh = dir.write("new.json", eval_report(10.0).dump());
+  // The old spelling: the report is written as with --report, and one line on stderr says so.
+  auto r = run_wavedir("check --new " + fresh + " --baseline " + base + " --out " + dir.file("old.json"));
+  CHECK(r.exit_code == 0);
+  CHECK(Json::parse(wavedir::test::read_text(dir.file("old.json")))["command"] == "check");
+  const std::string warning = "--out is deprecated for check's report; use --report";
+  CHECK_THAT(r.err, Catch::Contains(warning));
+  CHECK(r.err.find(warning) == r.err.rfind(warning));
+  // The new spelling says nothing of the kind; both at once are a usage error.
+  r = run_wavedir("check --new " + fresh + " --baseline " + base + " --report " + dir.file("new_spelling.json"));
+  CHECK(r.exit_code == 0);
+  CHECK(wavedir::test::file_exists(dir.file("new_spelling.json")));
+  CHECK_THAT(r.err, !Catch::Contains("deprecated"));
+  r = run_wavedir("check --new " + fresh + " --baseline " + base + " --report " + dir.file("a.json") + " --out " +
+                  dir.file("b.json"));
+  CHECK(r.exit_code == 2);
+  // eval and spectral: the warning comes before any work, so a run that fails on its data shows
+  // it too; without either spelling the report is required (exit 2, naming --report).
+  const auto not_a_log = dir.write("not_a_log.csv", "a,b\n1,2\n");
+  r = run_wavedir("spectral --input " + not_a_log + " --out " + dir.file("s.json"));
+  CHECK(r.exit_code != 0);
+  CHECK_THAT(r.err, Catch::Contains("--out is deprecated for spectral's report; use --report"));
+  r = run_wavedir("eval --model " + base + " --data " + not_a_log + " --out " + dir.file("e.json"));
+  CHECK(r.exit_code != 0);
+  CHECK_THAT(r.err, Catch::Contains("--out is deprecated for eval's report; use --report"));
+  r = run_wavedir("eval --model " + base + " --data " + not_a_log);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--report is required"));
 }

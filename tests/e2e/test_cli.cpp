@@ -212,7 +212,7 @@ TEST_CASE("a flag is an alias of its declared parameter: same range, errors name
   // The config is resolved before the model is read, so placeholder files are enough.
   const auto model = dir.write("m.safetensors", "x");
   const auto data = dir.write("test.safetensors", "x");
-  const std::string eval = "eval --model " + model + " --data " + data + " --out " + dir.file("e.json");
+  const std::string eval = "eval --model " + model + " --data " + data + " --report " + dir.file("e.json");
   auto r = run_wavedir(eval + " --smooth 4000");
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("--smooth (eval.smooth_s): /eval/smooth_s: value 4000 is above the maximum 3600"));

@@ -117,7 +117,7 @@ std::string write_basic_logger_folder(const TempDir& dir, const std::string& nam
 TEST_CASE("datawell-raw.json: two consecutive raw files through spectral, the error rows dropped and counted", "[e2e][formats]") {
   TempDir dir;
   const auto r = run_wavedir("spectral --mode buoy --input " + source_path("tests/fixtures/datawell") + " --format " +
-                             source_path("configs/formats/datawell-raw.json") + " --out " + dir.file("r.json"));
+                             source_path("configs/formats/datawell-raw.json") + " --report " + dir.file("r.json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("wr_2023-01-05T12h00Z.raw and 1 more file: 2 of 1536 rows dropped: column 'status' marks an error "
@@ -134,7 +134,7 @@ TEST_CASE("datawell-raw.json: two consecutive raw files through spectral, the er
 TEST_CASE("spotter-flt.json: a Spotter's *_FLT.CSV, units in its header names, through spectral", "[e2e][formats]") {
   TempDir dir;
   const auto r = run_wavedir("spectral --mode buoy --input " + source_path("tests/fixtures/spotter-flt") + " --format " +
-                             source_path("configs/formats/spotter-flt.json") + " --out " + dir.file("r.json"));
+                             source_path("configs/formats/spotter-flt.json") + " --report " + dir.file("r.json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto results = nlohmann::json::parse(r.out)["results"];
@@ -151,7 +151,7 @@ TEST_CASE("a binary log read without a binary format is refused as not a text fi
   TempDir dir;
   const auto bin = dir.write("z05.imu.bin", vessel_sbgecom_log().substr(0, 4096));
   for (const std::string& command : {"clean --input " + bin + " --out " + dir.file("c.csv"),
-                                    "spectral --mode vessel --input " + bin + " --out " + dir.file("r.json")}) {
+                                    "spectral --mode vessel --input " + bin + " --report " + dir.file("r.json")}) {
     const auto r = run_wavedir(command);
     CHECK(r.exit_code == 1);
     CHECK_THAT(r.err, Catch::Contains(bin + ": not a text file; use --format with a binary format"));
@@ -164,7 +164,7 @@ TEST_CASE("sbgecom-binary.json: an Ellipse binary log through spectral and clean
   TempDir dir;
   const std::string format = source_path("configs/formats/sbgecom-binary.json");
   const auto bin = dir.write("ellipse.bin", vessel_sbgecom_log());
-  auto r = run_wavedir("spectral --mode vessel --input " + bin + " --format " + format + " --set spectral.segment_s=40 --out " +
+  auto r = run_wavedir("spectral --mode vessel --input " + bin + " --format " + format + " --set spectral.segment_s=40 --report " +
                        dir.file("r.json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -220,12 +220,12 @@ TEST_CASE("the command lines of docs/formats.md for the instrument formats run a
     CHECK(r.exit_code == 0);
     return r;
   };
-  run_line("wavedir spectral --mode buoy --input tests/fixtures/datawell --format configs/formats/datawell-raw.json --out r.json");
-  run_line("wavedir spectral --mode buoy --input tests/fixtures/spotter-flt --format configs/formats/spotter-flt.json --out r.json");
+  run_line("wavedir spectral --mode buoy --input tests/fixtures/datawell --format configs/formats/datawell-raw.json --report r.json");
+  run_line("wavedir spectral --mode buoy --input tests/fixtures/spotter-flt --format configs/formats/spotter-flt.json --report r.json");
   dir.write("ellipse.bin", vessel_sbgecom_log());
   run_line("wavedir clean --input ellipse.bin --format configs/formats/sbgecom-binary.json --out ellipse.clean.csv");
   CHECK(wavedir::test::file_exists(dir.file("ellipse.clean.csv")));
-  run_line("wavedir spectral --mode vessel --input ellipse.bin --format configs/formats/sbgecom-binary.json --out r.json");
+  run_line("wavedir spectral --mode vessel --input ellipse.bin --format configs/formats/sbgecom-binary.json --report r.json");
   // The format file the document shows is the shipped one, less its name and description.
   const std::string marker = "`\"reader\": \"sbgecom\"` reads such a file with a built-in reader instead of text sources:";
   const auto at = doc.find(marker);
@@ -250,7 +250,7 @@ TEST_CASE("the sbgBasicLogger text formats (5.x, 4.0, IMU short) through clean a
     INFO(c.format);
     const auto folder = write_basic_logger_folder(dir, c.format, c.degrees, c.imu_file);
     const std::string format = source_path(std::string("configs/formats/") + c.format + ".json");
-    auto r = run_wavedir("spectral --mode vessel --input " + folder + " --format " + format + " --set spectral.segment_s=40 --out " +
+    auto r = run_wavedir("spectral --mode vessel --input " + folder + " --format " + format + " --set spectral.segment_s=40 --report " +
                          dir.file(std::string(c.format) + ".json"));
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
@@ -276,7 +276,7 @@ TEST_CASE("the sbgBasicLogger text formats (5.x, 4.0, IMU short) through clean a
   }
   const auto log = dir.write("vessel.csv", csv);
   const auto r = run_wavedir("spectral --mode vessel --input " + log + " --format " + source_path("configs/formats/canonical.json") +
-                             " --set spectral.segment_s=40 --out " + dir.file("canonical.json"));
+                             " --set spectral.segment_s=40 --report " + dir.file("canonical.json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(angle_error(nlohmann::json::parse(r.out)["results"]["dir_from_deg"].get<double>(), 0.0) < 2.0);

@@ -239,11 +239,11 @@ TEST_CASE("every command refuses an output that is one of its inputs, exit 2 bef
        "--report " + train_windows + " is the same file as --data " + train_windows},
       {"train --data " + p.win + " --out " + dir.file("m2.safetensors") + " --epochs-log " + dir.file("m2.safetensors") + body_model,
        "--epochs-log " + dir.file("m2.safetensors") + " is the same file as --out " + dir.file("m2.safetensors")},
-      {"eval --model " + p.model + " --data " + test_windows + " --out " + p.model,
-       "--out " + p.model + " is the same file as --model " + p.model},
-      {"eval --model " + p.model + " --data " + test_windows + " --out " + dir.file("e.json") + " --predictions " + test_windows,
+      {"eval --model " + p.model + " --data " + test_windows + " --report " + p.model,
+       "--report " + p.model + " is the same file as --model " + p.model},
+      {"eval --model " + p.model + " --data " + test_windows + " --report " + dir.file("e.json") + " --predictions " + test_windows,
        "--predictions " + test_windows + " is the same file as --data " + test_windows},
-      {"spectral --mode vessel --input " + p.seg + " --out " + p.seg, "--out " + p.seg + " is the same file as --input " + p.seg},
+      {"spectral --mode vessel --input " + p.seg + " --report " + p.seg, "--report " + p.seg + " is the same file as --input " + p.seg},
       {"predict --model " + p.model + " --input " + p.raw + " --out " + dir.file("model-hard.safetensors"),
        "--out " + dir.file("model-hard.safetensors") + " is the same file as --model " + p.model},
       {"predict --model " + p.model + " --input " + p.raw + " --out " + dir.file("pr.csv") + " --report " + p.raw,
@@ -255,8 +255,8 @@ TEST_CASE("every command refuses an output that is one of its inputs, exit 2 bef
        "--out " + dir.file("segs") + " is a folder that holds --input " + dir.file("segs/seg.csv")},
       {"sweep --data " + p.win + " --out " + p.win, "--out " + p.win + " is a folder that holds --data " + train_windows},
       {"sweep merge --out " + p.win + " " + p.win, "--out " + p.win + "/sweep.json is inside the folder shard " + p.win},
-      {"check --new " + clean_report + " --baseline " + clean_report + " --out " + clean_report,
-       "--out " + clean_report + " is the same file as --new " + clean_report},
+      {"check --new " + clean_report + " --baseline " + clean_report + " --report " + clean_report,
+       "--report " + clean_report + " is the same file as --new " + clean_report},
   };
   check_refused(dir.path(), cases);
 }
@@ -279,10 +279,10 @@ TEST_CASE("a failed command leaves none of its outputs: every place is checked b
       {"train --data " + p.win + " --out " + dir.file("m.safetensors") + " --epochs-log " + dir.file("nodir/e.jsonl") + model,
        "--epochs-log " + dir.file("nodir/e.jsonl") + ": the folder"},
       {"train --data " + p.win + " --out " + dir.path() + "/sub/" + model, "--out " + dir.path() + "/sub/: is a folder, give a file name"},
-      {"eval --model " + p.model + " --data " + p.win + "/test.safetensors --out " + dir.file("e.json") + " --predictions " +
+      {"eval --model " + p.model + " --data " + p.win + "/test.safetensors --report " + dir.file("e.json") + " --predictions " +
            dir.file("nodir/p.csv"),
        "--predictions " + dir.file("nodir/p.csv") + ": the folder"},
-      {"spectral --mode vessel --input " + p.seg + " --out " + dir.file("sp.json") + " --series " + dir.file("nodir/s.csv"),
+      {"spectral --mode vessel --input " + p.seg + " --report " + dir.file("sp.json") + " --series " + dir.file("nodir/s.csv"),
        "--series " + dir.file("nodir/s.csv") + ": the folder"},
       {"predict --model " + p.model + " --input " + p.raw + " --out " + dir.file("pr.csv") + " --report " + dir.file("nodir/r.json"),
        "--report " + dir.file("nodir/r.json") + ": the folder"},
@@ -353,7 +353,7 @@ TEST_CASE("a folder input is hashed as its files: clean --format on an sbgBasicL
   CHECK(report["inputs"][0]["sha256"] == wavedir::sha256_folder_hex(folder));
   CHECK(report["counts"]["rows_in"].get<int>() > 3000);
   // eval scores the folder like a log, with the model trained on the same legs as a CSV.
-  r = run_wavedir("eval --model " + p.model + " --format " + format + " --data " + folder + " --reference-dir 30 --out " +
+  r = run_wavedir("eval --model " + p.model + " --format " + format + " --data " + folder + " --reference-dir 30 --report " +
                   dir.file("sbg.eval.json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -445,7 +445,7 @@ TEST_CASE("every command line of docs/formats.md runs on the shipped formats and
   // configs/formats/spotter-displacement.json --out r.json`.
   REQUIRE_THAT(doc, Catch::Contains("--mode buoy --input displacement.csv --format"));
   r = run_wavedir("spectral --mode buoy --input " + source_path("tests/fixtures/spotter/displacement.csv") + " --format " +
-                  source_path("configs/formats/spotter-displacement.json") + " --out " + dir.file("r.json"));
+                  source_path("configs/formats/spotter-displacement.json") + " --report " + dir.file("r.json"));
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(file_exists(dir.file("r.json")));
@@ -505,7 +505,7 @@ TEST_CASE("eval on a raw log removes the scratch folders a killed earlier eval l
     dir.write(fs::relative(d, dir.path()).string() + "/c.csv", "time\n");
   }
   setenv("TMPDIR", tmp.c_str(), 1);
-  const auto r = run_wavedir("eval --model " + p.model + " --data " + p.raw + " --reference-dir 30 --out " + dir.file("raw.eval.json"));
+  const auto r = run_wavedir("eval --model " + p.model + " --data " + p.raw + " --reference-dir 30 --report " + dir.file("raw.eval.json"));
   unsetenv("TMPDIR");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);

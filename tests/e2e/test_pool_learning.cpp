@@ -31,7 +31,7 @@ TEST_CASE("the paper's LSTM learns waves from body features on held-out pool tra
   REQUIRE(run_wavedir("train --config " + source_path("configs/train/paper-lstm.json") + " --data " + dir.file("win") +
                       " --out " + dir.file("m.safetensors")).exit_code == 0);
   const auto r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("win/test.safetensors") +
-                             " --out " + dir.file("eval.json"));
+                             " --report " + dir.file("eval.json"));
   REQUIRE(r.exit_code == 0);
   const auto eval = nlohmann::json::parse(r.out);
   const double lstm = eval["metrics"]["angular_score_deg"];

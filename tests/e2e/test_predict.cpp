@@ -220,7 +220,7 @@ TEST_CASE("predict and eval --causal give the same numbers on a log", "[e2e][pre
   const auto input = dir.write("legs.csv", legs_log());
   const auto p = run_wavedir("predict --model " + model + " --input " + input + " --out " + dir.file("pred.csv"));
   REQUIRE(p.exit_code == 0);
-  const auto e = run_wavedir("eval --causal --model " + model + " --data " + input + " --out " + dir.file("r.json") +
+  const auto e = run_wavedir("eval --causal --model " + model + " --data " + input + " --report " + dir.file("r.json") +
                              " --predictions " + dir.file("eval.csv"));
   INFO(e.err);
   REQUIRE(e.exit_code == 0);

@@ -111,7 +111,7 @@ TEST_CASE("train interrupted after a batch keeps --out, and --resume ends with t
   CHECK(loaded.state->history.size() == 1);
   CHECK(loaded.checkpoint.metadata.at("incomplete") == "interrupted after epoch 2, batch 3 (continue with --resume)");
   // The state is a checkpoint too: eval reads it.
-  r = run_wavedir("eval --model " + state + " --data " + win + "/test.safetensors --out " + dir.file("state-eval.json"));
+  r = run_wavedir("eval --model " + state + " --data " + win + "/test.safetensors --report " + dir.file("state-eval.json"));
   CHECK(r.exit_code == 0);
   CHECK(file_exists(dir.file("state-eval.json")));
 

@@ -126,7 +126,7 @@ TEST_CASE("the same input twice is refused, through a link too", "[e2e][outputs]
     CHECK_THAT(r.err, Catch::Contains("is the same file as --input") && Catch::Contains("give each input once"));
   }
   const std::string model = dir.write("m.safetensors", "refused before it is read");
-  const auto e = run_wavedir("eval --model " + model + " --data " + log + " --data " + dir.file("link.csv") + " --out " +
+  const auto e = run_wavedir("eval --model " + model + " --data " + log + " --data " + dir.file("link.csv") + " --report " +
                              dir.file("e.json"));
   CHECK(e.exit_code == 2);
   CHECK_THAT(e.err, Catch::Contains("is the same file as --data"));
@@ -154,11 +154,11 @@ TEST_CASE("a split of whole trajectories says what share it could hold out", "[e
 TEST_CASE("eval on training windows says so", "[e2e][eval]") {
   TempDir dir;
   const auto p = pool_model(dir);
-  const auto r = run_wavedir("eval --model " + p.model + " --data " + p.windows + "/train.safetensors --out " + dir.file("e.json"));
+  const auto r = run_wavedir("eval --model " + p.model + " --data " + p.windows + "/train.safetensors --report " + dir.file("e.json"));
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("these are training windows"));
   CHECK(Json::parse(read_text(dir.file("e.json")))["results"]["windows_split_part"] == "train");
-  const auto t = run_wavedir("eval --model " + p.model + " --data " + p.windows + "/test.safetensors --out " + dir.file("t.json"));
+  const auto t = run_wavedir("eval --model " + p.model + " --data " + p.windows + "/test.safetensors --report " + dir.file("t.json"));
   REQUIRE(t.exit_code == 0);
   CHECK(t.err.find("training windows") == std::string::npos);
 }
@@ -242,8 +242,8 @@ TEST_CASE("a tampered trial file does not enter a sweep table", "[e2e][sweep]") 
 TEST_CASE("a record shorter than spectral's segment is told the segment that fits", "[e2e][spectral]") {
   TempDir dir;
   wavedir::test::pool_small_segments(dir);
-  const auto r = run_wavedir("spectral --mode vessel --input " + dir.file("traj_00.s.csv") + " --out " + dir.file("s.json"));
+  const auto r = run_wavedir("spectral --mode vessel --input " + dir.file("traj_00.s.csv") + " --report " + dir.file("s.json"));
   REQUIRE(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("spectral.segment_s is 16 s (--set spectral.segment_s=8 fits, with a frequency step of 0.125 Hz)"));
-  run_ok("spectral --mode vessel --set spectral.segment_s=8 --input " + dir.file("traj_00.s.csv") + " --out " + dir.file("s.json"));
+  run_ok("spectral --mode vessel --set spectral.segment_s=8 --input " + dir.file("traj_00.s.csv") + " --report " + dir.file("s.json"));
 }

@@ -103,7 +103,7 @@ TEST_CASE("window, train and eval on simulated logs", "[e2e][learn]") {
   CHECK(train["seed"] == 0);
   CHECK(wavedir::test::read_text(dir.file("epochs.jsonl")).find("\"epoch\":3") != std::string::npos);
 
-  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("win/test.safetensors") + " --out " +
+  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("win/test.safetensors") + " --report " +
                   dir.file("eval.json") + " --predictions " + dir.file("pred.csv"));
   REQUIRE(r.exit_code == 0);
   const auto eval = read_json(dir.file("eval.json"));
@@ -116,14 +116,14 @@ TEST_CASE("window, train and eval on simulated logs", "[e2e][learn]") {
   CHECK(pred.column_index("wave_dir_smooth_deg") >= 0);
 
   // On a raw log: eval runs clean, segment and window itself with the checkpoint's configs.
-  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("sim/traj_01.csv") + " --out " +
+  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("sim/traj_01.csv") + " --report " +
                   dir.file("eval_raw.json"));
   REQUIRE(r.exit_code == 0);
   CHECK(read_json(dir.file("eval_raw.json"))["results"]["windows"].get<int>() > 100);
 
   // The paper's sea evaluation: the mean absolute estimate against a reference direction.
   r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("win/test.safetensors") +
-                  " --reference-dir 290 --smooth 8 --out " + dir.file("eval_ref.json"));
+                  " --reference-dir 290 --smooth 8 --report " + dir.file("eval_ref.json"));
   REQUIRE(r.exit_code == 0);
   const auto ref = read_json(dir.file("eval_ref.json"));
   CHECK(ref["metrics"]["mean_dir_error_deg"].is_number());
@@ -132,7 +132,7 @@ TEST_CASE("window, train and eval on simulated logs", "[e2e][learn]") {
   // A log at another rate than the model's is refused, naming both rates.
   REQUIRE(run_wavedir("simulate --config " + source_path("configs/sim/pool-small.json") +
                       " --set simulate.rate_hz=20 --out " + dir.file("sim20")).exit_code == 0);
-  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("sim20/traj_00.csv") + " --out " +
+  r = run_wavedir("eval --model " + dir.file("m.safetensors") + " --data " + dir.file("sim20/traj_00.csv") + " --report " +
                   dir.file("eval20.json"));
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("differs from the model's 40"));

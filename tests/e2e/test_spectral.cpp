@@ -66,7 +66,7 @@ TEST_CASE("spectral --mode vessel on a moored hull in long swell: the edge flag 
   sea.push_back({0.25, 20.0, 0.05, 0.3});
   TempDir dir;
   const auto log = write_rows(dir, "moored.csv", wavedir::spectral::test::vessel_rows(sea, 100.0, 2.0, 900.0));
-  const auto r = run_wavedir("spectral --mode vessel --input " + log + " --out " + dir.file("r.json"));
+  const auto r = run_wavedir("spectral --mode vessel --input " + log + " --report " + dir.file("r.json"));
   REQUIRE(r.exit_code == 0);
   const auto results = nlohmann::json::parse(r.out)["results"];
   CHECK(results["flag"] == "peak_at_min_hz");
@@ -76,7 +76,7 @@ TEST_CASE("spectral --mode vessel on a moored hull in long swell: the edge flag 
   CHECK_THAT(results["warnings"][1].get<std::string>(), Catch::Contains("at rest"));
   CHECK_THAT(r.err, Catch::Contains("spectral.min_hz") && Catch::Contains("at rest"));
   // With the keys the warning names: the swell, and no warning left but the hull at rest.
-  const auto fixed = run_wavedir("spectral --mode vessel --input " + log + " --set spectral.min_hz=0.04 --set spectral.segment_s=64 --out " +
+  const auto fixed = run_wavedir("spectral --mode vessel --input " + log + " --set spectral.min_hz=0.04 --set spectral.segment_s=64 --report " +
                                  dir.file("r2.json"));
   REQUIRE(fixed.exit_code == 0);
   const auto f = nlohmann::json::parse(fixed.out)["results"];
@@ -89,7 +89,7 @@ TEST_CASE("spectral --mode buoy on a Spotter displacement export: per-band direc
   TempDir dir;
   const auto input = source_path("tests/fixtures/spotter/displacement.csv");
   const auto r = run_wavedir("spectral --mode buoy --input " + input + " --format " + source_path("configs/formats/spotter-displacement.json") +
-                             " --set spectral.window_s=128 --out " + dir.file("r.json") + " --series " + dir.file("s.csv"));
+                             " --set spectral.window_s=128 --report " + dir.file("r.json") + " --series " + dir.file("s.csv"));
   REQUIRE(r.exit_code == 0);
   const auto printed = nlohmann::json::parse(r.out);
   const auto written = nlohmann::json::parse(wavedir::test::read_text(dir.file("r.json")));
@@ -121,7 +121,7 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
   // Waves from the north (towards the south) seen at 0.2 Hz encounter frequency (bin 8 of 40 s segments).
   SECTION("head seas: 1.5 m/s towards the north") {
     const auto log = write_vessel_log(dir, "head.csv", 1.5, 0.0);
-    const auto r = run_wavedir("spectral --mode vessel --input " + log + " --set spectral.segment_s=40 --out " + dir.file("r.json") + " --reference-dir 0");
+    const auto r = run_wavedir("spectral --mode vessel --input " + log + " --set spectral.segment_s=40 --report " + dir.file("r.json") + " --reference-dir 0");
     REQUIRE(r.exit_code == 0);
     const auto results = nlohmann::json::parse(r.out)["results"];
     CHECK(angle_error(results["dir_from_deg"].get<double>(), 0.0) < 2.0);
@@ -135,7 +135,7 @@ TEST_CASE("spectral --mode vessel: head seas resolve the wave period, following 
   }
   SECTION("following seas: 1.5 m/s towards the south, windows flagged with their numbers empty") {
     const auto log = write_vessel_log(dir, "follow.csv", -1.5, 0.0);
-    const auto r = run_wavedir("spectral --mode vessel --input " + log + " --out " + dir.file("r.json") +
+    const auto r = run_wavedir("spectral --mode vessel --input " + log + " --report " + dir.file("r.json") +
                                " --set spectral.segment_s=40 --set spectral.window_s=96 --series " + dir.file("s.csv"));
     REQUIRE(r.exit_code == 0);
     const auto results = nlohmann::json::parse(r.out)["results"];
@@ -153,7 +153,7 @@ TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layou
   TempDir dir;
   const auto input = source_path("tests/fixtures/spotter/displacement.csv");
   const auto format = " --format " + source_path("configs/formats/spotter-displacement.json");
-  const auto r = run_wavedir("spectral --input " + input + format + " --method mem --out " + dir.file("r.json") + " --spectrum " +
+  const auto r = run_wavedir("spectral --input " + input + format + " --method mem --report " + dir.file("r.json") + " --spectrum " +
                              dir.file("s.csv"));
   REQUIRE(r.exit_code == 0);
   const auto spectrum = nlohmann::json::parse(r.out)["results"]["spectrum"];
@@ -168,14 +168,14 @@ TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layou
   // Bins 0.0469 .. 1.25 Hz of 64 s segments at 2.5 Hz (bins 3 .. 80, from min_hz 0.04): 78 x 180 directions.
   CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 78 * 180);
   // EMEP the same (exit 0, the same systems).
-  const auto e = run_wavedir("spectral --input " + input + format + " --method emep --out " + dir.file("re.json"));
+  const auto e = run_wavedir("spectral --input " + input + format + " --method emep --report " + dir.file("re.json"));
   REQUIRE(e.exit_code == 0);
   const auto emep = nlohmann::json::parse(e.out)["results"]["spectrum"];
   CHECK(emep["method"] == "emep");
   CHECK(angle_error(emep["systems"][0]["dir_peak_deg"].get<double>(), 250.0) < 2.0);
   CHECK(angle_error(emep["systems"][1]["dir_peak_deg"].get<double>(), 20.0) < 2.0);
   // An unknown method: did you mean, exit 2, nothing written.
-  auto bad = run_wavedir("spectral --input " + input + format + " --method memm --out " + dir.file("r2.json") + " --spectrum " +
+  auto bad = run_wavedir("spectral --input " + input + format + " --method memm --report " + dir.file("r2.json") + " --spectrum " +
                          dir.file("s2.csv"));
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("spectral.method") && Catch::Contains("did you mean \"mem\""));
@@ -183,7 +183,7 @@ TEST_CASE("spectral --method mem --spectrum: S(f, theta) in the documented layou
   CHECK_FALSE(wavedir::test::file_exists(dir.file("s2.csv")));
   // The spectrum onto the input: refused, exit 2, the input untouched.
   const auto copy = dir.write("in.csv", wavedir::test::read_text(input));
-  bad = run_wavedir("spectral --input " + copy + format + " --out " + dir.file("r3.json") + " --spectrum " + copy);
+  bad = run_wavedir("spectral --input " + copy + format + " --report " + dir.file("r3.json") + " --spectrum " + copy);
   CHECK(bad.exit_code == 2);
   CHECK_THAT(bad.err, Catch::Contains("--spectrum") && Catch::Contains("--input"));
   CHECK(wavedir::test::read_text(copy) == wavedir::test::read_text(input));
@@ -195,17 +195,17 @@ TEST_CASE("spectral errors: too short a record, --series without a window, a bad
   std::string text = "time,disp_up,disp_north,disp_east\n";
   for (int i = 0; i < 100; ++i) text += std::to_string(i * 0.4) + "," + std::to_string(std::sin(i * 0.5)) + ",0,0\n";
   const auto short_log = dir.write("short.csv", text);
-  auto r = run_wavedir("spectral --input " + short_log + " --out " + dir.file("r.json"));
+  auto r = run_wavedir("spectral --input " + short_log + " --report " + dir.file("r.json"));
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("shorter than one segment") && Catch::Contains("spectral.segment_s is 64"));
   CHECK_FALSE(wavedir::test::file_exists(dir.file("r.json")));
-  r = run_wavedir("spectral --input " + short_log + " --out " + dir.file("r.json") + " --series " + dir.file("s.csv"));
+  r = run_wavedir("spectral --input " + short_log + " --report " + dir.file("r.json") + " --series " + dir.file("s.csv"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("spectral.window_s"));
-  r = run_wavedir("spectral --mode boat --input " + short_log + " --out " + dir.file("r.json"));
+  r = run_wavedir("spectral --mode boat --input " + short_log + " --report " + dir.file("r.json"));
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("spectral.mode"));
-  r = run_wavedir("spectral --mode vessel --input " + short_log + " --out " + dir.file("r.json"));
+  r = run_wavedir("spectral --mode vessel --input " + short_log + " --report " + dir.file("r.json"));
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("missing column 'heave_accel'"));
   CHECK_FALSE(wavedir::test::file_exists(dir.file("r.json")));
@@ -225,7 +225,7 @@ TEST_CASE("spectral --mode vessel on the simulated sea scenario: per transect an
                       dir.file("c.csv")).exit_code == 0);
   REQUIRE(run_wavedir("segment --config " + source_path("configs/segment/sea.json") + " --input " + dir.file("c.csv") + " --out " +
                       dir.file("s.csv")).exit_code == 0);
-  const auto r = run_wavedir("spectral --config " + source_path("configs/eval/sea.json") + " --input " + dir.file("s.csv") + " --out " +
+  const auto r = run_wavedir("spectral --config " + source_path("configs/eval/sea.json") + " --input " + dir.file("s.csv") + " --report " +
                              dir.file("r.json") + " --series " + dir.file("w.csv"));
   REQUIRE(r.exit_code == 0);
   const auto report = nlohmann::json::parse(r.out);

@@ -22,7 +22,7 @@ $W window --config configs/window/body-trajectory.json "${inputs[@]}" --out "$wo
 $W train --config configs/train/paper-lstm.json --set train.epochs=3 --data "$work/windows" \
   --out "$work/lstm.safetensors" --report "$work/train.json" >/dev/null 2>&1
 $W eval --model "$work/lstm.safetensors" --data "$work/windows/test.safetensors" --set eval.reference_dir_deg=290 \
-  --out "$work/eval.json" --predictions "$work/predictions.csv" >/dev/null 2>&1
+  --report "$work/eval.json" --predictions "$work/predictions.csv" >/dev/null 2>&1
 $W compare --config configs/compare/paper-table3.json --set train.epochs=1 --set 'compare.seeds=[0,1]' \
   --set 'compare.models=[{"type":"lstm"},{"type":"mlp","units":[16]}]' \
   --data "$work/windows" --out "$work/compare" --jobs 1 >/dev/null 2>&1

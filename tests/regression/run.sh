@@ -16,7 +16,7 @@ for report in "$out"/reports/*.json; do
   echo "== $name" >&2
   status=0
   "$W" check --new "$report" --baseline "$here/baselines/$name" --tolerances "$here/tolerances.json" \
-    --out "$out/diff_$name" >/dev/null || status=$?
+    --report "$out/diff_$name" >/dev/null || status=$?
   if [ "$status" -ne 0 ]; then
     echo "regression: $name (exit $status)" >&2
     failed=1

@@ -28,6 +28,6 @@ $W window --config "$src/configs/window/body-trajectory.json" "${inputs[@]}" --o
 # optimiser or model shows in the metrics, and short enough for CI.
 $W train --config "$src/configs/train/paper-lstm.json" --set train.epochs=5 --data windows \
   --out lstm.safetensors >"$r/train.json"
-$W eval --model lstm.safetensors --data windows/test.safetensors --out eval_file.json >"$r/eval.json"
+$W eval --model lstm.safetensors --data windows/test.safetensors --report eval_file.json >"$r/eval.json"
 $W compare --config "$src/configs/compare/paper-table3.json" --set train.epochs=1 --set 'compare.seeds=[0]' \
   --data windows --out compare >"$r/compare.json"

@@ -63,7 +63,7 @@ std::vector<CommandSpec> declare() {
        {in("--data", FileKind::TrainWindows), out("--out"), out("--report"), out("--epochs-log")}},
       {"eval",
        {&metrics::eval_section(), &io::format_section()},
-       {in("--model"), in("--data"), in("--format"), out("--out"), out("--predictions")}},
+       {in("--model"), in("--data"), in("--format"), out("--report"), out("--predictions")}},
       // The tables are staged; every finished trial file and window set stays where it is, so
       // that a sweep stopped by Ctrl-C (or killed on a cluster node) resumes from them.
       {"sweep",
@@ -78,12 +78,12 @@ std::vector<CommandSpec> declare() {
         out_subfolder("trials", Survival::Finished)}},
       {"spectral",
        {&spectral::spectral_section(), &io::format_section()},
-       {in("--input"), in("--format"), out("--out"), out("--series"), out("--spectrum")}},
+       {in("--input"), in("--format"), out("--report"), out("--series"), out("--spectrum")}},
       // With --update the baseline is written too, so it must be no other input (--new a.json
       // --baseline a.json --update would rewrite the report it reads).
       {"check --new",
        {},
-       {in("--new"), in("--baseline"), out("--baseline (--update)"), in("--tolerances"), out("--out")}},
+       {in("--new"), in("--baseline"), out("--baseline (--update)"), in("--tolerances"), out("--report")}},
   };
 }
 
