@@ -46,27 +46,30 @@ std::string series_text(const spectral::Analysis& analysis) {
 
 SpectralRun run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                                            const SpectralOutputs& outputs) {
-  const auto c = spectral::spectral_config_from_json(config.at("spectral"));
-  if (!outputs.series.empty() && c.window_s <= 0)
+  const auto spectral_config = spectral::spectral_config_from_json(config.at("spectral"));
+  if (!outputs.series.empty() && spectral_config.window_s <= 0)
     throw ConfigError("--series needs spectral.window_s (the series has one row per sliding window)");
   SpectralRun result;
   io::Report& report = result.report;
   report.set_config(config);
-  const auto record = spectral::load_record(input, format_path, c, io::format_overrides_from_config(config));
+  const auto record =
+      spectral::load_record(input, format_path, spectral_config, io::format_overrides_from_config(config));
   report.add_input(input, record.rows);
   if (!format_path.empty()) report.add_input(format_path);
-  result.analysis = spectral::analyse(record, c);
+  result.analysis = spectral::analyse(record, spectral_config);
   const auto& a = result.analysis;
 
   nlohmann::json results = a.whole.to_json();
   results["warnings"] = a.whole.warnings;
   for (const auto& w : a.whole.warnings) spdlog::warn("{}: {}", input, w);
-  results["mode"] = c.mode == spectral::Mode::Buoy ? "buoy" : "vessel";
+  results["mode"] = spectral_config.mode == spectral::Mode::Buoy ? "buoy" : "vessel";
   results["record"] = {{"rate_hz", record.rate_hz}, {"rows", record.rows}, {"rows_unused", record.rows_unused},
                        {"pieces", record.pieces.size()}, {"start_s", record.start_time}, {"end_s", record.end_time},
                        {"segmented", record.segmented}};
-  results["parameters"] = {{"segment_s", c.segment_s}, {"window_s", c.window_s > 0 ? nlohmann::json(c.window_s) : nlohmann::json()},
-                           {"step_s", c.window_s > 0 ? nlohmann::json(c.step_s) : nlohmann::json()},
+  const bool windowed = spectral_config.window_s > 0;
+  results["parameters"] = {{"segment_s", spectral_config.segment_s},
+                           {"window_s", windowed ? nlohmann::json(spectral_config.window_s) : nlohmann::json()},
+                           {"step_s", windowed ? nlohmann::json(spectral_config.step_s) : nlohmann::json()},
                            {"overlap", 0.5}, {"window_function", "hann"}, {"max_gap_s", record.max_gap_s}};
   if (record.segmented) {
     nlohmann::json list = nlohmann::json::array();
@@ -78,14 +81,15 @@ SpectralRun run_spectral_command(const nlohmann::json& config, const std::string
     results["transects"] = list;
     results["transects_too_short"] = a.transects_too_short;
   }
-  if (c.window_s > 0) {
+  if (spectral_config.window_s > 0) {
     int flagged = 0;
     for (const auto& w : a.windows) flagged += w.estimate.flags.empty() ? 0 : 1;
     results["windows"] = {{"kept", a.windows.size()}, {"dropped", a.windows_dropped}, {"flagged", flagged}};
   }
   // The directional spectrum: the headline band's and each system's peak and mean directions.
-  const auto spectrum = spectral::directional_spectrum(a.whole_spectra, a.min_hz, a.max_hz, c.method);
-  nlohmann::json directions = {{"method", spectral::method_name(c.method)}, {"dir_step_deg", spectral::kDirStepDeg}};
+  const auto spectrum = spectral::directional_spectrum(a.whole_spectra, a.min_hz, a.max_hz, spectral_config.method);
+  nlohmann::json directions = {{"method", spectral::method_name(spectral_config.method)},
+                               {"dir_step_deg", spectral::kDirStepDeg}};
   const auto headline = spectral::system_directions(spectrum, a.whole.band.low_hz, a.whole.band.high_hz);
   directions["dir_peak_deg"] = headline.dir_peak_deg;
   directions["dir_mean_deg"] = headline.dir_mean_deg;
@@ -98,10 +102,10 @@ SpectralRun run_spectral_command(const nlohmann::json& config, const std::string
   results["spectrum"] = directions;
   report.results() = results;
 
-  if (c.has_reference) {
-    auto error = [&](double dir) { return std::abs(wrap180(dir - c.reference_dir_deg)); };
-    nlohmann::json m = {{"reference_dir_deg", c.reference_dir_deg},
-                        {"dir_error_deg", wrap180(a.whole.band.dir_from_deg - c.reference_dir_deg)}};
+  if (spectral_config.has_reference) {
+    auto error = [&](double dir) { return std::abs(wrap180(dir - spectral_config.reference_dir_deg)); };
+    nlohmann::json m = {{"reference_dir_deg", spectral_config.reference_dir_deg},
+                        {"dir_error_deg", wrap180(a.whole.band.dir_from_deg - spectral_config.reference_dir_deg)}};
     if (record.segmented) {
       std::vector<double> errors, unflagged;
       for (const auto& [id, e] : a.transects) {
@@ -111,7 +115,7 @@ SpectralRun run_spectral_command(const nlohmann::json& config, const std::string
       m["transect_abs_error"] = error_summary(errors);
       m["transect_abs_error_unflagged"] = error_summary(unflagged);
     }
-    if (c.window_s > 0) {
+    if (spectral_config.window_s > 0) {
       std::vector<double> errors, all;
       for (const auto& w : a.windows) {
         all.push_back(error(w.estimate.band.dir_from_deg));

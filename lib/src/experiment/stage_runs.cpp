@@ -67,11 +67,12 @@ StageRun run_simulate_command(const nlohmann::json& config, const std::string& o
 
 StageRun run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                               const std::string& output, const std::string& report_path) {
-  const auto clean = data::clean_config_from_json(config.at("clean"));
+  const auto clean_config = data::clean_config_from_json(config.at("clean"));
   check_not_an_input(output, {input});
   io::Report report("clean");
   const auto start = std::chrono::steady_clock::now();
-  const auto result = data::clean_log(input, format_path, output, clean, io::format_overrides_from_config(config));
+  const auto result =
+      data::clean_log(input, format_path, output, clean_config, io::format_overrides_from_config(config));
   // Hashed once the log has been read, so that a file that is no log (a sparse gigabyte) is
   // refused by its first block instead of hashed whole first. The output is still staged in
   // the command's transaction: an interrupt while hashing leaves none.
@@ -87,12 +88,12 @@ StageRun run_clean_command(const nlohmann::json& config, const std::string& inpu
 
 StageRun run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
                                 const std::string& output, const std::string& report_path) {
-  const auto seg = data::segment_config_from_json(config.at("segment"));
+  const auto segment_config = data::segment_config_from_json(config.at("segment"));
   check_not_an_input(output, {input});
   nlohmann::json stages = data::read_provenance(input);  // how the input was cleaned, if it says
   stages["segment"] = config["segment"];
   io::Report report("segment");
-  const auto result = data::segment_log(input, transects_path, output, seg);
+  const auto result = data::segment_log(input, transects_path, output, segment_config);
   // Hashed once read, as in clean: the input and the transects file (within its bound), so
   // that neither a gigabyte given as a log nor one given as transects is hashed before refused.
   const auto input_index = report.add_input(input);
@@ -106,16 +107,16 @@ StageRun run_segment_command(const nlohmann::json& config, const std::string& in
 
 StageRun run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
                                const std::string& out_dir) {
-  const auto win = data::window_config_from_json(config.at("window"));
+  const auto window_config = data::window_config_from_json(config.at("window"));
   io::Report report("window");
-  auto result = data::make_windows(inputs, win);
+  auto result = data::make_windows(inputs, window_config);
   // The checkpoint carries the window config so that eval can window new logs the same way.
   result.train.info["window_config"] = config["window"];
   result.test.info["window_config"] = config["window"];
   report.set_config(config);
   for (std::size_t k = 0; k < inputs.size(); ++k)
     report.add_input(inputs[k], result.report["sources"][k]["rows"].get<std::int64_t>());
-  report.set_seed(win.seed);
+  report.set_seed(window_config.seed);
   // The stage's timings go with the other timings, not among its results.
   report.timings() = result.report.value("timings", nlohmann::json::object());
   nlohmann::json stage = result.report;
