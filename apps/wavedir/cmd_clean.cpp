@@ -20,7 +20,8 @@ void add_clean_command(CLI::App& app) {
   cmd->add_option("--out,-o", o->out, "cleaned CSV to write")->required();
   cmd->add_option("--report", o->report, "also write the report JSON here");
   cmd->callback([o, &spec] {
-    run_command(spec, o->common, {{"--input", {o->input}}, {"--format", {o->format}}, {"--out", {o->out}}, {"--report", {o->report}}},
+    run_command(spec, o->common,
+                {{"--input", {o->input}}, {"--format", {o->format}}, {"--out", {o->out}}, {"--report", {o->report}}},
                 [&](const nlohmann::json& config) {
                   return experiment::run_clean_command(config, o->input, o->format, o->out, o->report).to_report();
                 });
