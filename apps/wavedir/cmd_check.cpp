@@ -52,6 +52,7 @@ void add_check_command(CLI::App& app) {
       if (o->params_doc || !o->section.empty() || !o->common.config.empty() || !o->common.sets.empty())
         throw ConfigError("--new compares reports: --config, --set, --params and --params-doc do not go with it");
       check_report_flag(o->report, "check", false);
+      o->regression.report = o->report.path;
       const bool update = o->regression.update;
       review::CheckRun run;
       run_command(experiment::command_spec("check --new"), o->common,
@@ -64,7 +65,6 @@ void add_check_command(CLI::App& app) {
                     if (run.compared) std::cerr << run.comparison.table();
                     if (run.updated)
                       std::cerr << "baseline " << o->regression.baseline << " updated: " << o->regression.reason << "\n";
-                    if (!o->report.path.empty()) run.report.write(o->report.path);
                     return run.to_report();
                   });
       if (run.exit_code != 0) throw Error(run.summary(), run.exit_code);

@@ -107,6 +107,7 @@ CheckRun run_check(const CheckOptions& o) {
   if (o.update) results["reason"] = o.reason;
   run.report.results() = std::move(results);
   run.report.finish();
+  if (!o.report.empty()) run.report.write(o.report);
   return run;
 }
 

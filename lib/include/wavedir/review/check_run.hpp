@@ -14,6 +14,7 @@ namespace wavedir::review {
 
 struct CheckOptions {
   std::string new_report, baseline, tolerances;  // tolerances: "" = the defaults
+  std::string report;                            // also write the findings here ("" = not)
   bool strict = false;               // an improvement beyond tolerance exits 1 too
   bool allow_config_change = false;  // compare reports of another command, schema or config
   bool update = false;               // rewrite the baseline from the new report
@@ -37,7 +38,8 @@ struct CheckRun {
 // allow_config_change or update. DataError (exit 1) for a file that cannot be read, is not JSON
 // or is not a wavedir report (no command or schema_version). With `update`, the baseline is
 // written atomically: the new report plus `baseline_update` {reason, updated_at, git_commit
-// (the commit that produced the new report), previous_sha256 (null when there was none)}.
+// (the commit that produced the new report), previous_sha256 (null when there was none)}. The
+// findings' report goes to options.report too when it is set (atomically).
 CheckRun run_check(const CheckOptions& options);
 
 // Reads a report file: DataError naming the path when it is not a JSON object with `command`
