@@ -1,6 +1,5 @@
 #include "common.hpp"
 
-#include <filesystem>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -49,6 +48,26 @@ CLI::Option* add_param_alias(CLI::App* command, CommonOptions& options, const st
       ->type_name(type_label(p->type));
 }
 
+CLI::Option* add_report_flag(CLI::App* command, ReportFlag& flag, const std::string& help) {
+  auto* report = command->add_option("--report", flag.path, help);
+  command
+      ->add_option_function<std::string>(
+          "--out,-o",
+          [&flag](const std::string& path) {
+            flag.path = path;
+            flag.old_spelling = true;
+          },
+          "deprecated spelling of --report (one release)")
+      ->excludes(report);
+  return report;
+}
+
+void check_report_flag(const ReportFlag& flag, const std::string& command, bool required) {
+  if (flag.old_spelling)
+    std::cerr << "wavedir " << command << ": warning: --out is deprecated for " << command << "'s report; use --report\n";
+  if (required && flag.path.empty()) throw ConfigError(command + ": --report is required (the report JSON to write)");
+}
+
 nlohmann::json resolve_config(const Sections& sections, const CommonOptions& options) {
   auto overrides = params::set_overrides(options.sets);
   overrides.insert(overrides.end(), options.aliases.begin(), options.aliases.end());
@@ -67,24 +86,6 @@ io::OutputPlan file_plan(const CommonOptions& options) {
   io::OutputPlan plan;
   plan.input("--config", options.config);
   return plan;
-}
-
-OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
-  std::error_code ec;
-  if (!std::filesystem::exists(dir_)) {
-    std::filesystem::create_directories(dir_, ec);
-    if (ec) throw DataError(dir_ + ": cannot create the output folder (" + ec.message() + ")");
-    created_ = true;
-  } else if (!std::filesystem::is_directory(dir_)) {
-    throw DataError(dir_ + ": exists and is not a folder");
-  }
-}
-
-OutputDir::~OutputDir() {
-  if (created_ && !keep_) {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
 }
 
 // A path that is not UTF-8 (legal on Linux) is printed with U+FFFD, as in the report file.

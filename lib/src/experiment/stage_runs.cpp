@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <initializer_list>
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/data/clean.hpp"
@@ -27,15 +28,27 @@ void check_not_an_input(const std::string& out, const std::vector<std::string>& 
   }
 }
 
-StageResult finished(io::Report report, const std::string& report_path) {
+StageRun finished(io::Report report, const std::string& report_path) {
   report.finish();
   if (!report_path.empty()) report.write(report_path);
   return {std::move(report)};
 }
 
+// A data stage scores nothing, so its `metrics` stay empty (docs/design.md §10.3): the counts of
+// its work (`count_keys` of what the stage reports) go under `counts`, the rest (the settings it
+// applied, durations and statistics of the data, transects) under `results`.
+void file_stage_report(io::Report& report, nlohmann::json stage, std::initializer_list<const char*> count_keys) {
+  report.counts() = nlohmann::json::object();
+  for (const char* key : count_keys) {
+    report.counts()[key] = stage.at(key);
+    stage.erase(key);
+  }
+  report.results() = std::move(stage);
+}
+
 }  // namespace
 
-StageResult run_simulate_command(const nlohmann::json& config, const std::string& out_dir,
+StageRun run_simulate_command(const nlohmann::json& config, const std::string& out_dir,
                                  const sim::ProgressCallback& progress) {
   io::Report report("simulate");
   const auto sim_config = sim::sim_config_from_json(config.at("simulate"));
@@ -52,13 +65,14 @@ StageResult run_simulate_command(const nlohmann::json& config, const std::string
   return finished(std::move(report), out_dir + "/report.json");
 }
 
-StageResult run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
+StageRun run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                               const std::string& output, const std::string& report_path) {
-  const auto clean = data::clean_config_from_json(config.at("clean"));
+  const auto clean_config = data::clean_config_from_json(config.at("clean"));
   check_not_an_input(output, {input});
   io::Report report("clean");
   const auto start = std::chrono::steady_clock::now();
-  const auto result = data::clean_log(input, format_path, output, clean, io::format_overrides_from_config(config));
+  const auto result =
+      data::clean_log(input, format_path, output, clean_config, io::format_overrides_from_config(config));
   // Hashed once the log has been read, so that a file that is no log (a sparse gigabyte) is
   // refused by its first block instead of hashed whole first. The output is still staged in
   // the command's transaction: an interrupt while hashing leaves none.
@@ -67,19 +81,19 @@ StageResult run_clean_command(const nlohmann::json& config, const std::string& i
   data::write_provenance(output, {{"clean", config["clean"]}});
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
-  report.metrics() = result.to_json();
+  file_stage_report(report, result.to_json(), {"rows_in", "rows_out", "rows_dropped", "pieces"});
   report.timings()["rows_per_s"] = static_cast<double>(result.rows_in) / std::max(1e-9, seconds_since(start));
   return finished(std::move(report), report_path);
 }
 
-StageResult run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
+StageRun run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
                                 const std::string& output, const std::string& report_path) {
-  const auto seg = data::segment_config_from_json(config.at("segment"));
+  const auto segment_config = data::segment_config_from_json(config.at("segment"));
   check_not_an_input(output, {input});
   nlohmann::json stages = data::read_provenance(input);  // how the input was cleaned, if it says
   stages["segment"] = config["segment"];
   io::Report report("segment");
-  const auto result = data::segment_log(input, transects_path, output, seg);
+  const auto result = data::segment_log(input, transects_path, output, segment_config);
   // Hashed once read, as in clean: the input and the transects file (within its bound), so
   // that neither a gigabyte given as a log nor one given as transects is hashed before refused.
   const auto input_index = report.add_input(input);
@@ -87,26 +101,27 @@ StageResult run_segment_command(const nlohmann::json& config, const std::string&
   if (!transects_path.empty()) report.add_input(transects_path, static_cast<std::int64_t>(result.transects.size()));
   report.set_config(config);
   report.set_input_rows(input_index, result.rows_in);
-  report.metrics() = result.to_json();
+  file_stage_report(report, result.to_json(), {"rows_in", "rows_out"});
   return finished(std::move(report), report_path);
 }
 
-StageResult run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
+StageRun run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
                                const std::string& out_dir) {
-  const auto win = data::window_config_from_json(config.at("window"));
+  const auto window_config = data::window_config_from_json(config.at("window"));
   io::Report report("window");
-  auto result = data::make_windows(inputs, win);
+  auto result = data::make_windows(inputs, window_config);
   // The checkpoint carries the window config so that eval can window new logs the same way.
   result.train.info["window_config"] = config["window"];
   result.test.info["window_config"] = config["window"];
   report.set_config(config);
   for (std::size_t k = 0; k < inputs.size(); ++k)
     report.add_input(inputs[k], result.report["sources"][k]["rows"].get<std::int64_t>());
-  report.set_seed(win.seed);
-  // The stage's timings go with the other timings, not among its metrics.
-  report.metrics() = result.report;
-  report.metrics().erase("timings");
+  report.set_seed(window_config.seed);
+  // The stage's timings go with the other timings, not among its results.
   report.timings() = result.report.value("timings", nlohmann::json::object());
+  nlohmann::json stage = result.report;
+  stage.erase("timings");
+  file_stage_report(report, std::move(stage), {"windows"});
   const auto write_start = std::chrono::steady_clock::now();
   data::write_window_outputs(result, out_dir);
   report.timings()["write_s"] = seconds_since(write_start);

@@ -1,4 +1,4 @@
-#include "wavedir/experiment/check_run.hpp"
+#include "wavedir/review/check_run.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,7 +9,7 @@
 #include "wavedir/core/text_file.hpp"
 #include "wavedir/io/atomic_file.hpp"
 
-namespace wavedir::experiment {
+namespace wavedir::review {
 
 using Json = nlohmann::json;
 
@@ -107,7 +107,8 @@ CheckRun run_check(const CheckOptions& o) {
   if (o.update) results["reason"] = o.reason;
   run.report.results() = std::move(results);
   run.report.finish();
+  if (!o.report.empty()) run.report.write(o.report);
   return run;
 }
 
-}  // namespace wavedir::experiment
+}  // namespace wavedir::review
