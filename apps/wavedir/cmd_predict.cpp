@@ -5,11 +5,9 @@
 #include <spdlog/spdlog.h>
 
 #include "commands.hpp"
-#include "common.hpp"
-#include "wavedir/io/format_params.hpp"
+#include "driver.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/experiment/predict_run.hpp"
-#include "wavedir/metrics/eval_params.hpp"
 
 namespace wavedir::app {
 
@@ -19,9 +17,8 @@ void add_predict_command(CLI::App& app) {
     std::string model, input = "-", format, out, report;
   };
   auto o = std::make_shared<Options>();
-  const Sections sections = {&metrics::eval_section(), &io::format_section()};
-  auto* cmd = app.add_subcommand("predict", "stream estimates from a log or standard input, one line per row");
-  add_config_options(cmd, o->common, sections);
+  const auto& spec = experiment::command_spec("predict");
+  auto* cmd = add_command(app, spec, "stream estimates from a log or standard input, one line per row", o->common);
   cmd->add_option("--model,-m", o->model, "checkpoint written by `wavedir train`")->required()->check(CLI::ExistingFile);
   cmd->add_option("--input,-i", o->input, "log to read (canonical CSV), or - for standard input (the default)");
   cmd->add_option("--format", o->format, "format file for a log from another export (a file, not a pipe)")
@@ -30,20 +27,20 @@ void add_predict_command(CLI::App& app) {
                                       "one flushed line per row)");
   cmd->add_option("--report", o->report, "report JSON to write at the end (rows, estimates, resets per reason)");
   add_param_alias(cmd, o->common, "--smooth", "eval.smooth_s");
-  cmd->callback([o, sections] {
-    const auto config = resolve_config(sections, o->common);
+  cmd->callback([o, &spec] {
     if (!o->format.empty() && o->input == "-") throw ConfigError("--format reads a file: give it with --input");
-    auto plan = file_plan(o->common);
-    plan.input("--model", o->model);
-    plan.input("--input", o->input);
-    plan.input("--format", o->format);
-    plan.output_file("--out", o->out);
-    plan.output_file("--report", o->report);
-    io::OutputTransaction outputs(plan);  // --out and --report appear together at the end
-    const auto result = experiment::run_predict_command(o->model, o->input, o->format, config, {o->out, o->report});
-    spdlog::info("predict: {} lines, {} estimates ({} steady), {} resets", result.stats.lines, result.stats.estimates,
-                 result.stats.steady, result.stats.resets);
-    outputs.commit();
+    // --out and --report appear together at the end; standard output carries the stream, so
+    // nothing else is printed there.
+    run_command(spec, o->common,
+                {{"--model", {o->model}}, {"--input", {o->input}}, {"--format", {o->format}}, {"--out", {o->out}},
+                 {"--report", {o->report}}},
+                [&](const nlohmann::json& config) {
+                  const auto run =
+                      experiment::run_predict_command(o->model, o->input, o->format, config, {o->out, o->report});
+                  spdlog::info("predict: {} lines, {} estimates ({} steady), {} resets", run.stats.lines,
+                               run.stats.estimates, run.stats.steady, run.stats.resets);
+                  return nlohmann::json();
+                });
   });
 }
 

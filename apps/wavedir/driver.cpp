@@ -45,7 +45,7 @@ void run_command(const experiment::CommandSpec& spec, const CommonOptions& commo
   const auto report = run(config);
   outputs.commit();
   made.keep();
-  print_result(report);
+  if (!report.is_null()) print_result(report);
 }
 
 }  // namespace wavedir::app

@@ -16,7 +16,8 @@
 namespace wavedir::app {
 
 // The command's work: the library function called with the resolved config, returning the
-// report to print (its to_report()).
+// report to print (its to_report()), or null when standard output carries the command's data
+// (predict's stream) and nothing else may be printed there.
 using CommandRun = std::function<nlohmann::json(const nlohmann::json& config)>;
 
 // Adds the subcommand `spec.name` (its last word, under `parent`) with --config and --set and

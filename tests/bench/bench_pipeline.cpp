@@ -45,7 +45,7 @@ std::string clean_path() { return g_dir + "/clean.csv"; }
 std::string seg_path() { return g_dir + "/seg.csv"; }
 
 void BM_Clean(benchmark::State& state) {
-  const auto config = wavedir::data::clean_config_from_json(
+  const auto config = wavedir::data::clean_binder().read(
       wavedir::params::with_defaults(wavedir::data::clean_section(), nlohmann::json::object()));
   std::int64_t rows = 0;
   for (auto _ : state) rows += wavedir::data::clean_log(raw_path(), "", clean_path(), config).rows_in;

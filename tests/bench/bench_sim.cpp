@@ -19,7 +19,7 @@ wavedir::sim::SimConfig load(const std::string& name) {
   const char* root = std::getenv("WAVEDIR_SOURCE_DIR");
   std::ifstream in((root ? std::string(root) + "/" : std::string()) + "configs/sim/" + name);
   if (!in) throw std::runtime_error("cannot open configs/sim/" + name + " (run from the source tree)");
-  return wavedir::sim::sim_config_from_json(nlohmann::json::parse(in).at("simulate"));
+  return wavedir::sim::simulate_binder().read(nlohmann::json::parse(in).at("simulate"));
 }
 
 void scenario(benchmark::State& state, const std::string& name, int threads) {

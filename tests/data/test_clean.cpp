@@ -37,7 +37,7 @@ std::string write_faulty_log(test::TempDir& dir) {
 }
 
 CleanConfig test_config() {
-  CleanConfig c = clean_config_from_json(params::with_defaults(clean_section(), nlohmann::json::object()));
+  CleanConfig c = clean_binder().read(params::with_defaults(clean_section(), nlohmann::json::object()));
   c.stationary_speed = 0.2;
   c.stationary_window_s = 3.0;
   c.stationary_min_duration_s = 5.0;

@@ -1,6 +1,6 @@
 // libFuzzer target: config parsing with --set, as every command does it: params::resolve over
 // every section wavedir knows (defaults < config file < --set), then each resolved section
-// turned into its typed config (clean_config_from_json, ...), where a value that validation
+// turned into its typed config (clean_binder().read, ...), where a value that validation
 // let through must not break the conversion. The input is a config file's text, then a line
 // "%%%%", then one --set assignment per line ("window.n=20").
 #include <cstddef>
@@ -36,14 +36,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   return wavedir::fuzz::run_one([&] {
     // An empty config part stands for no --config at all.
     const auto config = wavedir::params::resolve(sections, parts[0].empty() ? "" : path, sets);
-    (void)wavedir::sim::sim_config_from_json(config.at("simulate"));
-    (void)wavedir::data::clean_config_from_json(config.at("clean"));
-    (void)wavedir::data::segment_config_from_json(config.at("segment"));
-    (void)wavedir::data::window_config_from_json(config.at("window"));
-    (void)wavedir::train::train_config_from_json(config.at("train"));
-    (void)wavedir::metrics::eval_config_from_json(config.at("eval"));
+    (void)wavedir::sim::simulate_binder().read(config.at("simulate"));
+    (void)wavedir::data::clean_binder().read(config.at("clean"));
+    (void)wavedir::data::segment_binder().read(config.at("segment"));
+    (void)wavedir::data::window_binder().read(config.at("window"));
+    (void)wavedir::train::train_binder().read_checked(config.at("train"), "train config");
+    (void)wavedir::metrics::eval_binder().read_checked(config.at("eval"), "eval config");
     (void)wavedir::experiment::compare_config_from_json(config.at("compare"), config.at("train"));
     (void)wavedir::experiment::sweep_config_from_json(config.at("sweep"), sections);
-    (void)wavedir::spectral::spectral_config_from_json(config.at("spectral"));
+    (void)wavedir::spectral::spectral_binder().read(config.at("spectral"));
   });
 }

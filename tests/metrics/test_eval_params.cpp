@@ -8,7 +8,7 @@ using namespace wavedir::metrics;
 using nlohmann::json;
 
 TEST_CASE("eval section defaults", "[metrics][params]") {
-  const EvalConfig c = eval_config_from_json(json::object());
+  const EvalConfig c = eval_binder().read_checked(json::object(), "eval config");
   CHECK(c.mape_floor == 0.05);
   CHECK(c.smooth_s == 16.0);
   CHECK_FALSE(c.reference_dir_deg.has_value());
@@ -22,22 +22,22 @@ TEST_CASE("eval section defaults", "[metrics][params]") {
 
 TEST_CASE("eval section values and validation", "[metrics][params]") {
   const EvalConfig c =
-      eval_config_from_json(json{{"mape_floor", 0.1}, {"smooth_s", 0}, {"reference_dir_deg", 335}, {"max_gap_s", 2.5}});
+      eval_binder().read_checked(json{{"mape_floor", 0.1}, {"smooth_s", 0}, {"reference_dir_deg", 335}, {"max_gap_s", 2.5}}, "eval config");
   CHECK(c.mape_floor == 0.1);
   CHECK(c.smooth_s == 0.0);
   CHECK(c.reference_dir_deg == 335.0);
   CHECK(c.max_gap_s == 2.5);
   // null means "none" for the optional parameters.
-  CHECK_FALSE(eval_config_from_json(json{{"reference_dir_deg", nullptr}}).reference_dir_deg.has_value());
+  CHECK_FALSE(eval_binder().read_checked(json{{"reference_dir_deg", nullptr}}, "eval config").reference_dir_deg.has_value());
 
-  CHECK_THROWS_WITH(eval_config_from_json(json{{"mape_floor", 0.0}}), Catch::Contains("/eval/mape_floor"));
-  CHECK_THROWS_WITH(eval_config_from_json(json{{"smooth_s", -1}}), Catch::Contains("/eval/smooth_s"));
-  CHECK_THROWS_WITH(eval_config_from_json(json{{"reference_dir_deg", 360}}), Catch::Contains("[0, 360)"));
-  CHECK_THROWS_WITH(eval_config_from_json(json{{"reference_dir_deg", -1}}), Catch::Contains("/eval/reference_dir_deg"));
-  CHECK_THROWS_WITH(eval_config_from_json(json{{"smooth", 4}}), Catch::Contains("did you mean /eval/smooth_s"));
+  CHECK_THROWS_WITH(eval_binder().read_checked(json{{"mape_floor", 0.0}}, "eval config"), Catch::Contains("/eval/mape_floor"));
+  CHECK_THROWS_WITH(eval_binder().read_checked(json{{"smooth_s", -1}}, "eval config"), Catch::Contains("/eval/smooth_s"));
+  CHECK_THROWS_WITH(eval_binder().read_checked(json{{"reference_dir_deg", 360}}, "eval config"), Catch::Contains("[0, 360)"));
+  CHECK_THROWS_WITH(eval_binder().read_checked(json{{"reference_dir_deg", -1}}, "eval config"), Catch::Contains("/eval/reference_dir_deg"));
+  CHECK_THROWS_WITH(eval_binder().read_checked(json{{"smooth", 4}}, "eval config"), Catch::Contains("did you mean /eval/smooth_s"));
   // Every problem at once.
   try {
-    eval_config_from_json(json{{"mape_floor", "x"}, {"max_gap_s", 0}});
+    eval_binder().read_checked(json{{"mape_floor", "x"}, {"max_gap_s", 0}}, "eval config");
     FAIL("expected a ConfigError");
   } catch (const ConfigError& e) {
     CHECK_THAT(e.what(), Catch::Contains("/eval/mape_floor") && Catch::Contains("/eval/max_gap_s"));

@@ -70,7 +70,7 @@ TEST_CASE("integrator: 2.5, 10, 40 and 100 Hz logs carry the same motion", "[sim
 }
 
 TEST_CASE("integrator: vehicle settings the step cannot resolve are refused, naming the key", "[sim][integrator]") {
-  auto cfg = [](const nlohmann::json& j) { return sim_config_from_json(j); };
+  auto cfg = [](const nlohmann::json& j) { return simulate_binder().read(j); };
   // The fastest allowed settings pass at the default 5 ms step.
   CHECK_NOTHROW(cfg({{"vehicle", {{"drift_time_constant_s", 0.01}, {"heave_period_s", 0.2}, {"heave_damping", 2.0},
                                   {"thrust_time_constant_s", 0.01}}}}));
@@ -132,7 +132,7 @@ TEST_CASE("sensor presets: the same seed gives the same motion, and their differ
                           "speed_mps": 0.8, "headings_deg": [0, 90, 180, 270], "leg_length_m": 12,
                           "wave_height_m": 0.15, "wave_period_s": 2.0}])")}};
     if (!hold_mag) j["sensors"]["mag_rate_hz"] = 0.0;
-    return simulate(sim_config_from_json(j)).trajectories[0].log;
+    return simulate(simulate_binder().read(j)).trajectories[0].log;
   };
   // At scale 0 every preset is a perfect sensor: identical logs.
   const LogTable truth = run("ideal", 0.0, false), rtk0 = run("ellipse-rtk", 0.0, false);

@@ -186,7 +186,7 @@ TEST_CASE("GNSS: the horizontal error has the stated standard deviation, split o
 TEST_CASE("presets: each sets the sensor keys' defaults, an explicit key wins, noise_scale scales every term",
           "[sim][sensors][params]") {
   auto cfg = [](const nlohmann::json& sensors) {
-    return sim_config_from_json(nlohmann::json{{"sensors", sensors}});
+    return simulate_binder().read(nlohmann::json{{"sensors", sensors}});
   };
   const SimConfig def = cfg(nlohmann::json::object());
   CHECK(def.sensor_preset == "ellipse-rtk");

@@ -44,7 +44,7 @@ TEST_CASE("simulate section: every parameter has help, a default (a sensor error
     if (p.max && p.default_value.is_number()) CHECK(p.default_value.get<double>() <= *p.max);
     if (p.check) CHECK(!p.check(p.default_value).has_value());
   }
-  const SimConfig c = sim_config_from_json(nlohmann::json::object());
+  const SimConfig c = simulate_binder().read(nlohmann::json::object());
   CHECK(c.rate_hz == 40.0);
   CHECK(c.wave_dir_deg == 290.0);
   CHECK(c.vehicle.mass_kg == 80.0);
@@ -64,19 +64,19 @@ TEST_CASE("scenario configs validate and have the intended sizes", "[sim][params
     const nlohmann::json cfg = load_section(k.file);
     const auto problems = params::validate({&simulate_section()}, cfg, k.file);
     for (const auto& p : problems) FAIL_CHECK(p.pointer << ": " << p.message);
-    const SimConfig c = sim_config_from_json(cfg.at("simulate"));
+    const SimConfig c = simulate_binder().read(cfg.at("simulate"));
     CHECK(c.irregular == k.irregular);
     // Before dropouts remove a few hundred rows.
     CHECK(expected_rows(c) == Approx(k.rows).epsilon(0.03));
   }
-  const SimConfig pool = sim_config_from_json(load_section("pool.json").at("simulate"));
+  const SimConfig pool = simulate_binder().read(load_section("pool.json").at("simulate"));
   CHECK(pool.trajectories.size() == 10);
   for (const auto& t : pool.trajectories) {
     CHECK(*t.wave_height_m >= 0.10);
     CHECK(*t.wave_height_m <= 0.20);
     CHECK((*t.wave_period_s == 2.0 || *t.wave_period_s == 2.5));
   }
-  const SimConfig sea = sim_config_from_json(load_section("sea.json").at("simulate"));
+  const SimConfig sea = simulate_binder().read(load_section("sea.json").at("simulate"));
   CHECK(sea.trajectories.size() == 6);
   for (const auto& t : sea.trajectories) {
     CHECK(t.kind == RouteKind::Flower);
@@ -106,7 +106,7 @@ TEST_CASE("routes fit their missions: every pool run flies all its legs",
   // (its leg is followed by the next one before the stop command).
   nlohmann::json pool = load_section("pool.json").at("simulate");
   pool["sensors"] = {{"preset", "ideal"}, {"noise_scale", 0.0}};
-  const SimResult res = simulate(sim_config_from_json(pool));
+  const SimResult res = simulate(simulate_binder().read(pool));
   for (std::size_t i = 0; i < res.trajectories.size(); ++i) {
     INFO("pool trajectory " << i);
     const auto& legs = res.trajectories[i].legs;
@@ -122,7 +122,7 @@ TEST_CASE("routes fit their missions: every sea flower flies all its petals, the
   // of the mission (the radius fitted to the duration, not petals repeated).
   nlohmann::json sea = load_section("sea.json").at("simulate");
   sea["sensors"] = {{"preset", "ideal"}, {"noise_scale", 0.0}};
-  const SimResult res = simulate(sim_config_from_json(sea));
+  const SimResult res = simulate(simulate_binder().read(sea));
   for (std::size_t i = 0; i < res.trajectories.size(); ++i) {
     const auto& tr = res.trajectories[i];
     const std::size_t legs = 3 * static_cast<std::size_t>(res.config.trajectories[i].flower.petals);
@@ -142,7 +142,7 @@ TEST_CASE("trajectory entries are declared records: resolve names the entry's ke
       Catch::Contains("/simulate/trajectories/0/petals: value 0 is below the minimum 1") &&
           Catch::Contains("/simulate/trajectories/0/raduis_m: unknown key (did you mean /simulate/trajectories/0/radius_m?)"));
   // A field's default is its member's: a flower given without radius_m has the declared 150 m.
-  const auto c = sim_config_from_json(params::resolve(sections, "", {R"(simulate.trajectories=[{"kind": "flower"}])"})["simulate"]);
+  const auto c = simulate_binder().read(params::resolve(sections, "", {R"(simulate.trajectories=[{"kind": "flower"}])"})["simulate"]);
   REQUIRE(c.trajectories.size() == 1);
   CHECK(c.trajectories[0].flower.radius_m == 150.0);
   CHECK(c.trajectories[0].heading_pid.kp == 1.2);

@@ -20,7 +20,7 @@ namespace {
 
 SimConfig pool_small() {
   std::ifstream in(std::string(WAVEDIR_SOURCE_DIR) + "/configs/sim/pool-small.json");
-  return sim_config_from_json(nlohmann::json::parse(in).at("simulate"));
+  return simulate_binder().read(nlohmann::json::parse(in).at("simulate"));
 }
 
 struct TempDir {

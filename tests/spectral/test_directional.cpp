@@ -105,7 +105,7 @@ TEST_CASE("a two-system sea: each system's peak and mean direction from S(f, the
   auto sea = test::cos2s_sea(0.05, 0.12, [](double f) { return std::exp(-std::pow((f - 0.08) / 0.01, 2)); }, 0.05, 20.0, 250.0, 400, 61);
   const auto wind = test::cos2s_sea(0.16, 0.4, [](double f) { return std::exp(-std::pow((f - 0.25) / 0.04, 2)); }, 0.03, 20.0, 20.0, 600, 62);
   sea.insert(sea.end(), wind.begin(), wind.end());
-  auto c = spectral_config_from_json(params::with_defaults(spectral_section(), {}));
+  auto c = spectral_binder().read(params::with_defaults(spectral_section(), {}));
   const Analysis a = analyse(build_record(test::kBuoyColumns, test::buoy_rows(sea, 2.0, 1800.0), c), c);
   REQUIRE(a.whole.bands.size() == 2);
   for (Method method : {Method::Mem, Method::Moments, Method::Emep}) {

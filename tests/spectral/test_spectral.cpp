@@ -36,7 +36,7 @@ double record_hs(const std::vector<std::vector<double>>& rows, double sign = 1.0
 
 SpectralConfig config(Mode mode) {
   params::Json section = params::with_defaults(spectral_section(), {{"mode", mode == Mode::Buoy ? "buoy" : "vessel"}});
-  return spectral_config_from_json(section);
+  return spectral_binder().read(section);
 }
 
 Estimate whole(const std::vector<std::string>& columns, const std::vector<std::vector<double>>& rows, const SpectralConfig& c) {
@@ -196,7 +196,7 @@ TEST_CASE("a record shorter than one segment is a clear error", "[spectral]") {
 TEST_CASE("windows: at least two segments each, gaps break the record and windows that lose segments are dropped", "[spectral]") {
   auto c = config(Mode::Buoy);
   params::Json section = params::with_defaults(spectral_section(), {{"window_s", 96}, {"step_s", 48}});
-  c = spectral_config_from_json(section);
+  c = spectral_binder().read(section);
   auto rows = test::buoy_rows(narrow_sea(0.2, 300.0, 1.0, 2), 2.0, 600.0);
   // A 10 s hole at 300 s: longer than max_gap_s.
   rows.erase(rows.begin() + 600, rows.begin() + 620);
@@ -209,7 +209,7 @@ TEST_CASE("windows: at least two segments each, gaps break the record and window
   CHECK(a.windows_dropped == 2);
   for (const auto& w : a.windows) CHECK(angle_error(w.estimate.band.dir_from_deg, 300.0) < 3.0);
   // A window shorter than two segments is a config error naming the key.
-  REQUIRE_THROWS_WITH(spectral_config_from_json(params::with_defaults(spectral_section(), {{"window_s", 80}})),
+  REQUIRE_THROWS_WITH(spectral_binder().read(params::with_defaults(spectral_section(), {{"window_s", 80}})),
                       Catch::Contains("/spectral/window_s"));
 }
 
@@ -225,7 +225,7 @@ TEST_CASE("max_gap_s: by default relative to the sample rate, one dropped sample
   slow.erase(slow.begin() + 300);  // two in a row: 3 / 1.28 = 2.34 s, broken
   CHECK(build_record(test::kBuoyColumns, slow, c).pieces.size() == 2);
   // Given, the key is used as it is: 1 s breaks at the single dropped sample.
-  auto given = spectral_config_from_json(params::with_defaults(spectral_section(), {{"max_gap_s", 1.0}}));
+  auto given = spectral_binder().read(params::with_defaults(spectral_section(), {{"max_gap_s", 1.0}}));
   auto single = test::buoy_rows(sea, 1.28, 600.0);
   single.erase(single.begin() + 300);
   CHECK(build_record(test::kBuoyColumns, single, given).pieces.size() == 2);
@@ -237,7 +237,7 @@ TEST_CASE("max_gap_s: by default relative to the sample rate, one dropped sample
   CHECK(bridged.pieces.size() == 1);
   fast.erase(fast.begin() + 2001, fast.begin() + 2004);  // 42 / 40 = 1.05 s: broken
   CHECK(build_record(test::kBuoyColumns, fast, c).pieces.size() == 2);
-  REQUIRE_THROWS_WITH(spectral_config_from_json(params::with_defaults(spectral_section(), {{"max_gap_s", 0.0}})),
+  REQUIRE_THROWS_WITH(spectral_binder().read_checked({{"max_gap_s", 0.0}}, "spectral config"),
                       Catch::Contains("/spectral/max_gap_s"));
 }
 

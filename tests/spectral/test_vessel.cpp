@@ -46,7 +46,7 @@ std::vector<test::Component> scenario_sea(std::uint64_t seed) {
 }
 
 SpectralConfig vessel_defaults() {
-  return spectral_config_from_json(params::with_defaults(spectral_section(), {{"mode", "vessel"}}));
+  return spectral_binder().read(params::with_defaults(spectral_section(), {{"mode", "vessel"}}));
 }
 
 // The whole-record estimate of a straight run at `rel_deg` (docs/design.md §3: rel = yaw - dir,

@@ -8,7 +8,7 @@ using namespace wavedir;
 using namespace wavedir::train;
 
 TEST_CASE("the train section's defaults are the paper's choice", "[train][params]") {
-  const TrainConfig c = train_config_from_json(nlohmann::json::object());
+  const TrainConfig c = train_binder().read_checked(nlohmann::json::object(), "train config");
   CHECK(c.model == nlohmann::json{{"type", "lstm"}, {"hidden", 20}, {"layers", 1}});
   CHECK(c.lr == 0.001);
   CHECK(c.epochs == 50);
@@ -24,8 +24,8 @@ TEST_CASE("the train section's defaults are the paper's choice", "[train][params
 }
 
 TEST_CASE("train config values override the defaults", "[train][params]") {
-  const TrainConfig c = train_config_from_json(
-      {{"model", {{"hidden", 100}, {"layers", 5}}}, {"lr", 1e-4}, {"epochs", 3}, {"seed", 42}, {"patience", 4}});
+  const TrainConfig c = train_binder().read_checked(
+      {{"model", {{"hidden", 100}, {"layers", 5}}}, {"lr", 1e-4}, {"epochs", 3}, {"seed", 42}, {"patience", 4}}, "train config");
   CHECK(c.model.at("hidden") == 100);
   CHECK(c.model.at("layers") == 5);
   CHECK(c.model.at("type") == "lstm");
@@ -42,12 +42,12 @@ TEST_CASE("train config errors name the key", "[train][params]") {
   // A declared type without an implementation (the list shrinks as models land).
   for (const auto& type : models::model_types())
     if (!models::model_available(type)) {
-      CHECK_THROWS_WITH(train_config_from_json({{"model", {{"type", type}}}}),
+      CHECK_THROWS_WITH(train_binder().read_checked({{"model", {{"type", type}}}}, "train config"),
                         Catch::Contains("/train/model/type") && Catch::Contains("not available yet"));
     }
-  CHECK_THROWS_WITH(train_config_from_json({{"model", {{"type", "gru"}}}}), Catch::Contains("is not one of"));
-  CHECK_THROWS_WITH(train_config_from_json({{"lr", 0}}), Catch::Contains("/train/lr"));
-  CHECK_THROWS_WITH(train_config_from_json({{"batch_sise", 8}}), Catch::Contains("did you mean /train/batch_size"));
-  CHECK_THROWS_AS(train_config_from_json({{"model", {{"hidden", 0}}}}), ConfigError);
-  CHECK_THROWS_AS(train_config_from_json({{"val_fraction", 0.95}}), ConfigError);
+  CHECK_THROWS_WITH(train_binder().read_checked({{"model", {{"type", "gru"}}}}, "train config"), Catch::Contains("is not one of"));
+  CHECK_THROWS_WITH(train_binder().read_checked({{"lr", 0}}, "train config"), Catch::Contains("/train/lr"));
+  CHECK_THROWS_WITH(train_binder().read_checked({{"batch_sise", 8}}, "train config"), Catch::Contains("did you mean /train/batch_size"));
+  CHECK_THROWS_AS(train_binder().read_checked({{"model", {{"hidden", 0}}}}, "train config"), ConfigError);
+  CHECK_THROWS_AS(train_binder().read_checked({{"val_fraction", 0.95}}, "train config"), ConfigError);
 }

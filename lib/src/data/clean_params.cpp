@@ -43,19 +43,17 @@ const params::SectionBinder<CleanConfig>& clean_binder() {
         "clean", "removes non-finite values, out-of-range values, spikes, time reversals and stationary periods");
     // The bounds object merges over the defaults (a column given replaces its bound, null
     // removes it), so it is read entry by entry.
-    params::Param bounds;
-    bounds.name = "bounds";
-    bounds.type = Type::Json;
-    bounds.default_value = Json(CleanConfig{}.bounds);
-    bounds.help =
-        "physical bounds {column: [min, max]}; rows outside are dropped (reason out_of_bounds). Entries given "
-        "replace the defaults for those columns; null removes a bound";
-    bounds.check = check_bounds;
-    b->add_custom(std::move(bounds), [](CleanConfig& c, const Json& j) {
-      c.bounds.clear();
-      for (auto it = j.begin(); it != j.end(); ++it)
-        if (!it.value().is_null()) c.bounds[it.key()] = {it.value()[0].get<double>(), it.value()[1].get<double>()};
-    });
+    b->add_custom("bounds",
+                  "physical bounds {column: [min, max]}; rows outside are dropped (reason out_of_bounds). Entries "
+                  "given replace the defaults for those columns; null removes a bound",
+                  Type::Json, Json(CleanConfig{}.bounds),
+                  [](CleanConfig& c, const Json& j) {
+                    c.bounds.clear();
+                    for (auto it = j.begin(); it != j.end(); ++it)
+                      if (!it.value().is_null())
+                        c.bounds[it.key()] = {it.value()[0].get<double>(), it.value()[1].get<double>()};
+                  })
+        .check(check_bounds);
     b->add("spike.channels", "channels tested for isolated spikes", &CleanConfig::spike_channels).check(check_channels);
     b->add("spike.half_window", "rows on each side of the tested row in the median/MAD test", &CleanConfig::spike_half_window)
         .range(1, 200);
@@ -92,7 +90,5 @@ const params::SectionBinder<CleanConfig>& clean_binder() {
 }
 
 const params::Section& clean_section() { return clean_binder().section(); }
-
-CleanConfig clean_config_from_json(const Json& j) { return clean_binder().read(j); }
 
 }  // namespace wavedir::data

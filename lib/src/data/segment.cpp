@@ -34,8 +34,6 @@ const params::SectionBinder<SegmentConfig>& segment_binder() {
 
 const params::Section& segment_section() { return segment_binder().section(); }
 
-SegmentConfig segment_config_from_json(const Json& j) { return segment_binder().read(j); }
-
 nlohmann::json SegmentResult::to_json() const {
   Json j;
   j["rows_in"] = rows_in;

@@ -81,6 +81,4 @@ const params::SectionBinder<WindowConfig>& window_binder() {
 
 const params::Section& window_section() { return window_binder().section(); }
 
-WindowConfig window_config_from_json(const Json& j) { return window_binder().read(j); }
-
 }  // namespace wavedir::data

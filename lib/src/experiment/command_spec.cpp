@@ -76,6 +76,10 @@ std::vector<CommandSpec> declare() {
        {&compare_section(), &train::train_section(), &metrics::eval_section()},
        {in("--data", FileKind::WindowFolder), out("--out", FileKind::Folder),
         out_subfolder("trials", Survival::Finished)}},
+      // --input "-" is standard input; --out absent: the predictions go to standard output.
+      {"predict",
+       {&metrics::eval_section(), &io::format_section()},
+       {in("--model"), in("--input"), in("--format"), out("--out"), out("--report")}},
       {"spectral",
        {&spectral::spectral_section(), &io::format_section()},
        {in("--input"), in("--format"), out("--report"), out("--series"), out("--spectrum")}},

@@ -74,7 +74,7 @@ ComparePlan plan_compare(const CompareConfig& cc, const Json& train_json, const 
   return plan;
 }
 
-TableRow model_row(const CompareModel& model, const TrialRun& run, std::int64_t probe_parameters, const std::string& features) {
+TableRow model_row(const CompareModel& model, const TrialEngineResult& run, std::int64_t probe_parameters, const std::string& features) {
   TableRow row = aggregate_row(run, model.key);
   // The trained model's config and size (what a trial recorded), else the probe's size.
   Json model_config = model.model;
@@ -126,7 +126,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
   const Json train_json = params::with_defaults(train::train_section(), config.value("train", Json::object()));
   const Json eval_json = params::with_defaults(metrics::eval_section(), config.value("eval", Json::object()));
   const auto cc = compare_config_from_json(config.value("compare", Json::object()), train_json);
-  const auto eval_config = metrics::eval_config_from_json(eval_json);
+  const auto eval_config = metrics::eval_binder().read_checked(eval_json, "eval config");
   const auto d = load_window_folder(data_dir);
   const std::string features = feature_set_name(d.train.feature_names);
   const auto plan = plan_compare(cc, train_json, eval_json, d, data_dir);

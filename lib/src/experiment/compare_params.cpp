@@ -112,19 +112,16 @@ const params::SectionBinder<CompareConfig>& compare_binder() {
         "compare",
         "Models trained and scored on the same windows over seeds (the paper's Table III); the train section's lr, "
         "epochs and batch_size apply to every model unless a model object overrides them");
-    params::Param models;
-    models.name = "models";
-    models.type = Type::Json;
-    models.default_value = paper_models();
-    models.help =
-        "list of model objects: {\"type\": ..., hyperparameters as in train.model, optional \"key\" (trial file "
-        "names; default the type), \"label\" (row name), \"lr\", \"epochs\", \"batch_size\"}; default the "
-        "paper's six at the defaults of docs/design.md §7";
-    models.check = check_models;
-    b->add_custom(std::move(models), [](CompareConfig& c, const Json& j) {
-      c.models.clear();
-      for (const auto& m : j) c.models.push_back(model_from_json(m));
-    });
+    b->add_custom("models",
+                  "list of model objects: {\"type\": ..., hyperparameters as in train.model, optional \"key\" (trial "
+                  "file names; default the type), \"label\" (row name), \"lr\", \"epochs\", \"batch_size\"}; "
+                  "default the paper's six at the defaults of docs/design.md §7",
+                  Type::Json, paper_models(),
+                  [](CompareConfig& c, const Json& j) {
+                    c.models.clear();
+                    for (const auto& m : j) c.models.push_back(model_from_json(m));
+                  })
+        .check(check_models);
     b->add("seeds", "training seeds: every model is trained once per seed; the table gives mean and sample std",
            &CompareConfig::seeds)
         .check(check_seeds);

@@ -175,14 +175,14 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
   return std::move(result.train);
 }
 
-EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
+EvalResult run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
                  const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
   auto ckpt = models::load_checkpoint(model_path);
   const auto& meta = ckpt.meta;
   const bool window_file = data.size() == 1 && fs::path(data[0]).extension() == ".safetensors";
   const auto spec = data::read_pipeline_spec(meta, window_file ? data::PipelineUse::Windows : data::PipelineUse::Logs, model_path);
   const auto& features = spec.features;
-  EvalRun run;
+  EvalResult run;
   data::WindowSet set;
   if (window_file) {
     set = data::load_windows(data[0]);
@@ -231,17 +231,17 @@ EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& 
   return run;
 }
 
-EvalCommandResult run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
+EvalRun run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
                                    const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs,
                                    bool causal) {
-  const auto eval_config = metrics::eval_config_from_json(config.at("eval"));
+  const auto eval_config = metrics::eval_binder().read_checked(config.at("eval"), "eval config");
   if (causal && data.size() == 1 && fs::path(data[0]).extension() == ".safetensors")
     throw ConfigError("--causal scores raw logs as predict streams them, not a window file: give logs with --data");
   const auto overrides = io::format_overrides_from_config(config);
   const auto run = causal ? run_eval_causal(model_path, data, format_path, eval_config, overrides)
                           : run_eval(model_path, data, format_path, eval_config, overrides);
   if (!outputs.predictions.empty()) metrics::write_predictions_csv(outputs.predictions, run.samples, run.evaluation);
-  EvalCommandResult out;
+  EvalRun out;
   auto& report = out.report;
   report.set_config(config);
   report.add_input(model_path, std::nullopt);

@@ -130,11 +130,11 @@ const std::string& PredictionLine::format(const train::Estimate& e) {
   return text_;
 }
 
-PredictCommandResult run_predict_command(const std::string& model_path, const std::string& input,
+PredictRun run_predict_command(const std::string& model_path, const std::string& input,
                                          const std::string& format_path, const nlohmann::json& config,
                                          const PredictOutputs& outputs) {
   train::PredictorConfig predictor_config;
-  predictor_config.smooth_s = metrics::eval_config_from_json(config.at("eval")).smooth_s;
+  predictor_config.smooth_s = metrics::eval_binder().read_checked(config.at("eval"), "eval config").smooth_s;
   std::unique_ptr<io::AtomicFile> file;
   if (!outputs.predictions.empty()) file = std::make_unique<io::AtomicFile>(outputs.predictions);
   const auto write = [&](const std::string& text) {
@@ -144,7 +144,7 @@ PredictCommandResult run_predict_command(const std::string& model_path, const st
       throw DataError("standard output: write failed");
     }
   };
-  PredictCommandResult result;
+  PredictRun result;
   // The header as soon as the input's columns are known (they decide the position columns).
   std::unique_ptr<PredictionLine> line;
   const auto start = [&](const std::vector<std::string>& position_columns) {
@@ -173,14 +173,14 @@ PredictCommandResult run_predict_command(const std::string& model_path, const st
   return result;
 }
 
-EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
+EvalResult run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
                         const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
   const auto meta = models::load_checkpoint(model_path).meta;
   // The checks each stream's Predictor makes, once before the first log.
   const auto spec = data::read_pipeline_spec(meta, data::PipelineUse::Stream, model_path);
   train::PredictorConfig pc;
   pc.smooth_s = config.smooth_s;
-  EvalRun run;
+  EvalResult run;
   auto& s = run.samples;
   std::int64_t estimates = 0, run_base = 0;
   std::vector<double> lat, lon, north_m, east_m;  // of every sample; one pair is kept at the end

@@ -129,8 +129,8 @@ ScoredTrial train_and_score(const Json& trial_config, const data::WindowSet& tra
     out.timings.windows_per_s = run.timings.at("windows_per_s").get<double>();
     out.model = run.model->config();
     out.model["parameters"] = run.model->num_params();
-    out.training = TrainingSummary{run.results["final_train_loss"], run.result.train_windows, run.result.val_windows,
-                                   static_cast<std::int64_t>(run.result.history.size())};
+    out.training = TrainingSummary{run.report_results["final_train_loss"], run.training.train_windows, run.training.val_windows,
+                                   static_cast<std::int64_t>(run.training.history.size())};
   } catch (const DataError& e) {
     // Deterministic for the trial's config (a non-finite loss, a set that does not fit): a row
     // with null metrics and the reason, not a failed run.

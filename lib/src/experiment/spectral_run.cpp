@@ -46,7 +46,7 @@ std::string series_text(const spectral::Analysis& analysis) {
 
 SpectralRun run_spectral_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                                            const SpectralOutputs& outputs) {
-  const auto spectral_config = spectral::spectral_config_from_json(config.at("spectral"));
+  const auto spectral_config = spectral::spectral_binder().read(config.at("spectral"));
   if (!outputs.series.empty() && spectral_config.window_s <= 0)
     throw ConfigError("--series needs spectral.window_s (the series has one row per sliding window)");
   SpectralRun result;

@@ -51,7 +51,7 @@ void file_stage_report(io::Report& report, nlohmann::json stage, std::initialize
 StageRun run_simulate_command(const nlohmann::json& config, const std::string& out_dir,
                                  const sim::ProgressCallback& progress) {
   io::Report report("simulate");
-  const auto sim_config = sim::sim_config_from_json(config.at("simulate"));
+  const auto sim_config = sim::simulate_binder().read(config.at("simulate"));
   // Rows are streamed to their files as they are made: memory does not grow with the logs.
   const auto result = sim::write_simulation(sim_config, out_dir, progress, config["simulate"]);
   report.set_config(config);
@@ -67,7 +67,7 @@ StageRun run_simulate_command(const nlohmann::json& config, const std::string& o
 
 StageRun run_clean_command(const nlohmann::json& config, const std::string& input, const std::string& format_path,
                               const std::string& output, const std::string& report_path) {
-  const auto clean_config = data::clean_config_from_json(config.at("clean"));
+  const auto clean_config = data::clean_binder().read(config.at("clean"));
   check_not_an_input(output, {input});
   io::Report report("clean");
   const auto start = std::chrono::steady_clock::now();
@@ -88,7 +88,7 @@ StageRun run_clean_command(const nlohmann::json& config, const std::string& inpu
 
 StageRun run_segment_command(const nlohmann::json& config, const std::string& input, const std::string& transects_path,
                                 const std::string& output, const std::string& report_path) {
-  const auto segment_config = data::segment_config_from_json(config.at("segment"));
+  const auto segment_config = data::segment_binder().read(config.at("segment"));
   check_not_an_input(output, {input});
   nlohmann::json stages = data::read_provenance(input);  // how the input was cleaned, if it says
   stages["segment"] = config["segment"];
@@ -107,7 +107,7 @@ StageRun run_segment_command(const nlohmann::json& config, const std::string& in
 
 StageRun run_window_command(const nlohmann::json& config, const std::vector<std::string>& inputs,
                                const std::string& out_dir) {
-  const auto window_config = data::window_config_from_json(config.at("window"));
+  const auto window_config = data::window_binder().read(config.at("window"));
   io::Report report("window");
   auto result = data::make_windows(inputs, window_config);
   // The checkpoint carries the window config so that eval can window new logs the same way.

@@ -68,7 +68,7 @@ const WindowSetEntry& window_set(WindowSetEntry& e, const std::vector<std::strin
   if (!e.loaded) {
     spdlog::info("sweep: windowing {} logs for window set {} (n = {})", inputs.size(), e.hash.substr(0, 16),
                  e.section.value("n", 0));
-    auto result = data::make_windows(inputs, data::window_config_from_json(e.section));
+    auto result = data::make_windows(inputs, data::window_binder().read(e.section));
     // As `wavedir window` records it: what a trained model carries on to its checkpoint.
     result.train.info["window_config"] = e.section;
     result.test.info["window_config"] = e.section;
@@ -93,7 +93,7 @@ Json configuration_info(const std::string& id, const SweepPoint& point, const Js
 }
 
 // One row per configuration with at least one trial in `run` (a shard: only its own).
-std::vector<TableRow> sweep_rows(const Json& configurations, const TrialRun& run) {
+std::vector<TableRow> sweep_rows(const Json& configurations, const TrialEngineResult& run) {
   std::set<std::string> present;
   for (const auto& t : run.trials) present.insert(t.spec.group);
   std::vector<TableRow> rows;
@@ -141,7 +141,7 @@ Json best_rows(const std::vector<TableRow>& rows) {
 }
 
 // The table, the best rows and the files, for a run and for a merge alike.
-void write_sweep_outputs(SweepRun& out, const TrialRun& run, const Json& results_base, const std::string& out_dir) {
+void write_sweep_outputs(SweepRun& out, const TrialEngineResult& run, const Json& results_base, const std::string& out_dir) {
   out.rows = sweep_rows(results_base.at("configurations"), run);
   out.table = to_json(out.rows);
   out.trained = run.run;
@@ -217,7 +217,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
     std::int64_t features = 0, steps = 0, count = 1;
     if (from_logs) {
       const Json window = cfg["window"];
-      const auto wc = data::window_config_from_json(window);
+      const auto wc = data::window_binder().read(window);
       const std::string hash = sha256_hex(io::canonical_dump(
           Json{{"window", window}, {"inputs", inputs_hash}, {"feature_definition_version", data::kFeatureDefinitionVersion}}));
       if (!sets.count(hash)) {
@@ -263,7 +263,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
 
   const auto options =
       front_end_options("sweep", out_dir, kTrialFormat, kTrialFormatVersion, sc.jobs, sc.shard_index, sc.shard_count);
-  metrics::eval_config_from_json(base_config["eval"]);  // validated before any work
+  metrics::eval_binder().read_checked(base_config["eval"], "eval config");  // validated before any work
   const auto run = run_scored_trials(
       specs, options,
       [&](const TrialSpec& spec, const std::function<void()>& epoch_done) {

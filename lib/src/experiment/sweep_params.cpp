@@ -117,33 +117,28 @@ const params::SectionBinder<SweepConfig>& sweep_binder() {
         "window, train and eval sections, in parallel, resumable and shardable trials");
     // The grid's axes as given; sweep_config_from_json checks each key and value against the
     // sections a trial starts from and puts them in plan order.
-    params::Param grid;
-    grid.name = "grid";
-    grid.type = Type::Json;
-    grid.default_value = Json::object();
-    grid.help =
-        "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a configuration. Keys "
-        "under window. need the segmented logs (--input)";
-    grid.check = check_grid;
-    b->add_custom(std::move(grid), [](SweepConfig& c, const Json& j) {
-      c.grid.clear();
-      for (auto it = j.begin(); it != j.end(); ++it)
-        c.grid.push_back({it.key(), std::vector<Json>(it.value().begin(), it.value().end())});
-    });
+    b->add_custom("grid",
+                  "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a "
+                  "configuration. Keys under window. need the segmented logs (--input)",
+                  Type::Json, Json::object(),
+                  [](SweepConfig& c, const Json& j) {
+                    c.grid.clear();
+                    for (auto it = j.begin(); it != j.end(); ++it)
+                      c.grid.push_back({it.key(), std::vector<Json>(it.value().begin(), it.value().end())});
+                  })
+        .check(check_grid);
     b->add("seeds", "repeats: each sets train.seed (the split keeps window.split.seed); rows give mean and sample std",
            &SweepConfig::seeds)
         .check(check_seeds);
-    params::Param sample;
-    sample.name = "sample";
-    sample.type = Type::Json;
-    sample.help =
-        "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations drawn from "
-        "the grid without replacement";
-    sample.check = check_sample;
-    b->add_custom(std::move(sample), [](SweepConfig& c, const Json& j) {
-      if (j.is_null()) c.sample.reset();
-      else c.sample = SweepSample{j["trials"].get<int>(), j.value("seed", 0ULL)};
-    });
+    b->add_custom("sample",
+                  "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations "
+                  "drawn from the grid without replacement",
+                  Type::Json, Json(),
+                  [](SweepConfig& c, const Json& j) {
+                    if (j.is_null()) c.sample.reset();
+                    else c.sample = SweepSample{j["trials"].get<int>(), j.value("seed", 0ULL)};
+                  })
+        .check(check_sample);
     b->add("max_points",
            "the most configurations `grid` may have (the product of its lists' lengths, sampled or not): every one is "
            "planned before the first trial, so a larger grid is refused at once instead of planned for minutes; raise "
@@ -152,17 +147,14 @@ const params::SectionBinder<SweepConfig>& sweep_binder() {
         .range(1, 1000000);
     b->add("jobs", "trials trained at once, each on one thread (--jobs); the results do not depend on it", &SweepConfig::jobs)
         .range(1, 256);
-    params::Param shard;
-    shard.name = "shard";
-    shard.type = Type::String;
-    shard.default_value = "1/1";
-    shard.help =
-        "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; `wavedir sweep "
-        "merge` combines the shards";
-    shard.check = check_shard;
-    b->add_custom(std::move(shard), [](SweepConfig& c, const Json& j) {
-      std::tie(c.shard_index, c.shard_count) = parse_shard(j.get<std::string>());
-    });
+    b->add_custom("shard",
+                  "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; "
+                  "`wavedir sweep merge` combines the shards",
+                  Type::String, "1/1",
+                  [](SweepConfig& c, const Json& j) {
+                    std::tie(c.shard_index, c.shard_count) = parse_shard(j.get<std::string>());
+                  })
+        .check(check_shard);
     return b;
   }();
   return *binder;

@@ -109,7 +109,7 @@ nlohmann::json stage_settings(const nlohmann::json& config, const data::WindowSe
 
 TrainingResult run_train(const nlohmann::json& config, const data::WindowSet& train_set, const train::TrainCallbacks& callbacks,
                    const TrainResume& resume) {
-  const auto train_config = train::train_config_from_json(config.at("train"));
+  const auto train_config = train::train_binder().read_checked(config.at("train"), "train config");
   TrainingResult run;
   const auto dirs = training_directions(train_set);
   nlohmann::json window_config = train_set.info.contains("window_config") ? train_set.info["window_config"] : nlohmann::json();
@@ -171,7 +171,7 @@ TrainingResult run_train(const nlohmann::json& config, const data::WindowSet& tr
   };
   spdlog::info("training {} on {} windows for {} epochs", run.model->type(), train_set.count, train_config.epochs);
   try {
-    run.result = trainer.fit(train_set, nullptr, wrapped, hooks);
+    run.training = trainer.fit(train_set, nullptr, wrapped, hooks);
   } catch (const DataError& e) {
     // A non-finite loss: the model holds the last parameters that gave a finite loss. Keep them,
     // marked incomplete, so hours of training are not lost (never at the checkpoint path).
@@ -185,23 +185,23 @@ TrainingResult run_train(const nlohmann::json& config, const data::WindowSet& tr
   }
   nlohmann::json history = nlohmann::json::array();
   double wps = 0.0;
-  for (const auto& e : run.result.history) {
+  for (const auto& e : run.training.history) {
     history.push_back(train::epoch_record(e));
     wps += e.windows_per_s;
   }
-  run.results = {{"history", history},
-                 {"final_train_loss", run.result.history.empty() ? nlohmann::json() : nlohmann::json(run.result.history.back().train_loss)},
-                 {"train_windows", run.result.train_windows},
-                 {"val_windows", run.result.val_windows},
+  run.report_results = {{"history", history},
+                 {"final_train_loss", run.training.history.empty() ? nlohmann::json() : nlohmann::json(run.training.history.back().train_loss)},
+                 {"train_windows", run.training.train_windows},
+                 {"val_windows", run.training.val_windows},
                  {"parameters", run.model->num_params()},
                  {"model", run.model->config()},
-                 {"stopped_early", run.result.stopped_early},
+                 {"stopped_early", run.training.stopped_early},
                  {"features", train_set.feature_names},
                  {"features_carry_heading", data::features_carry_heading(train_set.feature_names)},
                  {"training_mean_rel_deg", rad_to_deg(dirs.mean_rel)},
                  {"training_mean_wave_dir_deg", wrap360(rad_to_deg(dirs.mean_wave_dir))}};
-  run.timings = {{"train_s", run.result.seconds},
-                 {"windows_per_s", run.result.history.empty() ? 0.0 : wps / static_cast<double>(run.result.history.size())}};
+  run.timings = {{"train_s", run.training.seconds},
+                 {"windows_per_s", run.training.history.empty() ? 0.0 : wps / static_cast<double>(run.training.history.size())}};
   return run;
 }
 
@@ -213,7 +213,7 @@ std::string resume_path(const std::string& checkpoint) { return checkpoint + ".r
 
 TrainRun run_train_command(const nlohmann::json& config, const std::string& data, const TrainOutputs& outputs,
                                      const train::TrainCallbacks& callbacks) {
-  train::train_config_from_json(config.at("train"));  // every config error before any work
+  train::train_binder().read_checked(config.at("train"), "train config");  // every config error before any work
   const std::string path = std::filesystem::is_directory(data) ? data + "/train.safetensors" : data;
   const auto set = data::load_windows(path);
   // Before any training, so that nothing (not even an incomplete checkpoint) is written.
@@ -232,7 +232,7 @@ TrainRun run_train_command(const nlohmann::json& config, const std::string& data
   TrainRun out;
   const auto run = run_train(config, set, callbacks, resume);
   std::string epoch_lines;  // every epoch, those before a resume included
-  for (const auto& e : run.result.history) epoch_lines += train::epoch_record(e).dump() + "\n";
+  for (const auto& e : run.training.history) epoch_lines += train::epoch_record(e).dump() + "\n";
   save_train_run(run, outputs.checkpoint);
   if (!outputs.epochs_log.empty()) io::write_file_atomic(outputs.epochs_log, epoch_lines);
   auto& report = out.report;
@@ -240,7 +240,7 @@ TrainRun run_train_command(const nlohmann::json& config, const std::string& data
   report.add_input(path, set.count);
   report.set_seed(config["train"]["seed"].get<std::uint64_t>());
   report.set_threads(config["train"]["threads"].get<int>());
-  report.results() = run.results;
+  report.results() = run.report_results;
   report.results()["checkpoint"] = outputs.checkpoint;
   if (!run.resumed_from.is_null()) report.results()["resumed_from"] = run.resumed_from;
   report.timings() = run.timings;

@@ -146,9 +146,9 @@ TrialSpec spec_from_json(const Json& j) {
   return spec;
 }
 
-TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
+TrialEngineResult collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
                         const std::vector<std::string>& source_dirs) {
-  TrialRun out;
+  TrialEngineResult out;
   // Every trial found before the first is written: a missing one writes nothing.
   for (const auto& spec : specs) {
     TrialResult t;
@@ -183,7 +183,7 @@ TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOp
   return out;
 }
 
-TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOptions& options, const RunTrial& run_trial,
+TrialEngineResult run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOptions& options, const RunTrial& run_trial,
                     const TrialEngineCallbacks& callbacks) {
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
     throw ConfigError("shard " + std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count) +
@@ -192,7 +192,7 @@ TrialRun run_trials(const std::vector<TrialSpec>& all_specs, const TrialEngineOp
   for (const auto& spec : all_specs)
     if (!ids.insert(spec.id).second) throw ConfigError(options.name + ": two trials named '" + spec.id + "'");
   const auto shards = shard_assignment(all_specs, options.shard_count);
-  TrialRun out;
+  TrialEngineResult out;
   for (std::size_t i = 0; i < all_specs.size(); ++i) {
     const auto& spec = all_specs[i];
     if (shards[i] != options.shard_index) continue;

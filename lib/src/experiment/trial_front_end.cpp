@@ -36,7 +36,7 @@ TrialEngineOptions front_end_options(const std::string& name, const std::string&
 }
 
 ModelProbe probe_model(const Json& train_section, std::int64_t features, std::int64_t steps, std::int64_t windows) {
-  const auto tc = train::train_config_from_json(train_section);
+  const auto tc = train::train_binder().read_checked(train_section, "train config");
   const auto probe = models::make_model<float>(train::model_config(tc, features, steps), 0);
   ModelProbe out;
   out.model_config = probe->config();
@@ -70,11 +70,11 @@ ScoredTrial run_scored_trial(const TrialSpec& spec, const Json& config, const da
   Json trial_config = {{"train", spec.sections.at("train")}};
   for (const char* s : {"clean", "segment"})
     if (config.contains(s)) trial_config[s] = config[s];
-  return train_and_score(trial_config, train, test, metrics::eval_config_from_json(spec.sections.at("eval")), epoch_done,
+  return train_and_score(trial_config, train, test, metrics::eval_binder().read_checked(spec.sections.at("eval"), "eval config"), epoch_done,
                          trial_resume(spec, trial_config));
 }
 
-TrialRun run_scored_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
+TrialEngineResult run_scored_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
                            const RunScoredTrial& run_trial, const TrialCallbacks& callbacks) {
   TrialEngineCallbacks engine;
   engine.on_trial = callbacks.on_trial;
@@ -97,7 +97,7 @@ TrialRun run_scored_trials(const std::vector<TrialSpec>& specs, const TrialEngin
       engine);
 }
 
-TableRow aggregate_row(const TrialRun& run, const std::string& group) {
+TableRow aggregate_row(const TrialEngineResult& run, const std::string& group) {
   const auto metric_table = metrics::metrics_at(metrics::MetricLevel::Seeds);
   std::map<std::string, std::vector<double>> metric_values;
   std::vector<double> train_s, windows_per_s;
@@ -124,7 +124,7 @@ TableRow aggregate_row(const TrialRun& run, const std::string& group) {
   return row;
 }
 
-std::optional<ScoredTrial> last_ok_trial(const TrialRun& run, const std::string& group) {
+std::optional<ScoredTrial> last_ok_trial(const TrialEngineResult& run, const std::string& group) {
   std::optional<ScoredTrial> last;
   for (const auto& t : run.trials)
     if (t.spec.group == group && t.record.value("status", "") == "ok") last = scored_trial_from_record(t.record);
@@ -137,7 +137,7 @@ Json row_model(const Json& model_config, const Json& parameters) {
   return model;
 }
 
-Json trial_list(const TrialRun& run, const std::string& out_dir) {
+Json trial_list(const TrialEngineResult& run, const std::string& out_dir) {
   Json list = Json::array();
   for (const auto& t : run.trials)
     list.push_back({{"trial", t.spec.id}, {"file", fs::path(t.path).lexically_relative(out_dir).string()},
@@ -145,14 +145,14 @@ Json trial_list(const TrialRun& run, const std::string& out_dir) {
   return list;
 }
 
-double trials_train_s(const TrialRun& run) {
+double trials_train_s(const TrialEngineResult& run) {
   double total = 0.0;
   for (const auto& t : run.trials)
     if (!t.reused) total += scored_trial_from_record(t.record).timings.train_s.value_or(0.0);
   return total;
 }
 
-void write_outputs(io::Report& report, const TrialRun& run, const std::string& out_dir, const std::string& name,
+void write_outputs(io::Report& report, const TrialEngineResult& run, const std::string& out_dir, const std::string& name,
                    const std::function<std::string(const Json& results)>& csv,
                    const std::function<std::string(const Json& results)>& markdown) {
   report.timings()["trials_train_s"] = trials_train_s(run);

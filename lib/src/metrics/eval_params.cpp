@@ -41,8 +41,6 @@ const params::SectionBinder<EvalConfig>& eval_binder() {
 
 const params::Section& eval_section() { return eval_binder().section(); }
 
-EvalConfig eval_config_from_json(const nlohmann::json& section) { return eval_binder().read_checked(section, "eval config"); }
-
 void validate(const EvalConfig& c) {
   auto fail = [](const std::string& what) { throw ConfigError("eval config: " + what); };
   if (!(c.mape_floor > 0.0) || !std::isfinite(c.mape_floor)) fail("mape_floor must be a finite number > 0");

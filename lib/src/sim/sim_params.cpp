@@ -22,7 +22,6 @@ Json default_trajectories() {
   ])");
 }
 
-
 }  // namespace
 
 void check_integrator_step(const VehicleParams& v, double h) {
@@ -60,16 +59,6 @@ void integrator_step_problems(const VehicleParams& v, double h, std::vector<para
   } catch (const ConfigError& e) {
     out.push_back({"", e.what()});
   }
-}
-
-// An angle given in deg for a member held in rad: its default is declared here, in deg.
-params::Param degrees(std::string name, double default_deg, std::string help) {
-  params::Param p;
-  p.name = std::move(name);
-  p.type = Type::Number;
-  p.default_value = default_deg;
-  p.help = std::move(help);
-  return p;
 }
 
 // Declared in the order the setters must run: sensors.preset before the sensors.* keys whose
@@ -155,7 +144,9 @@ params::SectionBinder<SimConfig>* make_binder() {
   b->add("vehicle.thrust_time_constant_s", "First-order lag of the thrust behind its command, s.", &SimConfig::vehicle,
          &VehicleParams::thrust_time_constant_s)
       .range(0.01, 60.0);
-  b->add_custom(degrees("vehicle.max_turn_rate_deg_s", 35.0, "Steady yaw rate at full steering command (Nomoto gain), deg/s."),
+  // Angles given in deg for members held in rad: their defaults are declared here, in deg.
+  b->add_custom("vehicle.max_turn_rate_deg_s", "Steady yaw rate at full steering command (Nomoto gain), deg/s.",
+                Type::Number, 35.0,
                 [](SimConfig& c, const Json& j) { c.vehicle.max_turn_rate = deg_to_rad(j.get<double>()); })
       .range(1.0, 360.0);
   b->add("vehicle.yaw_time_constant_s", "Nomoto time constant of the steering response, s.", &SimConfig::vehicle,
@@ -187,37 +178,31 @@ params::SectionBinder<SimConfig>* make_binder() {
 
   // The preset sets every sensor error; an explicit sensors.* key (declared after it, so set
   // after it) overrides its value.
-  params::Param preset;
-  preset.name = "sensors.preset";
-  preset.type = Type::String;
-  preset.default_value = SimConfig{}.sensor_preset;
-  preset.choices = sensor_preset_names();
-  preset.help =
-      "Sensor model preset: the defaults of every sensors.* error key below (table above); an explicit key overrides "
-      "it. ideal: the earlier white noise and biases only, for comparison.";
-  b->add_custom(std::move(preset), [](SimConfig& c, const Json& j) {
-    c.sensor_preset = j.get<std::string>();
-    c.sensors = sensor_preset(c.sensor_preset);
-  });
+  b->add_custom("sensors.preset",
+                "Sensor model preset: the defaults of every sensors.* error key below (table above); an explicit key "
+                "overrides it. ideal: the earlier white noise and biases only, for comparison.",
+                Type::String, SimConfig{}.sensor_preset,
+                [](SimConfig& c, const Json& j) {
+                  c.sensor_preset = j.get<std::string>();
+                  c.sensors = sensor_preset(c.sensor_preset);
+                })
+      .choices(sensor_preset_names());
   b->add("sensors.noise_scale",
          "Multiplies every sensor error term (0: a perfect sensor; the heave filter's cutoff frequency scales too). The "
          "motion is the same at every scale.",
          &SimConfig::noise_scale)
       .range(0.0, 100.0);
   for (const auto& k : sensor_keys()) {
-    params::Param p;
-    p.name = "sensors." + k.key;
-    p.type = Type::Number;
     const bool signed_value = k.key.rfind("lever_arm_", 0) == 0;
-    p.min = signed_value ? -10.0 : 0.0;
-    p.max = k.key == "drop_probability" ? 0.5 : 1.0e6;
     char buf[160];
     std::snprintf(buf, sizeof buf, " (preset values: ideal %.4g, ellipse-rtk %.4g, ellipse-no-rtk %.4g)", k.ideal, k.rtk,
                   k.no_rtk);
-    p.help = k.help + ", " + k.unit + "; default: the preset's" + buf + ".";
-    b->add_custom(std::move(p), [field = k.field, to_si = k.to_si](SimConfig& c, const Json& j) {
-      if (!j.is_null()) c.sensors.*field = j.get<double>() * to_si;
-    });
+    // null: the preset's value.
+    b->add_custom("sensors." + k.key, k.help + ", " + k.unit + "; default: the preset's" + buf + ".", Type::Number, Json(),
+                  [field = k.field, to_si = k.to_si](SimConfig& c, const Json& j) {
+                    if (!j.is_null()) c.sensors.*field = j.get<double>() * to_si;
+                  })
+        .range(signed_value ? -10.0 : 0.0, k.key == "drop_probability" ? 0.5 : 1.0e6);
   }
   b->add("sensors.heave_period_window_s", "Trailing window of the zero-crossing heave period estimate, s.",
          &SimConfig::heave_window_s)
@@ -231,10 +216,12 @@ params::SectionBinder<SimConfig>* make_binder() {
   b->add("site.lat_deg", "Latitude of the route origin, deg.", &SimConfig::lat_deg).range(-89.0, 89.0);
   b->add("site.lon_deg", "Longitude of the route origin, deg.", &SimConfig::lon_deg).range(-180.0, 180.0);
   b->add("site.alt_m", "Altitude of the mean water level (ellipsoidal), m.", &SimConfig::alt_m).range(-500.0, 9000.0);
-  b->add_custom(degrees("site.mag_declination_deg", -1.0, "Magnetic declination, east positive, deg (about -1 near Brest)."),
+  b->add_custom("site.mag_declination_deg", "Magnetic declination, east positive, deg (about -1 near Brest).",
+                Type::Number, -1.0,
                 [](SimConfig& c, const Json& j) { c.mag.declination_rad = deg_to_rad(j.get<double>()); })
       .range(-180.0, 180.0);
-  b->add_custom(degrees("site.mag_inclination_deg", 63.5, "Magnetic inclination, down positive, deg (about 63.5 near Brest)."),
+  b->add_custom("site.mag_inclination_deg", "Magnetic inclination, down positive, deg (about 63.5 near Brest).",
+                Type::Number, 63.5,
                 [](SimConfig& c, const Json& j) { c.mag.inclination_rad = deg_to_rad(j.get<double>()); })
       .range(-90.0, 90.0);
   b->add("site.mag_strength", "Field strength in magnetometer units (1: normalized; 47.5 for microtesla).", &SimConfig::mag,
@@ -269,23 +256,20 @@ params::SectionBinder<SimConfig>* make_binder() {
          &FaultParams::spike_mag)
       .range(0.0, 1.0e6);
 
-  params::Param trajectories;
-  trajectories.name = "trajectories";
-  trajectories.type = Type::List;
-  trajectories.record = trajectory_fields();
-  trajectories.default_value = default_trajectories();
-  trajectories.help =
-      "List of missions, one log each; the fields of an entry are the rows simulate.trajectories[].* below (kind is "
-      "required; a transects route needs headings_deg). See docs/simulator.md.";
-  trajectories.check = [](const Json& j) -> std::optional<std::string> {
-    try {
-      parse_trajectories(j);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::nullopt;
-  };
-  b->add_custom(std::move(trajectories), [](SimConfig& c, const Json& j) { c.trajectories = parse_trajectories(j); });
+  b->add_custom("trajectories",
+                "List of missions, one log each; the fields of an entry are the rows simulate.trajectories[].* below "
+                "(kind is required; a transects route needs headings_deg). See docs/simulator.md.",
+                Type::List, default_trajectories(),
+                [](SimConfig& c, const Json& j) { c.trajectories = parse_trajectories(j); })
+      .record(trajectory_fields())
+      .check([](const Json& j) -> std::optional<std::string> {
+        try {
+          parse_trajectories(j);
+        } catch (const ConfigError& e) {
+          return std::string(e.what());
+        }
+        return std::nullopt;
+      });
 
   b->finish([](SimConfig& c) { c.sea.mean_dir_rad = deg_to_rad(c.wave_dir_deg); });
   b->cross_check([](const SimConfig& c, std::vector<params::KeyProblem>& out) {
@@ -303,7 +287,5 @@ const params::SectionBinder<SimConfig>& simulate_binder() {
 }
 
 const params::Section& simulate_section() { return simulate_binder().section(); }
-
-SimConfig sim_config_from_json(const Json& resolved) { return simulate_binder().read(resolved); }
 
 }  // namespace wavedir::sim

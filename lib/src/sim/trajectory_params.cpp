@@ -26,17 +26,13 @@ std::optional<std::string> check_headings(const Json& h) {
   return std::nullopt;
 }
 
+// A [north, east] point in m, [0, 0] by default.
 params::ParamSettings add_point(params::SectionBinder<TrajectorySpec>& b, const std::string& name, const std::string& help,
                                 Waypoint& (*slot)(TrajectorySpec&)) {
-  params::Param p;
-  p.name = name;
-  p.type = Type::Json;
-  p.default_value = Json::array({0.0, 0.0});
-  p.help = help;
-  p.check = check_point;
-  return b.add_custom(std::move(p), [slot](TrajectorySpec& t, const Json& j) {
-    slot(t) = {j[0].get<double>(), j[1].get<double>()};
-  });
+  return b
+      .add_custom(name, help, Type::Json, Json::array({0.0, 0.0}),
+                  [slot](TrajectorySpec& t, const Json& j) { slot(t) = {j[0].get<double>(), j[1].get<double>()}; })
+      .check(check_point);
 }
 
 const params::SectionBinder<TrajectorySpec>& trajectory_binder() {

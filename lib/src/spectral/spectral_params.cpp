@@ -52,31 +52,27 @@ const params::SectionBinder<SpectralConfig>& spectral_binder() {
     b->add("step_s", "step between window starts, s; null: half the window", &SpectralConfig::step_s)
         .at_least(0.1)
         .null_means(0.0);
-    params::Param band;
-    band.name = "band_hz";
-    band.type = Type::Json;
-    band.help =
-        "[low, high] Hz of the estimate (encounter frequency in vessel mode); null: half to twice the peak "
-        "frequency, within [min_hz, max_hz]";
-    band.check = check_band;
-    b->add_custom(std::move(band), [](SpectralConfig& c, const Json& j) {
-      c.band_given = !j.is_null();
-      if (c.band_given) {
-        c.band_low_hz = j[0].get<double>();
-        c.band_high_hz = j[1].get<double>();
-      }
-    });
+    b->add_custom("band_hz",
+                  "[low, high] Hz of the estimate (encounter frequency in vessel mode); null: half to twice the peak "
+                  "frequency, within [min_hz, max_hz]",
+                  Type::Json, Json(),
+                  [](SpectralConfig& c, const Json& j) {
+                    c.band_given = !j.is_null();
+                    if (c.band_given) {
+                      c.band_low_hz = j[0].get<double>();
+                      c.band_high_hz = j[1].get<double>();
+                    }
+                  })
+        .check(check_band);
     // 0 Hz is a valid min_hz, so null is kept apart as NaN until finish() picks the mode's default.
-    params::Param min_hz;
-    min_hz.name = "min_hz";
-    min_hz.type = Type::Number;
-    min_hz.min = 0.0;
-    min_hz.help =
-        "lowest frequency searched for the peak and the bands, Hz; null: 0.04 Hz (buoy) or 0.1 Hz (vessel: "
-        "the acceleration divided by w^4 turns low-frequency noise into spurious long waves)";
-    b->add_custom(std::move(min_hz), [](SpectralConfig& c, const Json& j) {
-      c.min_hz = j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-    });
+    b->add_custom("min_hz",
+                  "lowest frequency searched for the peak and the bands, Hz; null: 0.04 Hz (buoy) or 0.1 Hz (vessel: "
+                  "the acceleration divided by w^4 turns low-frequency noise into spurious long waves)",
+                  Type::Number, Json(),
+                  [](SpectralConfig& c, const Json& j) {
+                    c.min_hz = j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+                  })
+        .at_least(0.0);
     b->add("max_hz",
            "highest frequency searched, Hz; null: the Nyquist frequency (buoy) or 0.6 Hz (vessel: below the "
            "simulated hull's natural frequencies, 0.9 to 1.1 Hz, where its phases turn)",
@@ -117,18 +113,15 @@ const params::SectionBinder<SpectralConfig>& spectral_binder() {
         "1986) or emep (the exponential form of Hashimoto's extended maximum entropy, fitted to the four moments); "
         "the headline dir_from_deg is the band's moments whatever the method",
         {{"moments", Method::Moments}, {"mem", Method::Mem}, {"emep", Method::Emep}}, &SpectralConfig::method);
-    params::Param reference;
-    reference.name = "reference_dir_deg";
-    reference.type = Type::Number;
-    reference.min = 0.0;
-    reference.max = 359.999999;
-    reference.help =
-        "known direction the waves come from, deg (a simulation's truth): the report's metrics then hold the "
-        "errors of the whole record, the transects and the windows; null: no metrics";
-    b->add_custom(std::move(reference), [](SpectralConfig& c, const Json& j) {
-      c.has_reference = !j.is_null();
-      c.reference_dir_deg = c.has_reference ? j.get<double>() : 0.0;
-    });
+    b->add_custom("reference_dir_deg",
+                  "known direction the waves come from, deg (a simulation's truth): the report's metrics then hold "
+                  "the errors of the whole record, the transects and the windows; null: no metrics",
+                  Type::Number, Json(),
+                  [](SpectralConfig& c, const Json& j) {
+                    c.has_reference = !j.is_null();
+                    c.reference_dir_deg = c.has_reference ? j.get<double>() : 0.0;
+                  })
+        .range(0.0, 359.999999);
     b->finish([](SpectralConfig& c) {
       const bool buoy = c.mode == Mode::Buoy;
       if (c.segment_s == 0.0) c.segment_s = buoy ? kBuoySegmentS : kVesselSegmentS;
@@ -149,8 +142,6 @@ const params::SectionBinder<SpectralConfig>& spectral_binder() {
 }
 
 const params::Section& spectral_section() { return spectral_binder().section(); }
-
-SpectralConfig spectral_config_from_json(const Json& j) { return spectral_binder().read_checked(j, "spectral config"); }
 
 double resolved_max_gap_s(const SpectralConfig& config, double rate_hz) {
   if (config.max_gap_s > 0) return config.max_gap_s;

@@ -54,8 +54,6 @@ const params::SectionBinder<TrainConfig>& train_binder() {
 
 const params::Section& train_section() { return train_binder().section(); }
 
-TrainConfig train_config_from_json(const nlohmann::json& given) { return train_binder().read_checked(given, "train config"); }
-
 nlohmann::json model_config(const TrainConfig& config, std::int64_t features, std::int64_t steps) {
   nlohmann::json m = config.model;
   m["features"] = features;

@@ -114,6 +114,11 @@ class ParamSettings {
     param_.check = std::move(check);
     return *this;
   }
+  // Type::List: the declared fields of each entry.
+  ParamSettings& record(std::vector<Param> fields) {
+    param_.record = std::move(fields);
+    return *this;
+  }
   // JSON null stands for the member value `sentinel` ("rate_hz": null is 0: the median step);
   // a member whose default is the sentinel declares null as its default.
   template <class T>
@@ -172,8 +177,19 @@ class SectionBinder {
     });
   }
 
-  // A declaration whose value sets the config in a way no single member says (a group such as
-  // train.model.*, a unit conversion): `param` carries its own default.
+  // A declaration whose value sets the config in a way no single member says (an object read
+  // entry by entry, a unit conversion, a value that sets two members): its type and default
+  // are declared here, `set` applies a valid value.
+  ParamSettings add_custom(std::string name, std::string help, Type type, Json default_value,
+                           std::function<void(Config&, const Json&)> set) {
+    Param p;
+    p.name = std::move(name);
+    p.type = type;
+    p.default_value = std::move(default_value);
+    p.help = std::move(help);
+    return push(std::move(p), std::move(set));
+  }
+  // The same for a declaration made elsewhere (the model registry's train.model.* entries).
   ParamSettings add_custom(Param param, std::function<void(Config&, const Json&)> set) {
     return push(std::move(param), std::move(set));
   }

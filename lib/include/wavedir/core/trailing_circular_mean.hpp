@@ -7,6 +7,10 @@
 
 namespace wavedir {
 
+// The paper's smoothing window, s ("about 16 s"): the default of eval.smooth_s and of a
+// Predictor built in code.
+constexpr double kPaperSmoothS = 16.0;
+
 class TrailingCircularMean {
  public:
   // `window_s` > 0: the samples with time in (t - window_s, t] are averaged.

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
 #include "wavedir/io/format_params.hpp"
 
@@ -44,7 +45,6 @@ struct CleanConfig {
 // The `clean` section's declarations, bound to CleanConfig (core/param_binder.hpp).
 const params::SectionBinder<CleanConfig>& clean_binder();
 const params::Section& clean_section();
-CleanConfig clean_config_from_json(const nlohmann::json& resolved_clean_section);
 
 // Reasons in the order they are tested; each dropped row counts once, under the first.
 const std::vector<std::string>& clean_drop_reasons();

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
 
 namespace wavedir::data {
@@ -23,7 +24,6 @@ struct SegmentConfig {
 // The `segment` section's declarations, bound to SegmentConfig (core/param_binder.hpp).
 const params::SectionBinder<SegmentConfig>& segment_binder();
 const params::Section& segment_section();
-SegmentConfig segment_config_from_json(const nlohmann::json& resolved_segment_section);
 
 struct Transect {
   int id = 0;

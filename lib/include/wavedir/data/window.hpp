@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
 #include "wavedir/data/row_features.hpp"  // kFeatureDefinitionVersion
 #include "wavedir/data/window_set.hpp"
@@ -33,7 +34,6 @@ struct WindowConfig {
 // The `window` section's declarations, bound to WindowConfig (core/param_binder.hpp).
 const params::SectionBinder<WindowConfig>& window_binder();
 const params::Section& window_section();
-WindowConfig window_config_from_json(const nlohmann::json& resolved_window_section);
 
 // Windows that fit in a gap-free run of `rows` rows: floor((rows - n) / stride) + 1, or 0.
 std::int64_t windows_in_run(std::int64_t rows, int n, int stride);

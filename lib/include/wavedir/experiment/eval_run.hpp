@@ -21,7 +21,7 @@
 
 namespace wavedir::experiment {
 
-struct EvalRun {
+struct EvalResult {
   metrics::EvalSamples samples;
   metrics::Evaluation evaluation;
   nlohmann::json results;  // metrics, baselines, windows, model
@@ -31,21 +31,21 @@ struct EvalRun {
 // `data`: one .safetensors window file, or one or more logs (CSV, or exports read through
 // `format_path`). A log whose rate differs from the checkpoint's by more than 2 % is refused.
 // `format_overrides` replace the format file's values (the config's `format` section).
-EvalRun run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
+EvalResult run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
                  const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides = {});
 
 // `wavedir eval`: where its outputs go (predictions optional: "" = not written).
 struct EvalOutputs {
   std::string report, predictions;
 };
-struct EvalCommandResult {
+struct EvalRun {
   io::Report report{"eval"};  // metrics: the evaluation; results: baselines, windows, features, model
   nlohmann::json to_report() const { return report.to_json(); }
 };
 // run_eval (or, with `causal`, run_eval_causal of experiment/predict_run.hpp) with the resolved
 // eval section in `config`, then the predictions CSV and the report, each written atomically.
 // ConfigError naming the key for a bad eval section.
-EvalCommandResult run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
+EvalRun run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
                                    const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs,
                                    bool causal = false);
 

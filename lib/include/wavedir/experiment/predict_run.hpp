@@ -65,7 +65,7 @@ class PredictionLine {
 struct PredictOutputs {
   std::string predictions, report;
 };
-struct PredictCommandResult {
+struct PredictRun {
   StreamStats stats;
   std::vector<std::string> columns;  // the predictions header (stream_prediction_columns)
   io::Report report{"predict"};      // results: the stream counts and the columns
@@ -74,7 +74,7 @@ struct PredictCommandResult {
 // stream_predictions with the resolved eval and format sections in `config`: the header as soon
 // as the input's columns are known, then one line per estimate, then the report. DataError when
 // standard output cannot be written.
-PredictCommandResult run_predict_command(const std::string& model_path, const std::string& input,
+PredictRun run_predict_command(const std::string& model_path, const std::string& input,
                                          const std::string& format_path, const nlohmann::json& config,
                                          const PredictOutputs& outputs);
 
@@ -83,7 +83,7 @@ PredictCommandResult run_predict_command(const std::string& model_path, const st
 // transect (the smoothing restarts with it). Positions as the window stage keeps them: lat, lon
 // when every log has a fix, else north_m, east_m (each log's from its first accepted row). Truth: the log's wave_dir_deg, else
 // config.reference_dir_deg (ConfigError when neither). DataError when nothing is steady.
-EvalRun run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
+EvalResult run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
                         const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides = {});
 
 }  // namespace wavedir::experiment

@@ -18,9 +18,9 @@ namespace wavedir::experiment {
 // library function returns).
 struct TrainingResult {
   std::unique_ptr<models::Model<float>> model;
-  train::TrainResult result;
+  train::TrainResult training;     // the trainer's: history, windows, stopping
   nlohmann::json checkpoint_meta;  // string values: what save_checkpoint stores
-  nlohmann::json results;          // for the report: history, final loss, baselines' inputs
+  nlohmann::json report_results;   // the report's results block: history, final loss, baselines' inputs
   nlohmann::json timings;          // train_s, windows_per_s (mean over the epochs)
   nlohmann::json resumed_from;     // null, or {epoch, batches_done} of the state it continued
 };

@@ -99,7 +99,7 @@ struct TrialEngineCallbacks {
   std::function<void(const TrialResult& trial)> on_finished;
 };
 
-struct TrialRun {
+struct TrialEngineResult {
   std::vector<TrialResult> trials;  // plan order
   std::size_t run = 0, reused = 0;
 };
@@ -124,7 +124,7 @@ TrialSpec spec_from_json(const nlohmann::json& j);
 
 // Plans, resumes, runs and writes the trials. Specs are validated first (distinct ids; ConfigError).
 // Throws what a trial throws (the first, after the other workers stopped), Interrupted on Ctrl-C.
-TrialRun run_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options, const RunTrial& run_trial,
+TrialEngineResult run_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options, const RunTrial& run_trial,
                     const TrialEngineCallbacks& callbacks = {});
 
 // The finished trials of `specs` (all shards) gathered from the trial folders `source_dirs`
@@ -132,7 +132,7 @@ TrialRun run_trials(const std::vector<TrialSpec>& specs, const TrialEngineOption
 // is taken from the first folder where its hash matches. DataError naming the trial and the
 // folders when one is missing or none matches (a shard not run, or of another plan), before
 // any file is written or options.trials_dir created.
-TrialRun collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
+TrialEngineResult collect_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
                         const std::vector<std::string>& source_dirs);
 
 }  // namespace wavedir::experiment

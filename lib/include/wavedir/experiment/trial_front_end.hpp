@@ -65,32 +65,32 @@ ScoredTrial run_scored_trial(const TrialSpec& spec, const nlohmann::json& config
 
 // The engine's run of the front end's trials, with the progress callbacks and a log line per
 // finished trial (its time, angular score and MAPE, or why it failed).
-TrialRun run_scored_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
+TrialEngineResult run_scored_trials(const std::vector<TrialSpec>& specs, const TrialEngineOptions& options,
                            const RunScoredTrial& run_trial, const TrialCallbacks& callbacks);
 
 // A row's statistics over the trials of `group` (plan order, so `values` follow the seeds):
 // seeds, trials_ok, failed, and the metrics (metrics::MetricLevel::Seeds) and timings of the ok
 // trials. Identity and model are the caller's.
-TableRow aggregate_row(const TrialRun& run, const std::string& group);
+TableRow aggregate_row(const TrialEngineResult& run, const std::string& group);
 
 // The last ok trial of `group`, nullopt when none.
-std::optional<ScoredTrial> last_ok_trial(const TrialRun& run, const std::string& group);
+std::optional<ScoredTrial> last_ok_trial(const TrialEngineResult& run, const std::string& group);
 
 // A model's hyperparameters and size for its row: the model's config without type, features
 // and steps, with "parameters".
 nlohmann::json row_model(const nlohmann::json& model_config, const nlohmann::json& parameters);
 
 // results.trials: [{trial, file (relative to out_dir), reused, config_hash, status}].
-nlohmann::json trial_list(const TrialRun& run, const std::string& out_dir);
+nlohmann::json trial_list(const TrialEngineResult& run, const std::string& out_dir);
 
 // Finishes the report (timings.trials_train_s: the training time of the trials run now) and
 // writes OUT/NAME.csv, OUT/NAME.md and last OUT/NAME.json, each atomically; `csv` and
 // `markdown` render the report's results.
-void write_outputs(io::Report& report, const TrialRun& run, const std::string& out_dir, const std::string& name,
+void write_outputs(io::Report& report, const TrialEngineResult& run, const std::string& out_dir, const std::string& name,
                    const std::function<std::string(const nlohmann::json& results)>& csv,
                    const std::function<std::string(const nlohmann::json& results)>& markdown);
 
 // The training seconds of the trials run now (not reused).
-double trials_train_s(const TrialRun& run);
+double trials_train_s(const TrialEngineResult& run);
 
 }  // namespace wavedir::experiment

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
 
 namespace wavedir::io {

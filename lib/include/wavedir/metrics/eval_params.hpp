@@ -4,13 +4,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
+#include "wavedir/core/trailing_circular_mean.hpp"
 
 namespace wavedir::metrics {
 
 struct EvalConfig {
   double mape_floor = 0.05;                  // > 0: denominator floor of the MAPE terms
-  double smooth_s = 16.0;                    // trailing moving-average window, s; 0 = off
+  double smooth_s = kPaperSmoothS;           // trailing moving-average window, s; 0 = off
   std::optional<double> reference_dir_deg;   // true wave direction (from), [0, 360); none = no error
   std::optional<double> max_gap_s;           // time step that restarts smoothing; none = inferred
 };
@@ -20,9 +22,6 @@ struct EvalConfig {
 const params::SectionBinder<EvalConfig>& eval_binder();
 const params::Section& eval_section();
 
-// From the `eval` section object (as given or as params::resolve returns it; missing keys take
-// their defaults). Validates against eval_section(); throws ConfigError listing every problem.
-EvalConfig eval_config_from_json(const nlohmann::json& section);
 
 // Checks a config built in code; throws ConfigError naming the first bad field.
 void validate(const EvalConfig& config);

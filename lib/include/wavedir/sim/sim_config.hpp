@@ -1,6 +1,6 @@
 #pragma once
 // Everything one simulation run needs, as plain structs. Filled from the `simulate` config
-// section by sim_config_from_json (sim_params.hpp), where every field's default, range and
+// section by simulate_binder().read (sim_params.hpp), where every field's default, range and
 // help text are declared.
 #include <cstdint>
 #include <optional>

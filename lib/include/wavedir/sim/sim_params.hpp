@@ -3,6 +3,7 @@
 // help) for validation, --help and docs/parameters.md; and its conversion into a SimConfig.
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
 #include "wavedir/sim/sim_config.hpp"
 
@@ -14,10 +15,6 @@ namespace wavedir::sim {
 const params::SectionBinder<SimConfig>& simulate_binder();
 const params::Section& simulate_section();
 
-// From the resolved `simulate` section (params::resolve fills the defaults; a parameter that
-// is absent here also takes its declared default). Throws ConfigError naming the JSON
-// pointer for a malformed `trajectories` list.
-SimConfig sim_config_from_json(const nlohmann::json& resolved_simulate_section);
 
 // Refuses (ConfigError naming the vehicle key) a vehicle whose fastest time constant the fixed
 // integration step h cannot resolve (h x |eigenvalue| > 1), before any work is done.

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
 #include "wavedir/spectral/directional.hpp"
 
@@ -51,8 +52,5 @@ double resolved_max_gap_s(const SpectralConfig& config, double rate_hz);
 // run in validation, so `wavedir check` reports them.
 const params::SectionBinder<SpectralConfig>& spectral_binder();
 const params::Section& spectral_section();
-// From a resolved `spectral` section. ConfigError naming the key for inconsistent values
-// (a window shorter than two segments, a band whose low edge is not below its high edge).
-SpectralConfig spectral_config_from_json(const nlohmann::json& section);
 
 }  // namespace wavedir::spectral

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "wavedir/core/trailing_circular_mean.hpp"
 #include "wavedir/data/clean.hpp"
 #include "wavedir/data/segment.hpp"
 #include "wavedir/models/checkpoint.hpp"
@@ -24,7 +25,7 @@
 namespace wavedir::train {
 
 struct PredictorConfig {
-  double smooth_s = 16.0;  // trailing circular average of the steady absolute estimates; 0: off
+  double smooth_s = kPaperSmoothS;  // trailing circular average of the steady absolute estimates; 0: off
   std::string input_name = "the input";  // names the rows in errors about them (their rate)
 };
 

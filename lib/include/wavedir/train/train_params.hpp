@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
 
 namespace wavedir::train {
@@ -30,10 +31,6 @@ struct TrainConfig {
 const params::SectionBinder<TrainConfig>& train_binder();
 const params::Section& train_section();
 
-// From a `train` section object (resolved by params::resolve, or partial: the section's
-// defaults fill the gaps). ConfigError naming the key for a value that does not validate,
-// including a model type that is not available yet.
-TrainConfig train_config_from_json(const nlohmann::json& train_section_json);
 
 // The model config for make_model(): the section's model object plus features and steps.
 nlohmann::json model_config(const TrainConfig& config, std::int64_t features, std::int64_t steps);
