@@ -62,7 +62,7 @@ void BM_Segment(benchmark::State& state) {
 void BM_Window(benchmark::State& state) {
   wavedir::data::WindowConfig config;
   config.wave_dir_deg = 290.0;
-  config.split_method = "block";
+  config.split.method = "block";
   std::int64_t rows = 0;
   for (auto _ : state) {
     const auto result = wavedir::data::make_windows({seg_path()}, config);

@@ -38,9 +38,9 @@ std::string write_faulty_log(test::TempDir& dir) {
 
 CleanConfig test_config() {
   CleanConfig c = clean_binder().read(params::with_defaults(clean_section(), nlohmann::json::object()));
-  c.stationary_speed = 0.2;
-  c.stationary_window_s = 3.0;
-  c.stationary_min_duration_s = 5.0;
+  c.stationary.speed_mps = 0.2;
+  c.stationary.window_s = 3.0;
+  c.stationary.min_duration_s = 5.0;
   return c;
 }
 
@@ -86,7 +86,7 @@ TEST_CASE("clean keeps a slow period shorter than the minimum", "[clean]") {
   test::TempDir dir;
   const auto raw = write_faulty_log(dir);
   auto c = test_config();
-  c.stationary_min_duration_s = 10.0;  // the 6.875 s slow start no longer counts
+  c.stationary.min_duration_s = 10.0;  // the 6.875 s slow start no longer counts
   const auto r = clean_log(raw, "", dir.file("clean.csv"), c);
   CHECK(r.dropped.at("stationary") == 0);
   CHECK(r.rows_out == 481 - 4);
@@ -121,7 +121,7 @@ TEST_CASE("clean: a quaternion whose dot product with the previous row's is nega
   w.commit();
   const auto out = dir.file("clean.csv");
   CleanConfig c = test_config();
-  c.spike_channels.clear();
+  c.spike.channels.clear();
   clean_log(raw, "", out, c);
   io::CsvReader r(out);
   const int cw = r.require_column("w_quat"), cz = r.require_column("z_quat");
@@ -182,7 +182,7 @@ TEST_CASE("a clean that keeps nothing, or less than min_kept_share, fails naming
   test::TempDir dir;
   const auto raw = write_faulty_log(dir);
   auto c = test_config();
-  c.stationary_speed = 10.0;  // every row is slow: all of it is stationary
+  c.stationary.speed_mps = 10.0;  // every row is slow: all of it is stationary
   CHECK_THROWS_WITH(clean_log(raw, "", dir.file("clean.csv"), c),
                     Catch::Contains(raw + ": clean kept 0 of 481 rows (0.0 %); ") &&
                         Catch::Contains("were dropped as stationary") &&

@@ -23,10 +23,10 @@ int require(const std::string& name) {
 
 CleanConfig spike_config() {
   CleanConfig c;
-  c.spike_channels = {"mag_x"};
-  c.spike_half_window = 2;  // the reference: the previous 4 non-spike rows
-  c.spike_threshold = 8.0;
-  c.spike_min_scale = 1e-3;
+  c.spike.channels = {"mag_x"};
+  c.spike.half_window = 2;  // the reference: the previous 4 non-spike rows
+  c.spike.threshold = 8.0;
+  c.spike.min_scale = 1e-3;
   c.bounds["mag_x"] = {-10.0, 10.0};
   return c;
 }
@@ -73,9 +73,9 @@ TEST_CASE("causal cleaner: the per-row checks in clean's order, and the time ste
 
 TEST_CASE("causal cleaner: stationary once the trailing average stays slow for the minimum duration", "[clean][causal]") {
   CleanConfig c;
-  c.stationary_speed = 0.2;
-  c.stationary_window_s = 1.0;
-  c.stationary_min_duration_s = 2.0;
+  c.stationary.speed_mps = 0.2;
+  c.stationary.window_s = 1.0;
+  c.stationary.min_duration_s = 2.0;
   CausalCleaner cleaner(c, kColumns, require);
   // At rest from t = 0 (8 Hz): slow from the first row, stationary from t = 2.
   for (int i = 0; i < 16; ++i) CHECK(cleaner.judge(row(i / 8.0, 0.1, 0.0).data()).verdict == CleanVerdict::Accepted);

@@ -58,9 +58,9 @@ std::string write_long_slow_log(const test::TempDir& dir) {
 
 CleanConfig long_run_config(double min_duration_s) {
   CleanConfig c = clean_binder().read(params::with_defaults(clean_section(), nlohmann::json::object()));
-  c.stationary_min_duration_s = min_duration_s;
+  c.stationary.min_duration_s = min_duration_s;
   c.min_kept_share = 0.0;  // dropping the run keeps 100 of 60,100 rows, and that is the point here
-  c.spike_channels.clear();  // the log has none of them
+  c.spike.channels.clear();  // the log has none of them
   return c;
 }
 

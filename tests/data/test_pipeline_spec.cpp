@@ -39,7 +39,7 @@ TEST_CASE("pipeline spec: a stream reads n, rate, features, statistics and the s
   CHECK(spec.mean == std::vector<double>{0.5, 1.0});
   CHECK(spec.stddev == std::vector<double>{2.0, 4.0});
   CHECK(spec.clean.gap_s == 0.25);
-  CHECK(spec.clean.spike_threshold == 8.0);  // the section's default
+  CHECK(spec.clean.spike.threshold == 8.0);  // the section's default
   CHECK(spec.segment.speed_mps == 0.3);
   // min(gap_factor / rate = 1.5 / 8, clean.gap_s = 0.25)
   CHECK(spec.max_step_s() == 0.1875);

@@ -68,8 +68,8 @@ TEST_CASE("block split holds out each transect's tail with no shared rows", "[wi
   REQUIRE(windows.size() == 2 * 51);
   WindowConfig c;
   c.n = 10;
-  c.split_method = "block";
-  c.test_fraction = 0.2;
+  c.split.method = "block";
+  c.split.test_fraction = 0.2;
   const auto s = split_windows(windows, c, 1);
   // Per transect: round(0.2 * 51) = 10 test windows (starts 41..50); training windows must end
   // before row 41, i.e. start <= 31: 32 windows; starts 32..40 are dropped.
@@ -88,16 +88,16 @@ TEST_CASE("trajectory and transect splits hold out whole groups", "[window][spli
                                   layout(runs({{0, 30}, {1, 30}}))};
   const auto windows = enumerate_windows(logs, 10, 1, 0.2);
   WindowConfig c;
-  c.split_method = "trajectory";
-  c.test_trajectories = {1};
+  c.split.method = "trajectory";
+  c.split.test_trajectories = {1};
   auto s = split_windows(windows, c, 3);
   CHECK(s.test.size() == 21);
   for (auto i : s.test) CHECK(windows[i].trajectory == 1);
   for (auto i : s.train) CHECK(windows[i].trajectory != 1);
 
-  c.test_trajectories.clear();
-  c.split_method = "transect";
-  c.seed = 3;
+  c.split.test_trajectories.clear();
+  c.split.method = "transect";
+  c.split.seed = 3;
   s = split_windows(windows, c, 3);
   std::set<std::pair<int, int>> train_groups, test_groups;
   for (auto i : s.train) train_groups.insert({windows[i].trajectory, windows[i].transect});
@@ -105,7 +105,7 @@ TEST_CASE("trajectory and transect splits hold out whole groups", "[window][spli
   CHECK(!test_groups.empty());
   for (const auto& g : test_groups) CHECK(train_groups.count(g) == 0);
 
-  c.split_method = "trajectory";
+  c.split.method = "trajectory";
   CHECK_THROWS_AS(split_windows(windows, c, 1), ConfigError);
 }
 
@@ -114,11 +114,11 @@ TEST_CASE("random split is seeded and takes the test fraction", "[window][split]
   const auto windows = enumerate_windows(logs, 10, 1, 0.2);
   REQUIRE(windows.size() == 100);
   WindowConfig c;
-  c.seed = 5;
+  c.split.seed = 5;
   const auto a = split_windows(windows, c, 1), b = split_windows(windows, c, 1);
   CHECK(a.test == b.test);
   CHECK(a.test.size() == 20);
-  c.seed = 6;
+  c.split.seed = 6;
   CHECK(split_windows(windows, c, 1).test != a.test);
 }
 
@@ -145,8 +145,8 @@ TEST_CASE("labels: rel = wrap(yaw - wave_dir) as (cos, sin), sign by side", "[wi
   c.n = 5;
   c.features = nlohmann::json::array({"accel_x", "alt", "speed"});
   c.wave_dir_deg = nlohmann::json::array({90.0, 270.0});
-  c.split_method = "trajectory";
-  c.test_trajectories = {1};
+  c.split.method = "trajectory";
+  c.split.test_trajectories = {1};
   c.standardize = "per_split";
   const auto r = make_windows({starboard, port}, c);
   REQUIRE(r.train.count == 16);
@@ -176,7 +176,7 @@ TEST_CASE("window files round-trip through safetensors", "[window]") {
   c.n = 4;
   c.features = "body";
   c.wave_dir_deg = 290.0;
-  c.test_fraction = 0.25;
+  c.split.test_fraction = 0.25;
   // "body" needs columns this small log lacks: the error names the file and the column.
   try {
     make_windows({a}, c);
@@ -216,7 +216,7 @@ TEST_CASE("alt is causal: the deviation from the mean of the window's own input 
   c.n = 5;
   c.features = nlohmann::json::array({"alt"});
   c.wave_dir_deg = 0.0;
-  c.test_fraction = 0.0;
+  c.split.test_fraction = 0.0;
   const auto a = make_windows({write("a.csv", 0.0)}, c);
   const auto b = make_windows({write("b.csv", 50.0)}, c);  // later rows changed
   REQUIRE(a.train.count == 36);
@@ -248,7 +248,7 @@ TEST_CASE("window files carry the target row's position: lat/lon from a fix, els
   c.n = 5;
   c.features = nlohmann::json::array({"accel_x"});
   c.wave_dir_deg = 0.0;
-  c.test_fraction = 0.0;
+  c.split.test_fraction = 0.0;
   auto r = make_windows({no_fix}, c);
   REQUIRE(r.train.count == 16);
   CHECK(r.train.lat.empty());
@@ -357,7 +357,7 @@ TEST_CASE("window refuses a non-finite feature cell, naming file, line and colum
   WindowConfig c;
   c.n = 5;
   c.wave_dir_deg = 0.0;
-  c.test_fraction = 0.0;
+  c.split.test_fraction = 0.0;
   // Data row 5 is line 7 (the header is line 1); accel_x is the third column.
   c.features = nlohmann::json::array({"accel_x"});
   CHECK_THROWS_WITH(make_windows({path}, c), Catch::StartsWith(path + ":7:3: feature 'accel_x' is not a finite number"));

@@ -99,14 +99,14 @@ TEST_CASE("mean_std gives the mean and the sample standard deviation", "[compare
 }
 
 TEST_CASE("compare config shares the LSTM's hidden size and layers as the paper does", "[compare]") {
-  using wavedir::experiment::compare_config_from_json;
+  using wavedir::experiment::read_compare_config;
   const Json train = wavedir::params::with_defaults(wavedir::train::train_section(), Json::object());
   const Json given = {{"models", Json::array({{{"type", "lstm"}, {"hidden", 8}, {"layers", 2}},
                                               {{"type", "mlstm"}},
                                               {{"type", "transformer"}, {"d_model", 16}},
                                               {{"type", "mlstm"}, {"key", "mlstm_wide"}, {"hidden", 40}, {"lr", 0.01}},
                                               {{"type", "mlp"}}})}};
-  const auto c = compare_config_from_json(given, train);
+  const auto c = read_compare_config(given, train);
   REQUIRE(c.models.size() == 5);
   CHECK(c.models[1].model == Json({{"type", "mlstm"}, {"hidden", 8}, {"layers", 2}}));
   CHECK(c.models[2].model == Json({{"type", "transformer"}, {"d_model", 16}, {"layers", 2}}));
@@ -122,25 +122,25 @@ TEST_CASE("compare config shares the LSTM's hidden size and layers as the paper 
 
   Json no_share = given;
   no_share["share_lstm_hyperparameters"] = false;
-  CHECK(compare_config_from_json(no_share, train).models[1].model == Json({{"type", "mlstm"}}));
+  CHECK(read_compare_config(no_share, train).models[1].model == Json({{"type", "mlstm"}}));
 
   // Without an lstm entry the train section's model is the LSTM.
   Json train_h = train;
   train_h["model"]["hidden"] = 12;
-  const auto c2 = compare_config_from_json({{"models", Json::array({{{"type", "mlstm"}}})}}, train_h);
+  const auto c2 = read_compare_config({{"models", Json::array({{{"type", "mlstm"}}})}}, train_h);
   CHECK(c2.models[0].model["hidden"] == 12);
 }
 
 TEST_CASE("compare config errors name the problem", "[compare]") {
-  using wavedir::experiment::compare_config_from_json;
+  using wavedir::experiment::read_compare_config;
   const Json train = wavedir::params::with_defaults(wavedir::train::train_section(), Json::object());
-  CHECK_THROWS_WITH(compare_config_from_json({{"models", Json::array({{{"type", "lstn"}}})}}, train),
+  CHECK_THROWS_WITH(read_compare_config({{"models", Json::array({{{"type", "lstn"}}})}}, train),
                     Catch::Contains("did you mean \"lstm\""));
-  CHECK_THROWS_WITH(compare_config_from_json({{"models", Json::array({{{"type", "mlp"}}, {{"type", "mlp"}}})}}, train),
+  CHECK_THROWS_WITH(read_compare_config({{"models", Json::array({{{"type", "mlp"}}, {{"type", "mlp"}}})}}, train),
                     Catch::Contains("its own \"key\""));
-  CHECK_THROWS_WITH(compare_config_from_json({{"seeds", {1, 1}}}, train), Catch::Contains("distinct"));
-  CHECK_THROWS_WITH(compare_config_from_json({{"models", Json::array()}}, train), Catch::Contains("/compare/models"));
-  CHECK_THROWS_AS(compare_config_from_json({{"jobs", 0}}, train), wavedir::ConfigError);
+  CHECK_THROWS_WITH(read_compare_config({{"seeds", {1, 1}}}, train), Catch::Contains("distinct"));
+  CHECK_THROWS_WITH(read_compare_config({{"models", Json::array()}}, train), Catch::Contains("/compare/models"));
+  CHECK_THROWS_AS(read_compare_config({{"jobs", 0}}, train), wavedir::ConfigError);
 }
 
 TEST_CASE("a bad model hyperparameter is a config error before any work", "[compare]") {

@@ -22,7 +22,7 @@ std::vector<const wavedir::params::Section*> base() {
 
 std::string config_error(const Json& sweep) {
   try {
-    sweep_config_from_json(sweep, base());
+    read_sweep_config(sweep, base());
   } catch (const wavedir::ConfigError& e) {
     return e.what();
   }
@@ -34,7 +34,7 @@ std::string config_error(const Json& sweep) {
 TEST_CASE("the paper's grid is planned in Table II order: n slowest, lr fastest", "[sweep]") {
   const Json grid = {{"train.lr", {0.001, 0.0001}}, {"train.model.layers", {1, 5}}, {"window.n", {10, 20, 30}},
                      {"train.model.hidden", {10, 20, 100}}};
-  const auto c = sweep_config_from_json({{"grid", grid}}, base());
+  const auto c = read_sweep_config({{"grid", grid}}, base());
   REQUIRE(c.grid.size() == 4);
   CHECK(c.grid[0].key == "window.n");
   CHECK(c.grid[1].key == "train.model.hidden");
@@ -62,8 +62,8 @@ TEST_CASE("the paper's grid is planned in Table II order: n slowest, lr fastest"
 
 TEST_CASE("a random sample draws distinct configurations, the same for the same seed", "[sweep]") {
   const Json grid = {{"window.n", {10, 20, 30}}, {"train.lr", {0.001, 0.0001}}};
-  const auto a = sweep_points(sweep_config_from_json({{"grid", grid}, {"sample", {{"method", "random"}, {"trials", 4}, {"seed", 7}}}}, base()));
-  const auto b = sweep_points(sweep_config_from_json({{"grid", grid}, {"sample", {{"trials", 4}, {"seed", 7}}}}, base()));
+  const auto a = sweep_points(read_sweep_config({{"grid", grid}, {"sample", {{"method", "random"}, {"trials", 4}, {"seed", 7}}}}, base()));
+  const auto b = sweep_points(read_sweep_config({{"grid", grid}, {"sample", {{"trials", 4}, {"seed", 7}}}}, base()));
   REQUIRE(a.size() == 4);
   std::set<std::size_t> seen;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -73,7 +73,7 @@ TEST_CASE("a random sample draws distinct configurations, the same for the same 
     seen.insert(a[i].index);
   }
   CHECK(seen.size() == 4);
-  CHECK_THROWS_WITH(sweep_points(sweep_config_from_json({{"grid", grid}, {"sample", {{"trials", 7}}}}, base())),
+  CHECK_THROWS_WITH(sweep_points(read_sweep_config({{"grid", grid}, {"sample", {{"trials", 7}}}}, base())),
                     Catch::Contains("/sweep/sample/trials") && Catch::Contains("grid of 6"));
 }
 
@@ -140,7 +140,7 @@ TEST_CASE("a grid larger than sweep.max_points is refused before it is planned, 
   // Sampling draws from the whole grid, which must fit too.
   CHECK_THAT(config_error({{"grid", million}, {"sample", {{"trials", 5}}}}), Catch::Contains("more than sweep.max_points"));
   // Raised knowingly, it is planned (the same size check guards sweep_points).
-  const auto c = sweep_config_from_json({{"grid", million}, {"max_points", 1000000}, {"sample", {{"trials", 3}}}}, base());
+  const auto c = read_sweep_config({{"grid", million}, {"max_points", 1000000}, {"sample", {{"trials", 3}}}}, base());
   CHECK(c.max_points == 1000000);
   CHECK(sweep_points(c).size() == 3);
   // 1000^5 = 10^15 would wrap no 64-bit count, 1000^7 would: both are named, not wrapped.

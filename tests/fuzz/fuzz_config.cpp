@@ -42,8 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)wavedir::data::window_binder().read(config.at("window"));
     (void)wavedir::train::train_binder().read_checked(config.at("train"), "train config");
     (void)wavedir::metrics::eval_binder().read_checked(config.at("eval"), "eval config");
-    (void)wavedir::experiment::compare_config_from_json(config.at("compare"), config.at("train"));
-    (void)wavedir::experiment::sweep_config_from_json(config.at("sweep"), sections);
+    (void)wavedir::experiment::read_compare_config(config.at("compare"), config.at("train"));
+    (void)wavedir::experiment::read_sweep_config(config.at("sweep"), sections);
     (void)wavedir::spectral::spectral_binder().read(config.at("spectral"));
   });
 }

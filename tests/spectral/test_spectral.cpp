@@ -134,7 +134,7 @@ TEST_CASE("buoy and vessel: single seas from each quadrant and across 0/360 with
   }
   // The INS's heave (positive down) gives the same direction as the acceleration.
   auto c = config(Mode::Vessel);
-  c.vessel_heave = VesselHeave::Heave;
+  c.vessel.heave = VesselHeave::Heave;
   const auto sea = narrow_sea(0.2, 222.0, 1.0, 7);
   CHECK(angle_error(whole(test::kVesselColumns, test::vessel_rows(sea, 40.0, rate, duration), c).band.dir_from_deg, 222.0) < 2.0);
 }

@@ -81,7 +81,7 @@ class Cleaner {
       const int c = column_index(in_cols_, name);
       if (c >= 0) bounds_.push_back({c, range.first, range.second});
     }
-    for (const auto& name : config.spike_channels) {
+    for (const auto& name : config.spike.channels) {
       const int c = column_index(in_cols_, name);
       if (c >= 0) {
         spike_cols_.push_back(c);
@@ -102,7 +102,7 @@ class Cleaner {
     // Ring rows: the input row, then its spike flag.
     width_ = in_cols_.size() + kExtra;
     ring_ = std::make_unique<RowRing>(width_);
-    scratch_.resize(2 * static_cast<std::size_t>(config.spike_half_window) + 1);
+    scratch_.resize(2 * static_cast<std::size_t>(config.spike.half_window) + 1);
     neighbours_.resize(scratch_.size());
     out_row_.resize(out_header_.size());
     for (const auto& reason : clean_drop_reasons()) result_.dropped[reason] = 0;
@@ -223,8 +223,8 @@ class Cleaner {
 
   // Judges every row whose look-ahead is complete (or all remaining rows at the end).
   void judge_ready(bool at_end) {
-    const std::int64_t h = config_.spike_half_window;
-    const double half_w = 0.5 * config_.stationary_window_s;
+    const std::int64_t h = config_.spike.half_window;
+    const double half_w = 0.5 * config_.stationary.window_s;
     while (next_judge_ < ring_->end_seq()) {
       const std::int64_t newest = ring_->end_seq() - 1;
       if (!at_end && (newest - next_judge_ < h || time_of(newest) < time_of(next_judge_) + half_w)) break;
@@ -238,13 +238,13 @@ class Cleaner {
     double* row = ring_->at(seq);
     const double t = row[t_col_];
     // Spike test over the rows within h of this one.
-    const std::int64_t h = config_.spike_half_window;
+    const std::int64_t h = config_.spike.half_window;
     const std::int64_t lo = std::max(ring_->front_seq(), seq - h), hi = std::min(ring_->end_seq() - 1, seq + h);
     const std::size_t count = static_cast<std::size_t>(hi - lo + 1);
     if (count >= 3) {
       for (int c : spike_cols_) {
         for (std::int64_t s = lo; s <= hi; ++s) neighbours_[static_cast<std::size_t>(s - lo)] = ring_->at(s)[c];
-        if (is_spike(row[c], neighbours_.data(), count, config_.spike_threshold, config_.spike_min_scale,
+        if (is_spike(row[c], neighbours_.data(), count, config_.spike.threshold, config_.spike.min_scale,
                      scratch_.data())) {
           row[in_cols_.size() + kSpike] = 1.0;
           break;
@@ -253,7 +253,7 @@ class Cleaner {
     }
     // Centred moving average of the horizontal velocity VECTOR, maintained incrementally: the
     // orbital velocity of a drifting hull averages out of the vector, not out of its magnitude.
-    const double half_w = 0.5 * config_.stationary_window_s;
+    const double half_w = 0.5 * config_.stationary.window_s;
     while (avg_hi_ < ring_->end_seq() && time_of(avg_hi_) <= t + half_w) {
       vn_sum_ += ring_->at(avg_hi_)[vn_col_];
       ve_sum_ += ring_->at(avg_hi_)[ve_col_];
@@ -266,7 +266,7 @@ class Cleaner {
     }
     const double in_window = static_cast<double>(avg_hi_ - avg_lo_);
     const double mean_speed = std::hypot(vn_sum_ / in_window, ve_sum_ / in_window);
-    const bool slow = mean_speed < config_.stationary_speed;
+    const bool slow = mean_speed < config_.stationary.speed_mps;
     const bool gap = seq > 0 && prev_judged_t_ > -std::numeric_limits<double>::infinity() && t - prev_judged_t_ > config_.gap_s;
     prev_judged_t_ = t;
     if (gap) finish_run();
@@ -285,7 +285,7 @@ class Cleaner {
       return;
     }
     emit(seq);  // held back: the run may still turn out stationary
-    if (t - run_start_t_ >= config_.stationary_min_duration_s) {
+    if (t - run_start_t_ >= config_.stationary.min_duration_s) {
       run_stationary_ = true;
       // The run's rows are dropped: spikes among them were counted when emitted, the others
       // count as stationary; the output continues as if they had never been emitted.
@@ -352,7 +352,7 @@ class Cleaner {
   // Pops rows that no window (spike neighbours, speed average, current run) needs any more.
   void release_old() {
     // (A slow run's rows are not kept: they were emitted into pending_ when judged.)
-    const std::int64_t keep_from = std::min(next_judge_ - config_.spike_half_window, avg_lo_);
+    const std::int64_t keep_from = std::min(next_judge_ - config_.spike.half_window, avg_lo_);
     while (!ring_->empty() && ring_->front_seq() < keep_from) ring_->pop_front();
   }
 

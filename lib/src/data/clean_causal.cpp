@@ -36,11 +36,11 @@ CausalCleaner::CausalCleaner(const CleanConfig& config, const std::vector<std::s
     const int c = column_index(columns, name);
     if (c >= 0) bounds_.push_back({c, range.first, range.second});
   }
-  for (const auto& name : config_.spike_channels) {
+  for (const auto& name : config_.spike.channels) {
     const int c = column_index(columns, name);
     if (c >= 0) spike_cols_.push_back(c);
   }
-  const std::size_t h2 = 2 * static_cast<std::size_t>(config_.spike_half_window);  // the previous 2h rows
+  const std::size_t h2 = 2 * static_cast<std::size_t>(config_.spike.half_window);  // the previous 2h rows
   spike_ring_.assign(spike_cols_.size(), std::vector<double>(h2));
   neighbours_.resize(h2);
   scratch_.resize(h2);
@@ -85,8 +85,8 @@ bool CausalCleaner::spike_test(const double* row) {
       const double med = median_inplace(neighbours_.data(), spike_count_);
       for (std::size_t j = 0; j < spike_count_; ++j) scratch_[j] = std::abs(spike_ring_[k][j] - med);
       const double mad = median_inplace(scratch_.data(), spike_count_);
-      const double scale = std::max({1.4826 * mad, config_.spike_min_scale, hi - lo});
-      spike = std::abs(row[spike_cols_[k]] - med) > config_.spike_threshold * scale;
+      const double scale = std::max({1.4826 * mad, config_.spike.min_scale, hi - lo});
+      spike = std::abs(row[spike_cols_[k]] - med) > config_.spike.threshold * scale;
     }
   }
   // An isolated outlier is a spike; a second in a row is a new level (the reference lags a
@@ -110,20 +110,20 @@ bool CausalCleaner::stationary_test(const double* row, double t) {
   velocities_.push_back({t, row[vn_col_], row[ve_col_]});
   vn_sum_ += row[vn_col_];
   ve_sum_ += row[ve_col_];
-  while (velocities_.front().t <= t - config_.stationary_window_s) {
+  while (velocities_.front().t <= t - config_.stationary.window_s) {
     vn_sum_ -= velocities_.front().vn;
     ve_sum_ -= velocities_.front().ve;
     velocities_.pop_front();
   }
   const double m = static_cast<double>(velocities_.size());
-  const bool slow = std::hypot(vn_sum_ / m, ve_sum_ / m) < config_.stationary_speed;
+  const bool slow = std::hypot(vn_sum_ / m, ve_sum_ / m) < config_.stationary.speed_mps;
   if (!slow) {
     slow_since_ = std::numeric_limits<double>::quiet_NaN();
     stationary_ = false;
   } else if (std::isnan(slow_since_)) {
     slow_since_ = t;
   }
-  if (slow && !stationary_ && t - slow_since_ >= config_.stationary_min_duration_s) stationary_ = true;
+  if (slow && !stationary_ && t - slow_since_ >= config_.stationary.min_duration_s) stationary_ = true;
   return stationary_;
 }
 

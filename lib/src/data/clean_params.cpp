@@ -54,29 +54,29 @@ const params::SectionBinder<CleanConfig>& clean_binder() {
                         c.bounds[it.key()] = {it.value()[0].get<double>(), it.value()[1].get<double>()};
                   })
         .check(check_bounds);
-    b->add("spike.channels", "channels tested for isolated spikes", &CleanConfig::spike_channels).check(check_channels);
-    b->add("spike.half_window", "rows on each side of the tested row in the median/MAD test", &CleanConfig::spike_half_window)
+    b->add("spike.channels", "channels tested for isolated spikes", &CleanConfig::spike, &SpikeRule::channels).check(check_channels);
+    b->add("spike.half_window", "rows on each side of the tested row in the median/MAD test", &CleanConfig::spike, &SpikeRule::half_window)
         .range(1, 200);
     b->add("spike.threshold",
            "a value further than this many robust standard deviations (1.4826 MAD) from the local median is a spike",
-           &CleanConfig::spike_threshold)
+           &CleanConfig::spike, &SpikeRule::threshold)
         .range(1.0, 1e6);
     b->add("spike.min_scale", "floor of the robust scale in channel units, so a flat signal does not make noise a spike",
-           &CleanConfig::spike_min_scale)
+           &CleanConfig::spike, &SpikeRule::min_scale)
         .at_least(0.0);
     b->add("stationary.speed_mps",
            "speed (m/s) of the horizontal velocity averaged as a vector over stationary.window_s (the orbital motion "
            "cancels) below which the vehicle counts as stationary",
-           &CleanConfig::stationary_speed)
+           &CleanConfig::stationary, &StationaryRule::speed_mps)
         .at_least(0.0);
     b->add("stationary.window_s",
            "centred averaging window of the speed, s (orbital velocity makes the instantaneous speed oscillate)",
-           &CleanConfig::stationary_window_s)
+           &CleanConfig::stationary, &StationaryRule::window_s)
         .range(0.0, 600.0);
     b->add("stationary.min_duration_s",
            "a slow period is dropped (reason stationary) only when it lasts at least this long, s. Its rows wait for "
            "the decision in at most 4 MiB of memory, the rest in a temporary file beside the output",
-           &CleanConfig::stationary_min_duration_s)
+           &CleanConfig::stationary, &StationaryRule::min_duration_s)
         .at_least(0.0);
     b->add("gap_s", "a time step larger than this, s, starts a new piece", &CleanConfig::gap_s).at_least(0.0);
     b->add("min_kept_share",

@@ -105,16 +105,16 @@ Split split_by_groups(const std::vector<WindowRef>& windows, const std::vector<s
 
 Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& config, int trajectories) {
   Split s;
-  const double f = config.test_fraction;
-  if (config.split_method == "random") {
+  const double f = config.split.test_fraction;
+  if (config.split.method == "random") {
     std::vector<std::size_t> order(windows.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    Rng rng(config.seed);
+    Rng rng(config.split.seed);
     rng.shuffle(order);
     const auto n_test = static_cast<std::size_t>(std::llround(f * static_cast<double>(windows.size())));
     s.test.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_test));
     s.train.assign(order.begin() + static_cast<std::ptrdiff_t>(n_test), order.end());
-  } else if (config.split_method == "block") {
+  } else if (config.split.method == "block") {
     // Per transect: the last share of its windows is test; training windows must end before the
     // first test window starts, so the n-1 windows in between are dropped (no shared rows).
     std::map<std::pair<std::int32_t, std::int32_t>, std::vector<std::size_t>> groups;
@@ -136,16 +136,16 @@ Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& c
         }
       }
     }
-  } else if (config.split_method == "transect") {
+  } else if (config.split.method == "transect") {
     std::vector<std::int64_t> group(windows.size());
     for (std::size_t i = 0; i < windows.size(); ++i)
       group[i] = (static_cast<std::int64_t>(windows[i].trajectory) << 32) + windows[i].transect;
-    s = split_by_groups(windows, group, f, config.seed, {}, "transect");
-  } else if (config.split_method == "trajectory") {
+    s = split_by_groups(windows, group, f, config.split.seed, {}, "transect");
+  } else if (config.split.method == "trajectory") {
     if (trajectories < 2 && f > 0.0)
       throw ConfigError("/window/split/method: \"trajectory\" holds out whole input files and needs at least two inputs");
     std::set<std::int64_t> forced;
-    for (int t : config.test_trajectories) {
+    for (int t : config.split.test_trajectories) {
       if (t >= trajectories)
         throw ConfigError("/window/split/test_trajectories: input " + std::to_string(t) + " does not exist (" +
                           std::to_string(trajectories) + " inputs)");
@@ -155,9 +155,9 @@ Split split_windows(const std::vector<WindowRef>& windows, const WindowConfig& c
       throw ConfigError("/window/split/test_trajectories: every input is held out; none is left for training");
     std::vector<std::int64_t> group(windows.size());
     for (std::size_t i = 0; i < windows.size(); ++i) group[i] = windows[i].trajectory;
-    s = split_by_groups(windows, group, f, config.seed, forced, "input file");
+    s = split_by_groups(windows, group, f, config.split.seed, forced, "input file");
   } else {
-    throw ConfigError("/window/split/method: unknown method \"" + config.split_method + "\"");
+    throw ConfigError("/window/split/method: unknown method \"" + config.split.method + "\"");
   }
   std::sort(s.train.begin(), s.train.end());
   std::sort(s.test.begin(), s.test.end());

@@ -362,9 +362,9 @@ WindowResult make_windows(const std::vector<std::string>& inputs, const WindowCo
 
   nlohmann::json provenance = nlohmann::json::array();
   for (const auto& log : logs) provenance.push_back({{"path", log.path}, {"rows", log.rows()}});
-  nlohmann::json info = {{"split", {{"method", config.split_method},
-                                    {"test_fraction", config.test_fraction},
-                                    {"seed", config.seed}}},
+  nlohmann::json info = {{"split", {{"method", config.split.method},
+                                    {"test_fraction", config.split.test_fraction},
+                                    {"seed", config.split.seed}}},
                          {"standardize", config.standardize},
                          {"feature_definition_version", kFeatureDefinitionVersion},
                          {"features_carry_heading", carries_heading},

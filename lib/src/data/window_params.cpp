@@ -61,13 +61,13 @@ const params::SectionBinder<WindowConfig>& window_binder() {
     b->add("split.method",
            "random windows (the paper's 80/20, leaks between overlapping windows), block (tail of every transect, "
            "n-row gap), transect (whole transects) or trajectory (whole input files)",
-           &WindowConfig::split_method)
+           &WindowConfig::split, &SplitConfig::method)
         .choices({"random", "block", "transect", "trajectory"});
-    b->add("split.test_fraction", "share of windows held out for testing", &WindowConfig::test_fraction).range(0.0, 0.95);
-    b->add("split.seed", "seed of the split's random choices", &WindowConfig::seed).at_least(0);
+    b->add("split.test_fraction", "share of windows held out for testing", &WindowConfig::split, &SplitConfig::test_fraction).range(0.0, 0.95);
+    b->add("split.seed", "seed of the split's random choices", &WindowConfig::split, &SplitConfig::seed).at_least(0);
     b->add("split.test_trajectories",
            "trajectory split: the inputs (0-based) to hold out; null: drawn with split.seed",
-           &WindowConfig::test_trajectories)
+           &WindowConfig::split, &SplitConfig::test_trajectories)
         .check(check_trajectories)
         .null_means(std::vector<int>{});
     b->add("rate_hz", "nominal rate of the logs; null: the median time step", &WindowConfig::rate_hz)

@@ -125,7 +125,7 @@ CompareRun run_compare(const std::string& data_dir, const Json& config, const st
   CompareRun out;
   const Json train_json = params::with_defaults(train::train_section(), config.value("train", Json::object()));
   const Json eval_json = params::with_defaults(metrics::eval_section(), config.value("eval", Json::object()));
-  const auto cc = compare_config_from_json(config.value("compare", Json::object()), train_json);
+  const auto cc = read_compare_config(config.value("compare", Json::object()), train_json);
   const auto eval_config = metrics::eval_binder().read_checked(eval_json, "eval config");
   const auto d = load_window_folder(data_dir);
   const std::string features = feature_set_name(d.train.feature_names);

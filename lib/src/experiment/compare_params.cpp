@@ -138,7 +138,7 @@ const params::SectionBinder<CompareConfig>& compare_binder() {
 
 const params::Section& compare_section() { return compare_binder().section(); }
 
-CompareConfig compare_config_from_json(const nlohmann::json& given, const nlohmann::json& train_json) {
+CompareConfig read_compare_config(const nlohmann::json& given, const nlohmann::json& train_json) {
   CompareConfig c = compare_binder().read_checked(given, "compare config");
   if (!c.share_lstm_hyperparameters) return c;
   // The LSTM's values of the names other types share from it (the registry's shared_from_lstm):

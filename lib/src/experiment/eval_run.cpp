@@ -137,9 +137,9 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
   } else {
     win.standardize = "per_split";
   }
-  win.split_method = "random";
-  win.test_fraction = 0.0;
-  win.test_trajectories.clear();
+  win.split.method = "random";
+  win.split.test_fraction = 0.0;
+  win.split.test_trajectories.clear();
   win.rate_hz = 0.0;
 
   ScratchDir scratch;

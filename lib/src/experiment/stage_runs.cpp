@@ -116,7 +116,7 @@ StageRun run_window_command(const nlohmann::json& config, const std::vector<std:
   report.set_config(config);
   for (std::size_t k = 0; k < inputs.size(); ++k)
     report.add_input(inputs[k], result.report["sources"][k]["rows"].get<std::int64_t>());
-  report.set_seed(window_config.seed);
+  report.set_seed(window_config.split.seed);
   // The stage's timings go with the other timings, not among its results.
   report.timings() = result.report.value("timings", nlohmann::json::object());
   nlohmann::json stage = result.report;

@@ -165,7 +165,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   if (from_logs == data.inputs.empty()) throw ConfigError("sweep: give either a window folder (--data) or segmented logs (--input)");
   std::vector<const params::Section*> base = {&train::train_section(), &metrics::eval_section()};
   if (from_logs) base.insert(base.begin(), &data::window_section());
-  const auto sc = sweep_config_from_json(config.value("sweep", Json::object()), {&data::window_section(),
+  const auto sc = read_sweep_config(config.value("sweep", Json::object()), {&data::window_section(),
                                                                                    &train::train_section(),
                                                                                    &metrics::eval_section()});
   for (const auto& axis : sc.grid)

@@ -115,7 +115,7 @@ const params::SectionBinder<SweepConfig>& sweep_binder() {
         "sweep",
         "A hyperparameter grid (the paper's Table II): every configuration of `grid` trained once per seed from the "
         "window, train and eval sections, in parallel, resumable and shardable trials");
-    // The grid's axes as given; sweep_config_from_json checks each key and value against the
+    // The grid's axes as given; read_sweep_config checks each key and value against the
     // sections a trial starts from and puts them in plan order.
     b->add_custom("grid",
                   "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a "
@@ -172,7 +172,7 @@ std::pair<int, int> parse_shard(const std::string& text) {
   throw ConfigError("sweep.shard: \"" + text + "\": expected K/N with 1 <= K <= N (\"2/4\")");
 }
 
-SweepConfig sweep_config_from_json(const Json& given, const std::vector<const params::Section*>& base_sections) {
+SweepConfig read_sweep_config(const Json& given, const std::vector<const params::Section*>& base_sections) {
   SweepConfig c = sweep_binder().read_checked(given, "sweep config");
   std::vector<std::string> errors;
   if (c.grid.empty()) errors.push_back("/sweep/grid: empty; give the keys to vary ({\"train.lr\": [0.001, 0.0001]})");

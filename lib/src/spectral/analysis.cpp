@@ -65,7 +65,7 @@ void check_vessel(Estimate& e, const std::vector<SegmentMotion>& motions, const 
     const double rel = relative_direction(m.yaw, from);
     rel_c += std::cos(rel);
     rel_s += std::sin(rel);
-    const DopplerCheck check = doppler_check(fe_peak, a, low_hz, high_hz, config.doppler_factor);
+    const DopplerCheck check = doppler_check(fe_peak, a, low_hz, high_hz, config.vessel.doppler_factor);
     if (!check.hazards.empty()) ++e.segments_flagged;
     for (const auto& h : check.hazards)
       if (std::find(hazards.begin(), hazards.end(), h) == hazards.end()) hazards.push_back(h);
@@ -162,7 +162,7 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
     throw DataError(message);
   }
   CrossSpectra spectra = welch.result();
-  if (record.mode == Mode::Vessel && config.vessel_heave == VesselHeave::Accel) {
+  if (record.mode == Mode::Vessel && config.vessel.heave == VesselHeave::Accel) {
     // The acceleration is w_e^2 times the elevation, at the encounter frequency the hull feels.
     std::vector<double> gain;
     for (double f : spectra.freq_hz) gain.push_back(1.0 / std::pow(2.0 * kPi * f, 2));
@@ -177,13 +177,13 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
   // The separate peaks; the headline is the band of the one that holds the most energy among
   // those coherent enough to carry a direction (docs/spectral.md "Several peaks"), never
   // the highest peak alone, nor an average of swell and wind sea.
-  const auto peaks = peak_bands(spectra, low, high, config.bands_min_fraction);
+  const auto peaks = peak_bands(spectra, low, high, config.bands.min_fraction);
   std::vector<BandEstimate> peak_estimates;
   for (const auto& p : peaks) peak_estimates.push_back(estimate_band(spectra, p.low_hz, p.high_hz));
   std::size_t lead = 0;
   bool coherent = false;
   for (std::size_t i = 0; i < peaks.size(); ++i) {
-    const bool ok = peak_estimates[i].confidence >= config.bands_min_confidence;
+    const bool ok = peak_estimates[i].confidence >= config.bands.min_confidence;
     if ((ok && !coherent) || (ok == coherent && peaks[i].energy_fraction > peaks[lead].energy_fraction)) lead = i;
     coherent = coherent || ok;
   }
@@ -206,7 +206,7 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
                            std::to_string(high) + " Hz): the sea's peak may be higher; raise spectral.max_hz");
     }
   }
-  if (e.band.confidence < config.bands_min_confidence) e.flags.push_back("low_confidence");
+  if (e.band.confidence < config.bands.min_confidence) e.flags.push_back("low_confidence");
   e.hs_total_m = estimate_band(spectra, low, high).hs_m;
   e.tp_s = e.band.tp_s;
   if (peaks.size() > 1) {

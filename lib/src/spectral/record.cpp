@@ -93,7 +93,7 @@ Record build_record(const std::vector<std::string>& columns, const std::vector<s
     }
   } else {
     const std::string why = "vessel mode reads the vertical motion, pitch, roll, yaw and the velocity";
-    const bool accel = config.vessel_heave == VesselHeave::Accel;
+    const bool accel = config.vessel.heave == VesselHeave::Accel;
     const int z = require(columns, accel ? "heave_accel" : "heave_motion", source, why);
     const int pitch = require(columns, "pitch", source, why), roll = require(columns, "roll", source, why),
               yaw = require(columns, "yaw", source, why), vn = require(columns, "north_vel", source, why),

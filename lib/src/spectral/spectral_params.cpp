@@ -89,22 +89,22 @@ const params::SectionBinder<SpectralConfig>& spectral_binder() {
         .null_means(0.0);
     b->add("bands.min_fraction",
            "a separate spectral peak is reported as its own band when it holds at least this share of the energy",
-           &SpectralConfig::bands_min_fraction)
+           &SpectralConfig::bands, &BandRules::min_fraction)
         .range(0.0, 1.0);
     b->add("bands.min_confidence",
            "the headline is the band of the most energetic peak whose confidence (energy-weighted coherence of the "
            "vertical with the horizontal channels) reaches this; a headline below it is flagged `low_confidence`",
-           &SpectralConfig::bands_min_confidence)
+           &SpectralConfig::bands, &BandRules::min_confidence)
         .range(0.0, 1.0);
     b->add_choice<VesselHeave>(
         "vessel.heave",
         "vessel mode's vertical channel: heave_accel (no phase lead from the INS's heave filter) or heave_motion",
-        {{"accel", VesselHeave::Accel}, {"heave", VesselHeave::Heave}}, &SpectralConfig::vessel_heave);
+        {{"accel", VesselHeave::Accel}, {"heave", VesselHeave::Heave}}, &SpectralConfig::vessel, &VesselRules::heave);
     b->add("vessel.doppler_factor",
            "F: in following seas a segment is flagged `doppler_fold` when the wave frequency g / (4 pi U cos mu), above "
            "which encounter frequencies are ambiguous, lies below F x the peak's wave frequency f_p, and `doppler_hidden` "
            "when f_p / sqrt(F) is seen below min_hz (docs/spectral.md \"Flags\")",
-           &SpectralConfig::doppler_factor)
+           &SpectralConfig::vessel, &VesselRules::doppler_factor)
         .at_least(0.0);
     b->add_choice<Method>(
         "method",

@@ -199,7 +199,7 @@ struct Predictor::Impl {
     if (step.verdict == data::CleanVerdict::Stationary) {
       reset(ResetReason::Stationary, t,
             "stationary from " + at(cleaner->slow_since()) + " (mean speed below " +
-                std::to_string(spec.clean.stationary_speed) + " m/s); window restarted",
+                std::to_string(spec.clean.stationary.speed_mps) + " m/s); window restarted",
             true);
       return nullptr;
     }

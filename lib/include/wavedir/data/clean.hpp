@@ -16,6 +16,23 @@
 
 namespace wavedir::data {
 
+// clean.spike.*: the median/MAD test of isolated spikes.
+struct SpikeRule {
+  std::vector<std::string> channels = {"accel_x", "accel_y", "accel_z", "gyro_x", "gyro_y",
+                                       "gyro_z",  "mag_x",   "mag_y",   "mag_z"};
+  int half_window = 5;      // rows on each side of the tested row
+  double threshold = 8.0;   // in robust standard deviations (1.4826 MAD)
+  double min_scale = 1e-3;  // floor of the robust scale (channel units)
+};
+
+// clean.stationary.*: when the vehicle counts as at rest.
+struct StationaryRule {
+  double speed_mps = 0.2;       // of the window-averaged horizontal velocity vector
+  double window_s = 3.0;        // centred averaging window
+  double min_duration_s = 5.0;  // a slow run shorter than this is kept
+};
+
+// Field names are the section's key paths (clean.spike.threshold is spike.threshold).
 struct CleanConfig {
   // Physical bounds per canonical column: rows with a value outside [lo, hi] are dropped. The
   // defaults are the sensor ranges of an SBG Ellipse (accelerometer +-16 g, gyroscope
@@ -29,15 +46,8 @@ struct CleanConfig {
       {"w_quat", {-1.001, 1.001}},    {"x_quat", {-1.001, 1.001}},    {"y_quat", {-1.001, 1.001}},
       {"z_quat", {-1.001, 1.001}},    {"heave_period", {0.0, 100.0}}, {"heave_motion", {-50.0, 50.0}},
       {"heave_accel", {-160.0, 160.0}}};
-  // Channels of the median/MAD spike test.
-  std::vector<std::string> spike_channels = {"accel_x", "accel_y", "accel_z", "gyro_x", "gyro_y",
-                                             "gyro_z",  "mag_x",   "mag_y",   "mag_z"};
-  int spike_half_window = 5;                // rows on each side of the tested row
-  double spike_threshold = 8.0;             // in robust standard deviations (1.4826 MAD)
-  double spike_min_scale = 1e-3;            // floor of the robust scale (channel units)
-  double stationary_speed = 0.2;            // m/s, of the window-averaged horizontal velocity vector
-  double stationary_window_s = 3.0;         // centred averaging window
-  double stationary_min_duration_s = 5.0;   // a slow run shorter than this is kept
+  SpikeRule spike;
+  StationaryRule stationary;
   double gap_s = 0.5;                       // a larger time step starts a new piece
   double min_kept_share = 0.05;             // keeping less of the input rows (or none) is an error
 };

@@ -14,16 +14,22 @@
 
 namespace wavedir::data {
 
+// window.split.*: which windows are held out for testing.
+struct SplitConfig {
+  std::string method = "random";       // random, block, transect, trajectory
+  double test_fraction = 0.2;
+  std::uint64_t seed = 0;
+  std::vector<int> test_trajectories;  // explicit held-out inputs for the trajectory split
+};
+
+// Field names are the section's key paths (window.split.method is split.method).
 struct WindowConfig {
   int n = 10;                          // rows per window: n - 1 inputs, the n-th row is the target
   int stride = 1;
   nlohmann::json features = "paper";   // "paper", "body" or a list of names
   nlohmann::json wave_dir_deg = "column";  // a number, one number per input, or "column"
   std::string standardize = "train";   // "train" or "per_split"
-  std::string split_method = "random"; // random, block, transect, trajectory
-  double test_fraction = 0.2;
-  std::uint64_t seed = 0;
-  std::vector<int> test_trajectories;  // explicit held-out inputs for the trajectory split
+  SplitConfig split;
   double rate_hz = 0.0;                // 0: the median time step of the inputs
   double gap_factor = 1.5;             // a step longer than gap_factor / rate_hz is a gap
   // Set by eval on new logs (not a config parameter): standardize with a checkpoint's

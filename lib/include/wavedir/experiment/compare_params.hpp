@@ -37,7 +37,7 @@ struct CompareConfig {
 };
 
 // The `compare` section's declarations, bound to CompareConfig (core/param_binder.hpp): the
-// models as given; compare_config_from_json then applies the LSTM's shared values.
+// models as given; read_compare_config then applies the LSTM's shared values.
 const params::SectionBinder<CompareConfig>& compare_binder();
 const params::Section& compare_section();
 
@@ -49,7 +49,7 @@ const std::vector<std::string>& compare_model_reserved_keys();
 // LSTM's shared values when `models` has no lstm entry). ConfigError naming the key for a value
 // that does not validate. Whether a model type is available and its hyperparameters are valid
 // is checked when the trials are planned (run_compare), before any training.
-CompareConfig compare_config_from_json(const nlohmann::json& compare_section_json, const nlohmann::json& train_section_json);
+CompareConfig read_compare_config(const nlohmann::json& compare_section_json, const nlohmann::json& train_section_json);
 
 // The default row name of a model type: "LSTM (proposed)", "mLSTM", "Transformer", "MLP", "CNN",
 // "ResNet-18".

@@ -37,7 +37,7 @@ struct SweepConfig {
 };
 
 // The `sweep` section's declarations, bound to SweepConfig (core/param_binder.hpp): the grid
-// as given; sweep_config_from_json checks it against the sections a trial starts from.
+// as given; read_sweep_config checks it against the sections a trial starts from.
 const params::SectionBinder<SweepConfig>& sweep_binder();
 const params::Section& sweep_section();
 
@@ -50,7 +50,7 @@ std::pair<int, int> parse_shard(const std::string& text);
 // keys the sweep sets itself (train.seed: sweep.seeds; train.threads: one per trial) are
 // refused, and so is a grid of more than sweep.max_points configurations (named with its size,
 // even one beyond any integer). ConfigError listing every problem.
-SweepConfig sweep_config_from_json(const nlohmann::json& sweep_section_json,
+SweepConfig read_sweep_config(const nlohmann::json& sweep_section_json,
                                    const std::vector<const params::Section*>& base_sections);
 
 // One configuration of the grid: its index in the full grid (plan order) and the varied keys'

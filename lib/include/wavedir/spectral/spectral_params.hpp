@@ -13,6 +13,20 @@ namespace wavedir::spectral {
 enum class Mode { Buoy, Vessel };
 enum class VesselHeave { Accel, Heave };
 
+// spectral.bands.*: which peaks are bands of their own, and which may lead.
+struct BandRules {
+  double min_fraction = 0.1;
+  double min_confidence = 0.25;
+};
+
+// spectral.vessel.*: vessel mode's vertical channel and Doppler hazard factor.
+struct VesselRules {
+  VesselHeave heave = VesselHeave::Accel;
+  double doppler_factor = 2.0;
+};
+
+// Field names are the section's key paths where a key sets one member (spectral.vessel.heave
+// is vessel.heave); band_hz and reference_dir_deg set two each.
 struct SpectralConfig {
   Mode mode = Mode::Buoy;
   double segment_s = 0.0;    // resolved: the per-mode default when the key is null (0)
@@ -23,10 +37,8 @@ struct SpectralConfig {
   double min_hz = 0.04;      // resolved: the per-mode default when the key is null
   double max_hz = 0.0;       // 0: per mode (Nyquist for a buoy, 0.6 Hz for a vessel)
   double max_gap_s = 0.0;    // 0 (the key null): relative to the record's rate, resolved_max_gap_s
-  double bands_min_fraction = 0.1;
-  double bands_min_confidence = 0.25;
-  VesselHeave vessel_heave = VesselHeave::Accel;
-  double doppler_factor = 2.0;
+  BandRules bands;
+  VesselRules vessel;
   bool has_reference = false;
   double reference_dir_deg = 0.0;
   Method method = Method::Moments;  // of the directional spectrum (--spectrum) and its systems' directions
