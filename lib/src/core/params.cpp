@@ -219,6 +219,19 @@ std::string format_key_problems(const std::string& section, const std::vector<Ke
   return out;
 }
 
+std::optional<std::string> check_seed_list(const Json& value) {
+  bool ok = value.is_array() && !value.empty();
+  std::vector<long long> seen;
+  for (std::size_t i = 0; ok && i < value.size(); ++i) {
+    const Json& e = value[i];
+    ok = e.is_number_integer() && e.get<long long>() >= 0 &&
+         std::find(seen.begin(), seen.end(), e.get<long long>()) == seen.end();
+    if (ok) seen.push_back(e.get<long long>());
+  }
+  if (!ok) return "must be a non-empty list of distinct integers >= 0";
+  return std::nullopt;
+}
+
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
   return closest_name(word, candidates);
 }

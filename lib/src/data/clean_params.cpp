@@ -38,55 +38,59 @@ std::optional<std::string> check_channels(const Json& v) {
 }  // namespace
 
 const params::SectionBinder<CleanConfig>& clean_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<CleanConfig>(
-        "clean", "removes non-finite values, out-of-range values, spikes, time reversals and stationary periods");
-    // The bounds object merges over the defaults (a column given replaces its bound, null
-    // removes it), so it is read entry by entry.
-    b->add_custom("bounds",
-                  "physical bounds {column: [min, max]}; rows outside are dropped (reason out_of_bounds). Entries "
-                  "given replace the defaults for those columns; null removes a bound",
-                  Type::Json, Json(CleanConfig{}.bounds),
-                  [](CleanConfig& c, const Json& j) {
-                    c.bounds.clear();
-                    for (auto it = j.begin(); it != j.end(); ++it)
-                      if (!it.value().is_null())
-                        c.bounds[it.key()] = {it.value()[0].get<double>(), it.value()[1].get<double>()};
-                  })
-        .check(check_bounds);
-    b->add("spike.channels", "channels tested for isolated spikes", &CleanConfig::spike, &SpikeRule::channels).check(check_channels);
-    b->add("spike.half_window", "rows on each side of the tested row in the median/MAD test", &CleanConfig::spike, &SpikeRule::half_window)
-        .range(1, 200);
-    b->add("spike.threshold",
-           "a value further than this many robust standard deviations (1.4826 MAD) from the local median is a spike",
-           &CleanConfig::spike, &SpikeRule::threshold)
-        .range(1.0, 1e6);
-    b->add("spike.min_scale", "floor of the robust scale in channel units, so a flat signal does not make noise a spike",
-           &CleanConfig::spike, &SpikeRule::min_scale)
-        .at_least(0.0);
-    b->add("stationary.speed_mps",
-           "speed (m/s) of the horizontal velocity averaged as a vector over stationary.window_s (the orbital motion "
-           "cancels) below which the vehicle counts as stationary",
-           &CleanConfig::stationary, &StationaryRule::speed_mps)
-        .at_least(0.0);
-    b->add("stationary.window_s",
-           "centred averaging window of the speed, s (orbital velocity makes the instantaneous speed oscillate)",
-           &CleanConfig::stationary, &StationaryRule::window_s)
-        .range(0.0, 600.0);
-    b->add("stationary.min_duration_s",
-           "a slow period is dropped (reason stationary) only when it lasts at least this long, s. Its rows wait for "
-           "the decision in at most 4 MiB of memory, the rest in a temporary file beside the output",
-           &CleanConfig::stationary, &StationaryRule::min_duration_s)
-        .at_least(0.0);
-    b->add("gap_s", "a time step larger than this, s, starts a new piece", &CleanConfig::gap_s).at_least(0.0);
-    b->add("min_kept_share",
-           "clean fails (exit 1, naming the rule that dropped the most rows) when it keeps less than this share of "
-           "the input rows, and always when it keeps none; 0: only when it keeps none",
-           &CleanConfig::min_kept_share)
-        .range(0.0, 1.0);
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<CleanConfig>(
+      "clean", "removes non-finite values, out-of-range values, spikes, time reversals and stationary periods",
+      [](params::SectionBinder<CleanConfig>& b) {
+        // The bounds object merges over the defaults (a column given replaces its bound, null
+        // removes it), so it is read entry by entry.
+        b.add_custom("bounds",
+                     "physical bounds {column: [min, max]}; rows outside are dropped (reason out_of_bounds). Entries "
+                     "given replace the defaults for those columns; null removes a bound",
+                     Type::Json, Json(CleanConfig{}.bounds),
+                     [](CleanConfig& c, const Json& j) {
+                       c.bounds.clear();
+                       for (auto it = j.begin(); it != j.end(); ++it)
+                         if (!it.value().is_null())
+                           c.bounds[it.key()] = {it.value()[0].get<double>(), it.value()[1].get<double>()};
+                     })
+            .check(check_bounds);
+        b.add("spike.channels", "channels tested for isolated spikes", &CleanConfig::spike, &SpikeRule::channels)
+            .check(check_channels);
+        b.add("spike.half_window", "rows on each side of the tested row in the median/MAD test", &CleanConfig::spike,
+              &SpikeRule::half_window)
+            .range(1, 200);
+        b.add("spike.threshold",
+              "a value further than this many robust standard deviations (1.4826 MAD) from the local median is a spike",
+              &CleanConfig::spike, &SpikeRule::threshold)
+            .range(1.0, 1e6);
+        b.add("spike.min_scale",
+              "floor of the robust scale in channel units, so a flat signal does not make noise a spike",
+              &CleanConfig::spike, &SpikeRule::min_scale)
+            .at_least(0.0);
+        b.add(
+             "stationary.speed_mps",
+             "speed (m/s) of the horizontal velocity averaged as a vector over stationary.window_s (the orbital motion "
+             "cancels) below which the vehicle counts as stationary",
+             &CleanConfig::stationary, &StationaryRule::speed_mps)
+            .at_least(0.0);
+        b.add("stationary.window_s",
+              "centred averaging window of the speed, s (orbital velocity makes the instantaneous speed oscillate)",
+              &CleanConfig::stationary, &StationaryRule::window_s)
+            .range(0.0, 600.0);
+        b.add(
+             "stationary.min_duration_s",
+             "a slow period is dropped (reason stationary) only when it lasts at least this long, s. Its rows wait for "
+             "the decision in at most 4 MiB of memory, the rest in a temporary file beside the output",
+             &CleanConfig::stationary, &StationaryRule::min_duration_s)
+            .at_least(0.0);
+        b.add("gap_s", "a time step larger than this, s, starts a new piece", &CleanConfig::gap_s).at_least(0.0);
+        b.add("min_kept_share",
+              "clean fails (exit 1, naming the rule that dropped the most rows) when it keeps less than this share of "
+              "the input rows, and always when it keeps none; 0: only when it keeps none",
+              &CleanConfig::min_kept_share)
+            .range(0.0, 1.0);
+      });
+  return binder;
 }
 
 const params::Section& clean_section() { return clean_binder().section(); }

@@ -18,18 +18,20 @@ using params::Json;
 using params::Type;
 
 const params::SectionBinder<SegmentConfig>& segment_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<SegmentConfig>("segment", "finds transects: straight runs at a steady heading and speed");
-    b->add("speed_mps", "a transect moves faster than this, m/s (trailing average)", &SegmentConfig::speed_mps).at_least(0.0);
-    b->add("speed_window_s", "trailing averaging window of the speed, s", &SegmentConfig::speed_window_s).range(0.0, 600.0);
-    b->add("heading_tolerance_deg", "the yaw stays within this of the circular mean of the run so far, deg",
-           &SegmentConfig::heading_tolerance_deg)
-        .range(0.0, 180.0);
-    b->add("min_duration_s", "shorter runs are not transects, s", &SegmentConfig::min_duration_s).at_least(0.0);
-    b->add("gap_s", "a larger time step ends a transect, s", &SegmentConfig::gap_s).at_least(0.0);
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<SegmentConfig>(
+      "segment", "finds transects: straight runs at a steady heading and speed",
+      [](params::SectionBinder<SegmentConfig>& b) {
+        b.add("speed_mps", "a transect moves faster than this, m/s (trailing average)", &SegmentConfig::speed_mps)
+            .at_least(0.0);
+        b.add("speed_window_s", "trailing averaging window of the speed, s", &SegmentConfig::speed_window_s)
+            .range(0.0, 600.0);
+        b.add("heading_tolerance_deg", "the yaw stays within this of the circular mean of the run so far, deg",
+              &SegmentConfig::heading_tolerance_deg)
+            .range(0.0, 180.0);
+        b.add("min_duration_s", "shorter runs are not transects, s", &SegmentConfig::min_duration_s).at_least(0.0);
+        b.add("gap_s", "a larger time step ends a transect, s", &SegmentConfig::gap_s).at_least(0.0);
+      });
+  return binder;
 }
 
 const params::Section& segment_section() { return segment_binder().section(); }

@@ -37,46 +37,52 @@ std::optional<std::string> check_trajectories(const Json& v) {
 }  // namespace
 
 const params::SectionBinder<WindowConfig>& window_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<WindowConfig>(
-        "window", "cuts segmented logs into windows, labels them, splits and standardizes");
-    b->add("n", "rows per window: the first n-1 are the model's input, the n-th row's relative direction is the target",
-           &WindowConfig::n)
-        .range(2, 100000);
-    b->add("stride", "rows between the starts of consecutive windows", &WindowConfig::stride).at_least(1);
-    b->add("features",
-           "\"paper\" (Table I, 26 features), \"body\" (heading-free: no yaw, magnetometer, quaternion or north/east "
-           "velocity; adds speed) or a list of names",
-           &WindowConfig::features)
-        .check(check_features_param);
-    b->add("wave_dir_deg",
-           "direction the waves come from, deg: one number, one per input, or \"column\" for the wave_dir_deg column",
-           &WindowConfig::wave_dir_deg)
-        .check(check_wave_dir);
-    b->add("standardize",
-           "\"train\": statistics of the training windows applied to both splits; \"per_split\": each split with its "
-           "own (the paper's wording)",
-           &WindowConfig::standardize)
-        .choices({"train", "per_split"});
-    b->add("split.method",
-           "random windows (the paper's 80/20, leaks between overlapping windows), block (tail of every transect, "
-           "n-row gap), transect (whole transects) or trajectory (whole input files)",
-           &WindowConfig::split, &SplitConfig::method)
-        .choices({"random", "block", "transect", "trajectory"});
-    b->add("split.test_fraction", "share of windows held out for testing", &WindowConfig::split, &SplitConfig::test_fraction).range(0.0, 0.95);
-    b->add("split.seed", "seed of the split's random choices", &WindowConfig::split, &SplitConfig::seed).at_least(0);
-    b->add("split.test_trajectories",
-           "trajectory split: the inputs (0-based) to hold out; null: drawn with split.seed",
-           &WindowConfig::split, &SplitConfig::test_trajectories)
-        .check(check_trajectories)
-        .null_means(std::vector<int>{});
-    b->add("rate_hz", "nominal rate of the logs; null: the median time step", &WindowConfig::rate_hz)
-        .at_least(0.001)
-        .null_means(0.0);
-    b->add("gap_factor", "a time step longer than gap_factor / rate_hz is a gap", &WindowConfig::gap_factor).at_least(1.0);
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<WindowConfig>(
+      "window", "cuts segmented logs into windows, labels them, splits and standardizes",
+      [](params::SectionBinder<WindowConfig>& b) {
+        b.add("n",
+              "rows per window: the first n-1 are the model's input, the n-th row's relative direction is the target",
+              &WindowConfig::n)
+            .range(2, 100000);
+        b.add("stride", "rows between the starts of consecutive windows", &WindowConfig::stride).at_least(1);
+        b.add(
+             "features",
+             "\"paper\" (Table I, 26 features), \"body\" (heading-free: no yaw, magnetometer, quaternion or north/east "
+             "velocity; adds speed) or a list of names",
+             &WindowConfig::features)
+            .check(check_features_param);
+        b.add(
+             "wave_dir_deg",
+             "direction the waves come from, deg: one number, one per input, or \"column\" for the wave_dir_deg column",
+             &WindowConfig::wave_dir_deg)
+            .check(check_wave_dir);
+        b.add(
+             "standardize",
+             "\"train\": statistics of the training windows applied to both splits; \"per_split\": each split with its "
+             "own (the paper's wording)",
+             &WindowConfig::standardize)
+            .choices({"train", "per_split"});
+        b.add("split.method",
+              "random windows (the paper's 80/20, leaks between overlapping windows), block (tail of every transect, "
+              "n-row gap), transect (whole transects) or trajectory (whole input files)",
+              &WindowConfig::split, &SplitConfig::method)
+            .choices({"random", "block", "transect", "trajectory"});
+        b.add("split.test_fraction", "share of windows held out for testing", &WindowConfig::split,
+              &SplitConfig::test_fraction)
+            .range(0.0, 0.95);
+        b.add("split.seed", "seed of the split's random choices", &WindowConfig::split, &SplitConfig::seed).at_least(0);
+        b.add("split.test_trajectories",
+              "trajectory split: the inputs (0-based) to hold out; null: drawn with split.seed", &WindowConfig::split,
+              &SplitConfig::test_trajectories)
+            .check(check_trajectories)
+            .null_means(std::vector<int>{});
+        b.add("rate_hz", "nominal rate of the logs; null: the median time step", &WindowConfig::rate_hz)
+            .at_least(0.001)
+            .null_means(0.0);
+        b.add("gap_factor", "a time step longer than gap_factor / rate_hz is a gap", &WindowConfig::gap_factor)
+            .at_least(1.0);
+      });
+  return binder;
 }
 
 const params::Section& window_section() { return window_binder().section(); }

@@ -55,15 +55,6 @@ std::optional<std::string> check_models(const Json& v) {
   return std::nullopt;
 }
 
-std::optional<std::string> check_seeds(const Json& v) {
-  bool ok = v.is_array() && !v.empty();
-  std::set<long long> seen;
-  if (ok)
-    for (const auto& e : v) ok = ok && e.is_number_integer() && e.get<long long>() >= 0 && seen.insert(e.get<long long>()).second;
-  if (!ok) return "must be a non-empty list of distinct integers >= 0";
-  return std::nullopt;
-}
-
 Json paper_models() {
   return Json::array({{{"type", "lstm"}, {"hidden", 20}, {"layers", 1}},
                       {{"type", "mlstm"}},
@@ -107,33 +98,34 @@ CompareModel model_from_json(const Json& m) {
 }  // namespace
 
 const params::SectionBinder<CompareConfig>& compare_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<CompareConfig>(
-        "compare",
-        "Models trained and scored on the same windows over seeds (the paper's Table III); the train section's lr, "
-        "epochs and batch_size apply to every model unless a model object overrides them");
-    b->add_custom("models",
-                  "list of model objects: {\"type\": ..., hyperparameters as in train.model, optional \"key\" (trial "
-                  "file names; default the type), \"label\" (row name), \"lr\", \"epochs\", \"batch_size\"}; "
-                  "default the paper's six at the defaults of docs/design.md §7",
-                  Type::Json, paper_models(),
-                  [](CompareConfig& c, const Json& j) {
-                    c.models.clear();
-                    for (const auto& m : j) c.models.push_back(model_from_json(m));
-                  })
-        .check(check_models);
-    b->add("seeds", "training seeds: every model is trained once per seed; the table gives mean and sample std",
-           &CompareConfig::seeds)
-        .check(check_seeds);
-    b->add("share_lstm_hyperparameters",
-           "the paper's sharing: mlstm takes the LSTM's hidden and layers, transformer its layers, unless the model "
-           "object gives them (the LSTM: the first lstm entry, else train.model)",
-           &CompareConfig::share_lstm_hyperparameters);
-    b->add("jobs", "trials trained at once, each on one thread (--jobs); the results do not depend on it", &CompareConfig::jobs)
-        .range(1, 256);
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<CompareConfig>(
+      "compare",
+      "Models trained and scored on the same windows over seeds (the paper's Table III); the train section's lr, "
+      "epochs and batch_size apply to every model unless a model object overrides them",
+      [](params::SectionBinder<CompareConfig>& b) {
+        b.add_custom(
+             "models",
+             "list of model objects: {\"type\": ..., hyperparameters as in train.model, optional \"key\" (trial "
+             "file names; default the type), \"label\" (row name), \"lr\", \"epochs\", \"batch_size\"}; "
+             "default the paper's six at the defaults of docs/design.md §7",
+             Type::Json, paper_models(),
+             [](CompareConfig& c, const Json& j) {
+               c.models.clear();
+               for (const auto& m : j) c.models.push_back(model_from_json(m));
+             })
+            .check(check_models);
+        b.add("seeds", "training seeds: every model is trained once per seed; the table gives mean and sample std",
+              &CompareConfig::seeds)
+            .check(params::check_seed_list);
+        b.add("share_lstm_hyperparameters",
+              "the paper's sharing: mlstm takes the LSTM's hidden and layers, transformer its layers, unless the model "
+              "object gives them (the LSTM: the first lstm entry, else train.model)",
+              &CompareConfig::share_lstm_hyperparameters);
+        b.add("jobs", "trials trained at once, each on one thread (--jobs); the results do not depend on it",
+              &CompareConfig::jobs)
+            .range(1, 256);
+      });
+  return binder;
 }
 
 const params::Section& compare_section() { return compare_binder().section(); }

@@ -30,19 +30,6 @@ std::optional<std::string> check_grid(const Json& v) {
   return std::nullopt;
 }
 
-std::optional<std::string> check_seeds(const Json& v) {
-  bool ok = v.is_array() && !v.empty();
-  std::vector<long long> seen;
-  if (ok)
-    for (const auto& e : v) {
-      ok = ok && e.is_number_integer() && e.get<long long>() >= 0 &&
-           std::find(seen.begin(), seen.end(), e.get<long long>()) == seen.end();
-      if (ok) seen.push_back(e.get<long long>());
-    }
-  if (!ok) return "must be a non-empty list of distinct integers >= 0";
-  return std::nullopt;
-}
-
 std::optional<std::string> check_sample(const Json& v) {
   if (v.is_null()) return std::nullopt;
   const std::string shape = "must be null (the whole grid) or {\"method\": \"random\", \"trials\": K >= 1, \"seed\": S >= 0}";
@@ -110,54 +97,59 @@ Json::json_pointer pointer_of(const std::string& dotted) {
 }  // namespace
 
 const params::SectionBinder<SweepConfig>& sweep_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<SweepConfig>(
-        "sweep",
-        "A hyperparameter grid (the paper's Table II): every configuration of `grid` trained once per seed from the "
-        "window, train and eval sections, in parallel, resumable and shardable trials");
-    // The grid's axes as given; read_sweep_config checks each key and value against the
-    // sections a trial starts from and puts them in plan order.
-    b->add_custom("grid",
-                  "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a "
-                  "configuration. Keys under window. need the segmented logs (--input)",
-                  Type::Json, Json::object(),
-                  [](SweepConfig& c, const Json& j) {
-                    c.grid.clear();
-                    for (auto it = j.begin(); it != j.end(); ++it)
-                      c.grid.push_back({it.key(), std::vector<Json>(it.value().begin(), it.value().end())});
-                  })
-        .check(check_grid);
-    b->add("seeds", "repeats: each sets train.seed (the split keeps window.split.seed); rows give mean and sample std",
-           &SweepConfig::seeds)
-        .check(check_seeds);
-    b->add_custom("sample",
-                  "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations "
-                  "drawn from the grid without replacement",
-                  Type::Json, Json(),
-                  [](SweepConfig& c, const Json& j) {
-                    if (j.is_null()) c.sample.reset();
-                    else c.sample = SweepSample{j["trials"].get<int>(), j.value("seed", 0ULL)};
-                  })
-        .check(check_sample);
-    b->add("max_points",
-           "the most configurations `grid` may have (the product of its lists' lengths, sampled or not): every one is "
-           "planned before the first trial, so a larger grid is refused at once instead of planned for minutes; raise "
-           "it knowingly",
-           &SweepConfig::max_points)
-        .range(1, 1000000);
-    b->add("jobs", "trials trained at once, each on one thread (--jobs); the results do not depend on it", &SweepConfig::jobs)
-        .range(1, 256);
-    b->add_custom("shard",
-                  "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; "
-                  "`wavedir sweep merge` combines the shards",
-                  Type::String, "1/1",
-                  [](SweepConfig& c, const Json& j) {
-                    std::tie(c.shard_index, c.shard_count) = parse_shard(j.get<std::string>());
-                  })
-        .check(check_shard);
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<SweepConfig>(
+      "sweep",
+      "A hyperparameter grid (the paper's Table II): every configuration of `grid` trained once per seed from the "
+      "window, train and eval sections, in parallel, resumable and shardable trials",
+      [](params::SectionBinder<SweepConfig>& b) {
+        // The grid's axes as given; read_sweep_config checks each key and value against the
+        // sections a trial starts from and puts them in plan order.
+        b.add_custom("grid",
+                     "dotted config keys (window.*, train.*, eval.*) to lists of values; every combination is a "
+                     "configuration. Keys under window. need the segmented logs (--input)",
+                     Type::Json, Json::object(),
+                     [](SweepConfig& c, const Json& j) {
+                       c.grid.clear();
+                       for (auto it = j.begin(); it != j.end(); ++it)
+                         c.grid.push_back({it.key(), std::vector<Json>(it.value().begin(), it.value().end())});
+                     })
+            .check(check_grid);
+        b.add("seeds",
+              "repeats: each sets train.seed (the split keeps window.split.seed); rows give mean and sample std",
+              &SweepConfig::seeds)
+            .check(params::check_seed_list);
+        b.add_custom("sample",
+                     "null: the whole grid; {\"method\": \"random\", \"trials\": K, \"seed\": S}: K configurations "
+                     "drawn from the grid without replacement",
+                     Type::Json, Json(),
+                     [](SweepConfig& c, const Json& j) {
+                       if (j.is_null())
+                         c.sample.reset();
+                       else
+                         c.sample = SweepSample{j["trials"].get<int>(), j.value("seed", 0ULL)};
+                     })
+            .check(check_sample);
+        b.add("max_points",
+              "the most configurations `grid` may have (the product of its lists' lengths, sampled or not): every one "
+              "is "
+              "planned before the first trial, so a larger grid is refused at once instead of planned for minutes; "
+              "raise "
+              "it knowingly",
+              &SweepConfig::max_points)
+            .range(1, 1000000);
+        b.add("jobs", "trials trained at once, each on one thread (--jobs); the results do not depend on it",
+              &SweepConfig::jobs)
+            .range(1, 256);
+        b.add_custom("shard",
+                     "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; "
+                     "`wavedir sweep merge` combines the shards",
+                     Type::String, "1/1",
+                     [](SweepConfig& c, const Json& j) {
+                       std::tie(c.shard_index, c.shard_count) = parse_shard(j.get<std::string>());
+                     })
+            .check(check_shard);
+      });
+  return binder;
 }
 
 const params::Section& sweep_section() { return sweep_binder().section(); }

@@ -7,18 +7,18 @@
 namespace wavedir::io {
 
 const params::SectionBinder<FormatOverrides>& format_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<FormatOverrides>(
-        "format", "values of the --format file that a run overrides, so one format file serves every site (docs/formats.md)");
-    b->add("yaw_offset_deg",
-           "added to the heading of a log read through --format in place of the format file's yaw_offset_deg: the "
-           "site's magnetic declination, east positive; null: the format file's value (0 when it has none); given "
-           "without --format it is an error (a canonical CSV is read as it is)",
-           &FormatOverrides::yaw_offset_deg)
-        .range(-180.0, 180.0);
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<FormatOverrides>(
+      "format",
+      "values of the --format file that a run overrides, so one format file serves every site (docs/formats.md)",
+      [](params::SectionBinder<FormatOverrides>& b) {
+        b.add("yaw_offset_deg",
+              "added to the heading of a log read through --format in place of the format file's yaw_offset_deg: the "
+              "site's magnetic declination, east positive; null: the format file's value (0 when it has none); given "
+              "without --format it is an error (a canonical CSV is read as it is)",
+              &FormatOverrides::yaw_offset_deg)
+            .range(-180.0, 180.0);
+      });
+  return binder;
 }
 
 const params::Section& format_section() { return format_binder().section(); }

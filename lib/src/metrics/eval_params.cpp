@@ -17,26 +17,26 @@ std::optional<std::string> strictly_positive(const params::Json& v) {
 }  // namespace
 
 const params::SectionBinder<EvalConfig>& eval_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<EvalConfig>(
-        "eval", "Scoring of predictions against the true relative direction (docs/metrics.md)");
-    b->add("mape_floor", "MAPE denominator floor: each term is |pred - true| / max(|true|, mape_floor); > 0",
-           &EvalConfig::mape_floor)
-        .check(strictly_positive);
-    // At most an hour: longer than any transect, so a larger value is a typo.
-    b->add("smooth_s", "Trailing circular moving average of the absolute estimate, seconds (the paper's ~16 s); 0 = off",
-           &EvalConfig::smooth_s)
-        .range(0.0, 3600.0);
-    b->add("reference_dir_deg",
-           "Reference wave direction (from, clockwise from north) for mean_dir_error_deg; [0, 360); none = no error",
-           &EvalConfig::reference_dir_deg)
-        .range_below(0.0, 360.0);
-    b->add("max_gap_s", "A time step above this restarts the moving average; none = 1.5 x the median time step",
-           &EvalConfig::max_gap_s)
-        .check(strictly_positive);
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<EvalConfig>(
+      "eval", "Scoring of predictions against the true relative direction (docs/metrics.md)",
+      [](params::SectionBinder<EvalConfig>& b) {
+        b.add("mape_floor", "MAPE denominator floor: each term is |pred - true| / max(|true|, mape_floor); > 0",
+              &EvalConfig::mape_floor)
+            .check(strictly_positive);
+        // At most an hour: longer than any transect, so a larger value is a typo.
+        b.add("smooth_s",
+              "Trailing circular moving average of the absolute estimate, seconds (the paper's ~16 s); 0 = off",
+              &EvalConfig::smooth_s)
+            .range(0.0, 3600.0);
+        b.add("reference_dir_deg",
+              "Reference wave direction (from, clockwise from north) for mean_dir_error_deg; [0, 360); none = no error",
+              &EvalConfig::reference_dir_deg)
+            .range_below(0.0, 360.0);
+        b.add("max_gap_s", "A time step above this restarts the moving average; none = 1.5 x the median time step",
+              &EvalConfig::max_gap_s)
+            .check(strictly_positive);
+      });
+  return binder;
 }
 
 const params::Section& eval_section() { return eval_binder().section(); }

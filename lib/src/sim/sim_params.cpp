@@ -63,204 +63,206 @@ void integrator_step_problems(const VehicleParams& v, double h, std::vector<para
 
 // Declared in the order the setters must run: sensors.preset before the sensors.* keys whose
 // defaults it sets.
-params::SectionBinder<SimConfig>* make_binder() {
-  auto* b = new params::SectionBinder<SimConfig>(
-      "simulate",
-      "Physically based USV-in-waves simulator: waves, vehicle, sensors, faults, missions.\n\n"
-      "Sensor presets (`simulate.sensors.preset`): each sets the defaults of the `simulate.sensors.*` error keys "
-      "below, an explicit key overrides it, and `simulate.sensors.noise_scale` multiplies every error term "
-      "(figures and sources in docs/simulator.md).\n\n" +
-          sensor_preset_table());
-  b->add("rate_hz", "Log rate, rows per second (an Ellipse rate).", &SimConfig::rate_hz).range(1.0, 1000.0);
-  b->add("integrator_step_s",
-         "Fixed step of the vehicle's integration (RK4); rows are sampled from it, so every log rate gives the same "
-         "motion. Vehicle time constants it cannot resolve are refused.",
-         &SimConfig::integrator_step_s)
+void declare(params::SectionBinder<SimConfig>& b) {
+  b.add("rate_hz", "Log rate, rows per second (an Ellipse rate).", &SimConfig::rate_hz).range(1.0, 1000.0);
+  b.add("integrator_step_s",
+        "Fixed step of the vehicle's integration (RK4); rows are sampled from it, so every log rate gives the same "
+        "motion. Vehicle time constants it cannot resolve are refused.",
+        &SimConfig::integrator_step_s)
       .range(1.0e-4, 0.05);
-  b->add("seed", "Seed of every random draw (sea, phases, noise, faults).", &SimConfig::seed).range(0, 9.0e15);
-  b->add("threads", "Trajectories simulated in parallel; 0: one per core. The output does not depend on it.",
-         &SimConfig::threads)
+  b.add("seed", "Seed of every random draw (sea, phases, noise, faults).", &SimConfig::seed).range(0, 9.0e15);
+  b.add("threads", "Trajectories simulated in parallel; 0: one per core. The output does not depend on it.",
+        &SimConfig::threads)
       .range(0, 256);
-  b->add_choice<bool>("scenario", "Wave kind: one regular component (a basin) or an irregular directional sea.",
-                      {{"regular", false}, {"irregular", true}}, &SimConfig::irregular);
-  b->add("waves.direction_deg",
-         "Direction the waves come FROM (mean direction of an irregular sea), deg clockwise from north.",
-         &SimConfig::wave_dir_deg)
+  b.add_choice<bool>("scenario", "Wave kind: one regular component (a basin) or an irregular directional sea.",
+                     {{"regular", false}, {"irregular", true}}, &SimConfig::irregular);
+  b.add("waves.direction_deg",
+        "Direction the waves come FROM (mean direction of an irregular sea), deg clockwise from north.",
+        &SimConfig::wave_dir_deg)
       .range(0.0, 360.0);
-  b->add("waves.depth_m", "Water depth for the dispersion relation, m.", &SimConfig::depth_m).range(0.1, 1.0e4);
-  b->add("waves.regular.height_m", "Regular wave height H (crest to trough), m; a trajectory may set its own.",
-         &SimConfig::regular_height_m)
+  b.add("waves.depth_m", "Water depth for the dispersion relation, m.", &SimConfig::depth_m).range(0.1, 1.0e4);
+  b.add("waves.regular.height_m", "Regular wave height H (crest to trough), m; a trajectory may set its own.",
+        &SimConfig::regular_height_m)
       .range(0.0, 5.0);
-  b->add("waves.regular.period_s", "Regular wave period, s; a trajectory may set its own.", &SimConfig::regular_period_s)
+  b.add("waves.regular.period_s", "Regular wave period, s; a trajectory may set its own.", &SimConfig::regular_period_s)
       .range(0.3, 30.0);
-  b->add("waves.irregular.hs_m", "Significant wave height Hs = 4 sqrt(m0), m.", &SimConfig::sea, &IrregularSeaParams::hs_m)
+  b.add("waves.irregular.hs_m", "Significant wave height Hs = 4 sqrt(m0), m.", &SimConfig::sea,
+        &IrregularSeaParams::hs_m)
       .range(0.0, 10.0);
-  b->add("waves.irregular.tp_s", "JONSWAP peak period, s.", &SimConfig::sea, &IrregularSeaParams::tp_s).range(0.5, 30.0);
-  b->add("waves.irregular.gamma", "JONSWAP peak enhancement (1: Pierson-Moskowitz).", &SimConfig::sea,
-         &IrregularSeaParams::gamma)
+  b.add("waves.irregular.tp_s", "JONSWAP peak period, s.", &SimConfig::sea, &IrregularSeaParams::tp_s).range(0.5, 30.0);
+  b.add("waves.irregular.gamma", "JONSWAP peak enhancement (1: Pierson-Moskowitz).", &SimConfig::sea,
+        &IrregularSeaParams::gamma)
       .range(1.0, 10.0);
-  b->add("waves.irregular.spreading_s",
-         "Spreading exponent s of cos^(2s)((theta - mean)/2); sigma_1 = sqrt(2/(s+1)).", &SimConfig::sea,
-         &IrregularSeaParams::spreading_s)
+  b.add("waves.irregular.spreading_s", "Spreading exponent s of cos^(2s)((theta - mean)/2); sigma_1 = sqrt(2/(s+1)).",
+        &SimConfig::sea, &IrregularSeaParams::spreading_s)
       .range(0.5, 200.0);
-  b->add("waves.irregular.components", "Wave components (single summation), at least 300.", &SimConfig::sea,
-         &IrregularSeaParams::components)
+  b.add("waves.irregular.components", "Wave components (single summation), at least 300.", &SimConfig::sea,
+        &IrregularSeaParams::components)
       .range(300, 20000);
-  b->add("waves.irregular.f_min_factor", "Lowest frequency of the band, times the peak frequency.", &SimConfig::sea,
-         &IrregularSeaParams::f_min_factor)
+  b.add("waves.irregular.f_min_factor", "Lowest frequency of the band, times the peak frequency.", &SimConfig::sea,
+        &IrregularSeaParams::f_min_factor)
       .range(0.1, 1.0);
-  b->add("waves.irregular.f_max_factor", "Highest frequency of the band, times the peak frequency.", &SimConfig::sea,
-         &IrregularSeaParams::f_max_factor)
+  b.add("waves.irregular.f_max_factor", "Highest frequency of the band, times the peak frequency.", &SimConfig::sea,
+        &IrregularSeaParams::f_max_factor)
       .range(1.5, 10.0);
-  b->add("waves.irregular.direction_group", "Consecutive frequencies whose directions are drawn stratified together.",
-         &SimConfig::sea, &IrregularSeaParams::direction_group)
+  b.add("waves.irregular.direction_group", "Consecutive frequencies whose directions are drawn stratified together.",
+        &SimConfig::sea, &IrregularSeaParams::direction_group)
       .range(1, 1000);
 
-  b->add("vehicle.length_m", "Hull length overall, m.", &SimConfig::vehicle, &VehicleParams::hull, &HullGeometry::length_m)
+  b.add("vehicle.length_m", "Hull length overall, m.", &SimConfig::vehicle, &VehicleParams::hull,
+        &HullGeometry::length_m)
       .range(0.3, 20.0);
-  b->add("vehicle.beam_m", "Beam overall, m.", &SimConfig::vehicle, &VehicleParams::hull, &HullGeometry::beam_m)
+  b.add("vehicle.beam_m", "Beam overall, m.", &SimConfig::vehicle, &VehicleParams::hull, &HullGeometry::beam_m)
       .range(0.2, 10.0);
-  b->add("vehicle.hull_separation_m", "Distance between the demihulls' centrelines, m (0: a monohull).", &SimConfig::vehicle,
-         &VehicleParams::hull, &HullGeometry::hull_separation_m)
+  b.add("vehicle.hull_separation_m", "Distance between the demihulls' centrelines, m (0: a monohull).",
+        &SimConfig::vehicle, &VehicleParams::hull, &HullGeometry::hull_separation_m)
       .range(0.0, 10.0);
-  b->add("vehicle.waterline_fraction", "Wetted length over length overall; the sampling stations span it.",
-         &SimConfig::vehicle, &VehicleParams::hull, &HullGeometry::waterline_fraction)
+  b.add("vehicle.waterline_fraction", "Wetted length over length overall; the sampling stations span it.",
+        &SimConfig::vehicle, &VehicleParams::hull, &HullGeometry::waterline_fraction)
       .range(0.1, 1.0);
-  b->add("vehicle.stations", "Points per demihull where elevation and slopes are sampled.", &SimConfig::vehicle,
-         &VehicleParams::hull, &HullGeometry::stations)
+  b.add("vehicle.stations", "Points per demihull where elevation and slopes are sampled.", &SimConfig::vehicle,
+        &VehicleParams::hull, &HullGeometry::stations)
       .range(1, 63);
-  b->add("vehicle.mass_kg", "Displacement mass, kg.", &SimConfig::vehicle, &VehicleParams::mass_kg).range(1.0, 1.0e5);
-  b->add("vehicle.added_mass_fraction", "Surge added mass over mass.", &SimConfig::vehicle,
-         &VehicleParams::added_mass_fraction)
+  b.add("vehicle.mass_kg", "Displacement mass, kg.", &SimConfig::vehicle, &VehicleParams::mass_kg).range(1.0, 1.0e5);
+  b.add("vehicle.added_mass_fraction", "Surge added mass over mass.", &SimConfig::vehicle,
+        &VehicleParams::added_mass_fraction)
       .range(0.0, 2.0);
-  b->add("vehicle.drag_linear", "Linear surge drag, N/(m/s).", &SimConfig::vehicle, &VehicleParams::drag_linear)
+  b.add("vehicle.drag_linear", "Linear surge drag, N/(m/s).", &SimConfig::vehicle, &VehicleParams::drag_linear)
       .range(0.0, 1.0e5);
-  b->add("vehicle.drag_quadratic", "Quadratic surge drag, N/(m/s)^2.", &SimConfig::vehicle, &VehicleParams::drag_quadratic)
+  b.add("vehicle.drag_quadratic", "Quadratic surge drag, N/(m/s)^2.", &SimConfig::vehicle,
+        &VehicleParams::drag_quadratic)
       .range(0.0, 1.0e5);
-  b->add("vehicle.max_thrust_n", "Forward thrust limit, N.", &SimConfig::vehicle, &VehicleParams::max_thrust_n)
+  b.add("vehicle.max_thrust_n", "Forward thrust limit, N.", &SimConfig::vehicle, &VehicleParams::max_thrust_n)
       .range(0.0, 1.0e6);
-  b->add("vehicle.min_thrust_n", "Reverse thrust limit (negative), N.", &SimConfig::vehicle, &VehicleParams::min_thrust_n)
+  b.add("vehicle.min_thrust_n", "Reverse thrust limit (negative), N.", &SimConfig::vehicle,
+        &VehicleParams::min_thrust_n)
       .range(-1.0e6, 0.0);
-  b->add("vehicle.thrust_time_constant_s", "First-order lag of the thrust behind its command, s.", &SimConfig::vehicle,
-         &VehicleParams::thrust_time_constant_s)
+  b.add("vehicle.thrust_time_constant_s", "First-order lag of the thrust behind its command, s.", &SimConfig::vehicle,
+        &VehicleParams::thrust_time_constant_s)
       .range(0.01, 60.0);
   // Angles given in deg for members held in rad: their defaults are declared here, in deg.
-  b->add_custom("vehicle.max_turn_rate_deg_s", "Steady yaw rate at full steering command (Nomoto gain), deg/s.",
-                Type::Number, 35.0,
-                [](SimConfig& c, const Json& j) { c.vehicle.max_turn_rate = deg_to_rad(j.get<double>()); })
+  b.add_custom("vehicle.max_turn_rate_deg_s", "Steady yaw rate at full steering command (Nomoto gain), deg/s.",
+               Type::Number, 35.0,
+               [](SimConfig& c, const Json& j) { c.vehicle.max_turn_rate = deg_to_rad(j.get<double>()); })
       .range(1.0, 360.0);
-  b->add("vehicle.yaw_time_constant_s", "Nomoto time constant of the steering response, s.", &SimConfig::vehicle,
-         &VehicleParams::yaw_time_constant_s)
+  b.add("vehicle.yaw_time_constant_s", "Nomoto time constant of the steering response, s.", &SimConfig::vehicle,
+        &VehicleParams::yaw_time_constant_s)
       .range(0.05, 60.0);
-  b->add("vehicle.heave_period_s", "Natural period of heave, s.", &SimConfig::vehicle, &VehicleParams::heave_period_s)
+  b.add("vehicle.heave_period_s", "Natural period of heave, s.", &SimConfig::vehicle, &VehicleParams::heave_period_s)
       .range(0.2, 30.0);
-  b->add("vehicle.heave_damping", "Damping ratio of heave.", &SimConfig::vehicle, &VehicleParams::heave_damping)
+  b.add("vehicle.heave_damping", "Damping ratio of heave.", &SimConfig::vehicle, &VehicleParams::heave_damping)
       .range(0.01, 2.0);
-  b->add("vehicle.roll_period_s", "Natural period of roll, s.", &SimConfig::vehicle, &VehicleParams::roll_period_s)
+  b.add("vehicle.roll_period_s", "Natural period of roll, s.", &SimConfig::vehicle, &VehicleParams::roll_period_s)
       .range(0.2, 30.0);
-  b->add("vehicle.roll_damping", "Damping ratio of roll.", &SimConfig::vehicle, &VehicleParams::roll_damping)
+  b.add("vehicle.roll_damping", "Damping ratio of roll.", &SimConfig::vehicle, &VehicleParams::roll_damping)
       .range(0.01, 2.0);
-  b->add("vehicle.pitch_period_s", "Natural period of pitch, s.", &SimConfig::vehicle, &VehicleParams::pitch_period_s)
+  b.add("vehicle.pitch_period_s", "Natural period of pitch, s.", &SimConfig::vehicle, &VehicleParams::pitch_period_s)
       .range(0.2, 30.0);
-  b->add("vehicle.pitch_damping", "Damping ratio of pitch.", &SimConfig::vehicle, &VehicleParams::pitch_damping)
+  b.add("vehicle.pitch_damping", "Damping ratio of pitch.", &SimConfig::vehicle, &VehicleParams::pitch_damping)
       .range(0.01, 2.0);
-  b->add("vehicle.drift_time_constant_s", "Lag of the hull behind the hull-averaged orbital velocity, s.",
-         &SimConfig::vehicle, &VehicleParams::drift_time_constant_s)
+  b.add("vehicle.drift_time_constant_s", "Lag of the hull behind the hull-averaged orbital velocity, s.",
+        &SimConfig::vehicle, &VehicleParams::drift_time_constant_s)
       .range(0.01, 60.0);
-  b->add("vehicle.wave_yaw_gain", "Fraction of the orbital velocity shear along the hull that turns it (wave-induced yaw).",
-         &SimConfig::vehicle, &VehicleParams::wave_yaw_gain)
+  b.add("vehicle.wave_yaw_gain",
+        "Fraction of the orbital velocity shear along the hull that turns it (wave-induced yaw).", &SimConfig::vehicle,
+        &VehicleParams::wave_yaw_gain)
       .range(0.0, 1.0);
 
-  b->add("guidance.lookahead_m", "Line-of-sight lookahead distance, m.", &SimConfig::lookahead_m).range(0.1, 1000.0);
-  b->add("guidance.acceptance_radius_m", "Distance to a waypoint at which the next leg starts, m.",
-         &SimConfig::acceptance_radius_m)
+  b.add("guidance.lookahead_m", "Line-of-sight lookahead distance, m.", &SimConfig::lookahead_m).range(0.1, 1000.0);
+  b.add("guidance.acceptance_radius_m", "Distance to a waypoint at which the next leg starts, m.",
+        &SimConfig::acceptance_radius_m)
       .range(0.1, 1000.0);
 
   // The preset sets every sensor error; an explicit sensors.* key (declared after it, so set
   // after it) overrides its value.
-  b->add_custom("sensors.preset",
-                "Sensor model preset: the defaults of every sensors.* error key below (table above); an explicit key "
-                "overrides it. ideal: the earlier white noise and biases only, for comparison.",
-                Type::String, SimConfig{}.sensor_preset,
-                [](SimConfig& c, const Json& j) {
-                  c.sensor_preset = j.get<std::string>();
-                  c.sensors = sensor_preset(c.sensor_preset);
-                })
+  b.add_custom("sensors.preset",
+               "Sensor model preset: the defaults of every sensors.* error key below (table above); an explicit key "
+               "overrides it. ideal: the earlier white noise and biases only, for comparison.",
+               Type::String, SimConfig{}.sensor_preset,
+               [](SimConfig& c, const Json& j) {
+                 c.sensor_preset = j.get<std::string>();
+                 c.sensors = sensor_preset(c.sensor_preset);
+               })
       .choices(sensor_preset_names());
-  b->add("sensors.noise_scale",
-         "Multiplies every sensor error term (0: a perfect sensor; the heave filter's cutoff frequency scales too). The "
-         "motion is the same at every scale.",
-         &SimConfig::noise_scale)
+  b.add("sensors.noise_scale",
+        "Multiplies every sensor error term (0: a perfect sensor; the heave filter's cutoff frequency scales too). The "
+        "motion is the same at every scale.",
+        &SimConfig::noise_scale)
       .range(0.0, 100.0);
   for (const auto& k : sensor_keys()) {
     const bool signed_value = k.key.rfind("lever_arm_", 0) == 0;
     char buf[160];
-    std::snprintf(buf, sizeof buf, " (preset values: ideal %.4g, ellipse-rtk %.4g, ellipse-no-rtk %.4g)", k.ideal, k.rtk,
-                  k.no_rtk);
+    std::snprintf(buf, sizeof buf, " (preset values: ideal %.4g, ellipse-rtk %.4g, ellipse-no-rtk %.4g)", k.ideal,
+                  k.rtk, k.no_rtk);
     // null: the preset's value.
-    b->add_custom("sensors." + k.key, k.help + ", " + k.unit + "; default: the preset's" + buf + ".", Type::Number, Json(),
-                  [field = k.field, to_si = k.to_si](SimConfig& c, const Json& j) {
-                    if (!j.is_null()) c.sensors.*field = j.get<double>() * to_si;
-                  })
+    b.add_custom("sensors." + k.key, k.help + ", " + k.unit + "; default: the preset's" + buf + ".", Type::Number,
+                 Json(),
+                 [field = k.field, to_si = k.to_si](SimConfig& c, const Json& j) {
+                   if (!j.is_null()) c.sensors.*field = j.get<double>() * to_si;
+                 })
         .range(signed_value ? -10.0 : 0.0, k.key == "drop_probability" ? 0.5 : 1.0e6);
   }
-  b->add("sensors.heave_period_window_s", "Trailing window of the zero-crossing heave period estimate, s.",
-         &SimConfig::heave_window_s)
+  b.add("sensors.heave_period_window_s", "Trailing window of the zero-crossing heave period estimate, s.",
+        &SimConfig::heave_window_s)
       .range(1.0, 600.0);
-  b->add("sensors.heave_period_hysteresis_m", "Hysteresis band of the heave up-crossings, m.", &SimConfig::heave_hysteresis_m)
+  b.add("sensors.heave_period_hysteresis_m", "Hysteresis band of the heave up-crossings, m.",
+        &SimConfig::heave_hysteresis_m)
       .range(0.0, 1.0);
-  b->add("sensors.heave_period_initial_s", "Heave period reported until two up-crossings are seen, s.",
-         &SimConfig::heave_initial_s)
+  b.add("sensors.heave_period_initial_s", "Heave period reported until two up-crossings are seen, s.",
+        &SimConfig::heave_initial_s)
       .range(0.0, 100.0);
 
-  b->add("site.lat_deg", "Latitude of the route origin, deg.", &SimConfig::lat_deg).range(-89.0, 89.0);
-  b->add("site.lon_deg", "Longitude of the route origin, deg.", &SimConfig::lon_deg).range(-180.0, 180.0);
-  b->add("site.alt_m", "Altitude of the mean water level (ellipsoidal), m.", &SimConfig::alt_m).range(-500.0, 9000.0);
-  b->add_custom("site.mag_declination_deg", "Magnetic declination, east positive, deg (about -1 near Brest).",
-                Type::Number, -1.0,
-                [](SimConfig& c, const Json& j) { c.mag.declination_rad = deg_to_rad(j.get<double>()); })
+  b.add("site.lat_deg", "Latitude of the route origin, deg.", &SimConfig::lat_deg).range(-89.0, 89.0);
+  b.add("site.lon_deg", "Longitude of the route origin, deg.", &SimConfig::lon_deg).range(-180.0, 180.0);
+  b.add("site.alt_m", "Altitude of the mean water level (ellipsoidal), m.", &SimConfig::alt_m).range(-500.0, 9000.0);
+  b.add_custom("site.mag_declination_deg", "Magnetic declination, east positive, deg (about -1 near Brest).",
+               Type::Number, -1.0,
+               [](SimConfig& c, const Json& j) { c.mag.declination_rad = deg_to_rad(j.get<double>()); })
       .range(-180.0, 180.0);
-  b->add_custom("site.mag_inclination_deg", "Magnetic inclination, down positive, deg (about 63.5 near Brest).",
-                Type::Number, 63.5,
-                [](SimConfig& c, const Json& j) { c.mag.inclination_rad = deg_to_rad(j.get<double>()); })
+  b.add_custom("site.mag_inclination_deg", "Magnetic inclination, down positive, deg (about 63.5 near Brest).",
+               Type::Number, 63.5,
+               [](SimConfig& c, const Json& j) { c.mag.inclination_rad = deg_to_rad(j.get<double>()); })
       .range(-90.0, 90.0);
-  b->add("site.mag_strength", "Field strength in magnetometer units (1: normalized; 47.5 for microtesla).", &SimConfig::mag,
-         &MagneticField::strength)
+  b.add("site.mag_strength", "Field strength in magnetometer units (1: normalized; 47.5 for microtesla).",
+        &SimConfig::mag, &MagneticField::strength)
       .range(0.0, 1.0e6);
 
-  b->add("faults.stationary_start_s", "Motors-off period at the start of each log, s.", &SimConfig::faults,
-         &FaultParams::stationary_start_s)
+  b.add("faults.stationary_start_s", "Motors-off period at the start of each log, s.", &SimConfig::faults,
+        &FaultParams::stationary_start_s)
       .range(0.0, 3600.0);
-  b->add("faults.braking_s", "Braking after the stop command before the hull is at rest, s (logged, not a fault).",
-         &SimConfig::faults, &FaultParams::braking_s)
+  b.add("faults.braking_s", "Braking after the stop command before the hull is at rest, s (logged, not a fault).",
+        &SimConfig::faults, &FaultParams::braking_s)
       .range(0.0, 600.0);
-  b->add("faults.stationary_end_s", "Rest period at the end of each log, after the braking, s (a stationary fault).",
-         &SimConfig::faults, &FaultParams::stationary_end_s)
+  b.add("faults.stationary_end_s", "Rest period at the end of each log, after the braking, s (a stationary fault).",
+        &SimConfig::faults, &FaultParams::stationary_end_s)
       .range(0.0, 3600.0);
-  b->add("faults.dropouts_per_min", "Dropouts (time gaps) per minute of log.", &SimConfig::faults,
-         &FaultParams::dropouts_per_min)
+  b.add("faults.dropouts_per_min", "Dropouts (time gaps) per minute of log.", &SimConfig::faults,
+        &FaultParams::dropouts_per_min)
       .range(0.0, 60.0);
-  b->add("faults.dropout_min_s", "Shortest dropout, s.", &SimConfig::faults, &FaultParams::dropout_min_s).range(0.0, 60.0);
-  b->add("faults.dropout_max_s", "Longest dropout, s.", &SimConfig::faults, &FaultParams::dropout_max_s).range(0.0, 60.0);
-  b->add("faults.spikes_per_min", "Spikes (one IMU cell off by a large value) per minute of log.", &SimConfig::faults,
-         &FaultParams::spikes_per_min)
+  b.add("faults.dropout_min_s", "Shortest dropout, s.", &SimConfig::faults, &FaultParams::dropout_min_s)
+      .range(0.0, 60.0);
+  b.add("faults.dropout_max_s", "Longest dropout, s.", &SimConfig::faults, &FaultParams::dropout_max_s)
+      .range(0.0, 60.0);
+  b.add("faults.spikes_per_min", "Spikes (one IMU cell off by a large value) per minute of log.", &SimConfig::faults,
+        &FaultParams::spikes_per_min)
       .range(0.0, 600.0);
-  b->add("faults.nan_cells_per_min", "NaN cells per minute of log.", &SimConfig::faults, &FaultParams::nan_cells_per_min)
+  b.add("faults.nan_cells_per_min", "NaN cells per minute of log.", &SimConfig::faults, &FaultParams::nan_cells_per_min)
       .range(0.0, 600.0);
-  b->add("faults.spike_accel", "Spike size on an accelerometer cell (times 1 to 2), m/s^2.", &SimConfig::faults,
-         &FaultParams::spike_accel)
+  b.add("faults.spike_accel", "Spike size on an accelerometer cell (times 1 to 2), m/s^2.", &SimConfig::faults,
+        &FaultParams::spike_accel)
       .range(0.0, 1.0e4);
-  b->add("faults.spike_gyro", "Spike size on a gyro cell (times 1 to 2), rad/s.", &SimConfig::faults, &FaultParams::spike_gyro)
+  b.add("faults.spike_gyro", "Spike size on a gyro cell (times 1 to 2), rad/s.", &SimConfig::faults,
+        &FaultParams::spike_gyro)
       .range(0.0, 1.0e4);
-  b->add("faults.spike_mag", "Spike size on a magnetometer cell (times 1 to 2), field units.", &SimConfig::faults,
-         &FaultParams::spike_mag)
+  b.add("faults.spike_mag", "Spike size on a magnetometer cell (times 1 to 2), field units.", &SimConfig::faults,
+        &FaultParams::spike_mag)
       .range(0.0, 1.0e6);
 
-  b->add_custom("trajectories",
-                "List of missions, one log each; the fields of an entry are the rows simulate.trajectories[].* below "
-                "(kind is required; a transects route needs headings_deg). See docs/simulator.md.",
-                Type::List, default_trajectories(),
-                [](SimConfig& c, const Json& j) { c.trajectories = parse_trajectories(j); })
+  b.add_custom("trajectories",
+               "List of missions, one log each; the fields of an entry are the rows simulate.trajectories[].* below "
+               "(kind is required; a transects route needs headings_deg). See docs/simulator.md.",
+               Type::List, default_trajectories(),
+               [](SimConfig& c, const Json& j) { c.trajectories = parse_trajectories(j); })
       .record(trajectory_fields())
       .check([](const Json& j) -> std::optional<std::string> {
         try {
@@ -271,19 +273,27 @@ params::SectionBinder<SimConfig>* make_binder() {
         return std::nullopt;
       });
 
-  b->finish([](SimConfig& c) { c.sea.mean_dir_rad = deg_to_rad(c.wave_dir_deg); });
-  b->cross_check([](const SimConfig& c, std::vector<params::KeyProblem>& out) {
+  b.finish([](SimConfig& c) { c.sea.mean_dir_rad = deg_to_rad(c.wave_dir_deg); });
+  b.cross_check([](const SimConfig& c, std::vector<params::KeyProblem>& out) {
     integrator_step_problems(c.vehicle, c.integrator_step_s, out);
-    if (c.faults.dropout_max_s < c.faults.dropout_min_s) out.push_back({"faults.dropout_max_s", "smaller than dropout_min_s"});
+    if (c.faults.dropout_max_s < c.faults.dropout_min_s)
+      out.push_back({"faults.dropout_max_s", "smaller than dropout_min_s"});
   });
-  return b;
 }
 
 }  // namespace
 
 const params::SectionBinder<SimConfig>& simulate_binder() {
-  static const auto* binder = make_binder();
-  return *binder;
+  static const auto& binder = params::declare_section<SimConfig>(
+
+      "simulate",
+      "Physically based USV-in-waves simulator: waves, vehicle, sensors, faults, missions.\n\n"
+      "Sensor presets (`simulate.sensors.preset`): each sets the defaults of the `simulate.sensors.*` error keys "
+      "below, an explicit key overrides it, and `simulate.sensors.noise_scale` multiplies every error term "
+      "(figures and sources in docs/simulator.md).\n\n" +
+          sensor_preset_table(),
+      declare);
+  return binder;
 }
 
 const params::Section& simulate_section() { return simulate_binder().section(); }

@@ -36,50 +36,57 @@ params::ParamSettings add_point(params::SectionBinder<TrajectorySpec>& b, const 
 }
 
 const params::SectionBinder<TrajectorySpec>& trajectory_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<TrajectorySpec>("trajectory", "one mission of simulate.trajectories");
-    b->add_choice<RouteKind>("kind", "route: transects (legs at the listed headings) or flower (petals around a centre)",
-                             {{"transects", RouteKind::Transects}, {"flower", RouteKind::Flower}}, &TrajectorySpec::kind);
-    b->add("duration_s", "mission time between the stationary periods, s", &TrajectorySpec::duration_s).range(1.0, 1.0e6);
-    b->add("speed_mps", "speed set point through the water, m/s", &TrajectorySpec::speed_mps).range(0.05, 20.0);
-    b->add("heading_pid.kp", "heading autopilot: turn command per rad of heading error", &TrajectorySpec::heading_pid,
-           &PidGains::kp)
-        .at_least(0.0);
-    b->add("heading_pid.ki", "heading autopilot: integral gain, per rad s", &TrajectorySpec::heading_pid, &PidGains::ki)
-        .at_least(0.0);
-    b->add("heading_pid.kd", "heading autopilot: derivative gain, per rad/s", &TrajectorySpec::heading_pid, &PidGains::kd)
-        .at_least(0.0);
-    b->add("speed_pid.kp", "speed autopilot: N per m/s of speed error", &TrajectorySpec::speed_pid, &PidGains::kp)
-        .at_least(0.0);
-    b->add("speed_pid.ki", "speed autopilot: integral gain, N per m", &TrajectorySpec::speed_pid, &PidGains::ki)
-        .at_least(0.0);
-    b->add("speed_pid.kd", "speed autopilot: derivative gain, N per m/s^2", &TrajectorySpec::speed_pid, &PidGains::kd)
-        .at_least(0.0);
-    b->add("wave_height_m", "regular scenario: this run's wave height, m; null: simulate.waves.regular.height_m",
-           &TrajectorySpec::wave_height_m)
-        .range(0.0, 5.0);
-    b->add("wave_period_s", "regular scenario: this run's wave period, s; null: simulate.waves.regular.period_s",
-           &TrajectorySpec::wave_period_s)
-        .range(0.3, 30.0);
-    b->add("headings_deg", "transects: the legs' headings in order, deg (required)", &TrajectorySpec::transects,
-           &TransectRoute::headings_deg)
-        .check(check_headings);
-    b->add("leg_length_m", "transects: length of each leg, m", &TrajectorySpec::transects, &TransectRoute::leg_length_m)
-        .range(1.0, 1.0e5);
-    add_point(*b, "start", "transects: first waypoint [north, east], m",
-              [](TrajectorySpec& t) -> Waypoint& { return t.transects.start; });
-    b->add("petals", "flower: number of petals", &TrajectorySpec::flower, &FlowerRoute::petals).range(1, 72);
-    b->add("radius_m", "flower: petal length from the centre, m", &TrajectorySpec::flower, &FlowerRoute::radius_m)
-        .range(1.0, 1.0e5);
-    b->add("petal_width_deg", "flower: angle between a petal's two legs, deg", &TrajectorySpec::flower,
-           &FlowerRoute::petal_width_deg)
-        .range(1.0, 170.0);
-    b->add("first_petal_deg", "flower: bearing of the first petal, deg", &TrajectorySpec::flower, &FlowerRoute::first_petal_deg)
-        .range(-360.0, 360.0);
-    add_point(*b, "centre", "flower: centre [north, east], m", [](TrajectorySpec& t) -> Waypoint& { return t.flower.centre; });
-    return b;
-  }();
-  return *binder;
+  static const auto& binder = params::declare_section<TrajectorySpec>(
+      "trajectory", "one mission of simulate.trajectories", [](params::SectionBinder<TrajectorySpec>& b) {
+        b.add_choice<RouteKind>(
+            "kind", "route: transects (legs at the listed headings) or flower (petals around a centre)",
+            {{"transects", RouteKind::Transects}, {"flower", RouteKind::Flower}}, &TrajectorySpec::kind);
+        b.add("duration_s", "mission time between the stationary periods, s", &TrajectorySpec::duration_s)
+            .range(1.0, 1.0e6);
+        b.add("speed_mps", "speed set point through the water, m/s", &TrajectorySpec::speed_mps).range(0.05, 20.0);
+        b.add("heading_pid.kp", "heading autopilot: turn command per rad of heading error",
+              &TrajectorySpec::heading_pid, &PidGains::kp)
+            .at_least(0.0);
+        b.add("heading_pid.ki", "heading autopilot: integral gain, per rad s", &TrajectorySpec::heading_pid,
+              &PidGains::ki)
+            .at_least(0.0);
+        b.add("heading_pid.kd", "heading autopilot: derivative gain, per rad/s", &TrajectorySpec::heading_pid,
+              &PidGains::kd)
+            .at_least(0.0);
+        b.add("speed_pid.kp", "speed autopilot: N per m/s of speed error", &TrajectorySpec::speed_pid, &PidGains::kp)
+            .at_least(0.0);
+        b.add("speed_pid.ki", "speed autopilot: integral gain, N per m", &TrajectorySpec::speed_pid, &PidGains::ki)
+            .at_least(0.0);
+        b.add("speed_pid.kd", "speed autopilot: derivative gain, N per m/s^2", &TrajectorySpec::speed_pid,
+              &PidGains::kd)
+            .at_least(0.0);
+        b.add("wave_height_m", "regular scenario: this run's wave height, m; null: simulate.waves.regular.height_m",
+              &TrajectorySpec::wave_height_m)
+            .range(0.0, 5.0);
+        b.add("wave_period_s", "regular scenario: this run's wave period, s; null: simulate.waves.regular.period_s",
+              &TrajectorySpec::wave_period_s)
+            .range(0.3, 30.0);
+        b.add("headings_deg", "transects: the legs' headings in order, deg (required)", &TrajectorySpec::transects,
+              &TransectRoute::headings_deg)
+            .check(check_headings);
+        b.add("leg_length_m", "transects: length of each leg, m", &TrajectorySpec::transects,
+              &TransectRoute::leg_length_m)
+            .range(1.0, 1.0e5);
+        add_point(b, "start", "transects: first waypoint [north, east], m",
+                  [](TrajectorySpec& t) -> Waypoint& { return t.transects.start; });
+        b.add("petals", "flower: number of petals", &TrajectorySpec::flower, &FlowerRoute::petals).range(1, 72);
+        b.add("radius_m", "flower: petal length from the centre, m", &TrajectorySpec::flower, &FlowerRoute::radius_m)
+            .range(1.0, 1.0e5);
+        b.add("petal_width_deg", "flower: angle between a petal's two legs, deg", &TrajectorySpec::flower,
+              &FlowerRoute::petal_width_deg)
+            .range(1.0, 170.0);
+        b.add("first_petal_deg", "flower: bearing of the first petal, deg", &TrajectorySpec::flower,
+              &FlowerRoute::first_petal_deg)
+            .range(-360.0, 360.0);
+        add_point(b, "centre", "flower: centre [north, east], m",
+                  [](TrajectorySpec& t) -> Waypoint& { return t.flower.centre; });
+      });
+  return binder;
 }
 
 }  // namespace

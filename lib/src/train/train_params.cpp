@@ -13,43 +13,48 @@ using params::Json;
 }  // namespace
 
 const params::SectionBinder<TrainConfig>& train_binder() {
-  static const auto* binder = [] {
-    auto* b = new params::SectionBinder<TrainConfig>(
-        "train",
-        "Model and optimization: MSE loss, Adam, seeded shuffling (the paper: LSTM hidden 20, 1 layer, lr 0.001, 50 epochs)");
-    // model.type and every model type's hyperparameters come from the registry, which declares
-    // each of them once (models/registry.hpp: how shared names such as model.layers are
-    // declared); each fills its key of the model object, and null (not given) leaves the model
-    // type's default to apply.
-    for (const params::Param& p : models::train_model_params()) {
-      const std::string key = p.name.substr(p.name.find('.') + 1);
-      b->add_custom(p, [key](TrainConfig& c, const Json& j) {
-        if (j.is_null()) c.model.erase(key);
-        else c.model[key] = j;
+  static const auto& binder = params::declare_section<TrainConfig>(
+      "train",
+      "Model and optimization: MSE loss, Adam, seeded shuffling (the paper: LSTM hidden 20, 1 layer, lr 0.001, 50 "
+      "epochs)",
+      [](params::SectionBinder<TrainConfig>& b) {
+        // model.type and every model type's hyperparameters come from the registry, which declares
+        // each of them once (models/registry.hpp: how shared names such as model.layers are
+        // declared); each fills its key of the model object, and null (not given) leaves the model
+        // type's default to apply.
+        for (const params::Param& p : models::train_model_params()) {
+          const std::string key = p.name.substr(p.name.find('.') + 1);
+          b.add_custom(p, [key](TrainConfig& c, const Json& j) {
+            if (j.is_null())
+              c.model.erase(key);
+            else
+              c.model[key] = j;
+          });
+        }
+        b.add("lr", "Adam learning rate (> 0)", &TrainConfig::lr).range(0.0, 10.0).check(models::check_positive);
+        b.add("epochs", "passes over the training windows", &TrainConfig::epochs).range(1, 1e6);
+        b.add("batch_size", "windows per optimizer step", &TrainConfig::batch_size).range(1, 1e6);
+        b.add("seed", "seed of the initialization, the shuffling and the validation split", &TrainConfig::seed)
+            .range(0, 9007199254740991.0);
+        b.add("threads",
+              "threads inside one training run (Eigen; the kernels run on one thread unless built with OpenMP)",
+              &TrainConfig::threads)
+            .range(1, 1024);
+        b.add("clip_grad_norm", "clip the gradients' L2 norm to this value before each step (0: off)",
+              &TrainConfig::clip_grad_norm)
+            .at_least(0.0);
+        b.add("val_fraction", "fraction of the training windows held out for validation, at random (0: none)",
+              &TrainConfig::val_fraction)
+            .range(0.0, 0.9);
+        b.add(
+             "patience",
+             "stop after this many epochs without a better validation loss and keep the best parameters (0: off; needs "
+             "validation)",
+             &TrainConfig::patience)
+            .range(0, 1e6);
+        b.add("weight_decay", "Adam's L2 weight decay (0: off)", &TrainConfig::weight_decay).at_least(0.0);
       });
-    }
-    b->add("lr", "Adam learning rate (> 0)", &TrainConfig::lr).range(0.0, 10.0).check(models::check_positive);
-    b->add("epochs", "passes over the training windows", &TrainConfig::epochs).range(1, 1e6);
-    b->add("batch_size", "windows per optimizer step", &TrainConfig::batch_size).range(1, 1e6);
-    b->add("seed", "seed of the initialization, the shuffling and the validation split", &TrainConfig::seed)
-        .range(0, 9007199254740991.0);
-    b->add("threads", "threads inside one training run (Eigen; the kernels run on one thread unless built with OpenMP)",
-           &TrainConfig::threads)
-        .range(1, 1024);
-    b->add("clip_grad_norm", "clip the gradients' L2 norm to this value before each step (0: off)", &TrainConfig::clip_grad_norm)
-        .at_least(0.0);
-    b->add("val_fraction", "fraction of the training windows held out for validation, at random (0: none)",
-           &TrainConfig::val_fraction)
-        .range(0.0, 0.9);
-    b->add("patience",
-           "stop after this many epochs without a better validation loss and keep the best parameters (0: off; needs "
-           "validation)",
-           &TrainConfig::patience)
-        .range(0, 1e6);
-    b->add("weight_decay", "Adam's L2 weight decay (0: off)", &TrainConfig::weight_decay).at_least(0.0);
-    return b;
-  }();
-  return *binder;
+  return binder;
 }
 
 const params::Section& train_section() { return train_binder().section(); }

@@ -7,10 +7,12 @@
 // runs (so `wavedir check` reports them before any work).
 //
 //   struct WindowConfig { int n = 10; ... };
-//   SectionBinder<WindowConfig> b("window", "cuts segmented logs into windows");
-//   b.add("n", "rows per window", &WindowConfig::n).range(2, 100000);
-//   b.add("split.seed", "seed of the split", &WindowConfig::split, &SplitConfig::seed).at_least(0);
-//   b.cross_check([](const WindowConfig& c, KeyProblems& out) { ... });
+//   static const auto& b = declare_section<WindowConfig>("window", "cuts logs into windows",
+//       [](SectionBinder<WindowConfig>& b) {
+//         b.add("n", "rows per window", &WindowConfig::n).range(2, 100000);
+//         b.add("split.seed", "seed of the split", &WindowConfig::split, &SplitConfig::seed).at_least(0);
+//         b.cross_check([](const WindowConfig& c, std::vector<KeyProblem>& out) { ... });
+//       });
 //   WindowConfig c = b.read(resolved_window_section);
 #include <cstdint>
 #include <functional>
@@ -269,5 +271,15 @@ class SectionBinder {
   std::vector<std::function<void(Config&)>> finishers_;
   std::vector<std::function<void(const Config&, std::vector<KeyProblem>&)>> checks_;
 };
+
+// The binder of a section, built once by `declare` (which adds its declarations in the order
+// their setters run) and kept for the program's life: a section accessor holds it in a
+// function-local static, `static const auto& b = declare_section<WindowConfig>("window", "...", declare);`.
+template <class Config, class Declare>
+const SectionBinder<Config>& declare_section(std::string name, std::string help, Declare declare) {
+  auto* binder = new SectionBinder<Config>(std::move(name), std::move(help));  // never freed: it lives as long as the program
+  declare(*binder);
+  return *binder;
+}
 
 }  // namespace wavedir::params

@@ -109,6 +109,10 @@ Json with_defaults(const Section& section, const Json& given);
 // Value of a dotted parameter inside a resolved section object (throws ConfigError if absent).
 const Json& at(const Json& section, const std::string& dotted_name);
 
+// A check for seed lists (compare.seeds, sweep.seeds): "must be a non-empty list of distinct
+// integers >= 0" unless `value` is one.
+std::optional<std::string> check_seed_list(const Json& value);
+
 // The closest name to `word` among `candidates` by edit distance, or "" when none is close.
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
