@@ -87,7 +87,9 @@ void add_check_command(CLI::App& app) {
       throw ConfigError("--params: unknown section '" + o->section + "'" +
                         (near.empty() ? "" : " (did you mean '" + near + "'?)"));
     }
-    print_result(resolve_config(all, o->common));
+    const auto resolved = resolve_config(all, o->common);
+    experiment::check_across_sections(resolved);
+    print_result(resolved);
   });
 }
 

@@ -281,3 +281,13 @@ TEST_CASE("check reports a rule across keys before any work, naming the file or 
   CHECK_THAT(r.err, Catch::Contains("/simulate/vehicle/thrust_time_constant_s"));
   CHECK(run_wavedir("check --set spectral.window_s=64 --set spectral.segment_s=16 --set spectral.step_s=10").exit_code == 0);
 }
+
+TEST_CASE("check reports a sweep grid value its section refuses, before any sweep runs", "[e2e][cli]") {
+  auto r = run_wavedir(R"(check --set 'sweep.grid={"train.lr": [0.001, 0], "window.n": [10]}')");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/sweep/grid/train.lr/1: train.lr = 0"));
+  r = run_wavedir(R"(check --set 'sweep.grid={"train.lrr": [0.001]}')");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("did you mean \"train.lr\"?"));
+  CHECK(run_wavedir(R"(check --set 'sweep.grid={"train.lr": [0.001, 0.0001]}')").exit_code == 0);
+}

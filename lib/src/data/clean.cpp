@@ -10,6 +10,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/data/clean_causal.hpp"
+#include "wavedir/data/clean_columns.hpp"
 #include "wavedir/data/pending_rows.hpp"
 #include "wavedir/data/robust.hpp"
 #include "wavedir/data/row_ring.hpp"
@@ -71,24 +72,9 @@ class Cleaner {
     yaw_col_ = column_index(in_cols_, "yaw");
     vn_col_ = column_index(in_cols_, "north_vel");
     ve_col_ = column_index(in_cols_, "east_vel");
-    const char* quat[] = {"w_quat", "x_quat", "y_quat", "z_quat"};
-    has_quat_ = true;
-    for (int j = 0; j < 4; ++j) {
-      quat_cols_[j] = column_index(in_cols_, quat[j]);
-      has_quat_ = has_quat_ && quat_cols_[j] >= 0;
-    }
-    for (const auto& [name, range] : config.bounds) {
-      const int c = column_index(in_cols_, name);
-      if (c >= 0) bounds_.push_back({c, range.first, range.second});
-    }
-    for (const auto& name : config.spike.channels) {
-      const int c = column_index(in_cols_, name);
-      if (c >= 0) {
-        spike_cols_.push_back(c);
-      } else {
-        spdlog::warn("{}: spike channel '{}' is not in the log; not tested", reader.path(), name);
-      }
-    }
+    cols_ = resolve_clean_columns(in_cols_, config);
+    for (const auto& name : cols_.spike_missing)
+      spdlog::warn("{}: spike channel '{}' is not in the log; not tested", reader.path(), name);
     // Output: the input's columns (less any derived columns it already had) + the derived ones.
     for (std::size_t c = 0; c < in_cols_.size(); ++c) {
       if (column_index(clean_added_columns(), in_cols_[c]) < 0) {
@@ -162,18 +148,11 @@ class Cleaner {
 
  private:
   enum { kSpike = 0, kExtra = 1 };
-  struct Bound {
-    int col;
-    double lo, hi;
-  };
-
   const char* per_row_reason(const std::vector<double>& row) {
     for (double v : row) {
       if (!std::isfinite(v)) return "non_finite";
     }
-    for (const auto& b : bounds_) {
-      if (row[b.col] < b.lo || row[b.col] > b.hi) return "out_of_bounds";
-    }
+    if (cols_.outside_bounds(row.data())) return "out_of_bounds";
     if (row[t_col_] <= last_accepted_t_ && !take_back_time_outlier(row[t_col_])) {
       if (result_.time_order_lines.size() < 10) result_.time_order_lines.push_back(reader_.line());
       return "time_order";
@@ -242,7 +221,7 @@ class Cleaner {
     const std::int64_t lo = std::max(ring_->front_seq(), seq - h), hi = std::min(ring_->end_seq() - 1, seq + h);
     const std::size_t count = static_cast<std::size_t>(hi - lo + 1);
     if (count >= 3) {
-      for (int c : spike_cols_) {
+      for (int c : cols_.spike) {
         for (std::int64_t s = lo; s <= hi; ++s) neighbours_[static_cast<std::size_t>(s - lo)] = ring_->at(s)[c];
         if (is_spike(row[c], neighbours_.data(), count, config_.spike.threshold, config_.spike.min_scale,
                      scratch_.data())) {
@@ -320,12 +299,12 @@ class Cleaner {
     }
     out_.piece_end_t = t;
     // The quaternion continuous with the previous written row's.
-    const bool flip = has_quat_ && keep_quaternion_continuous(row, quat_cols_, out_.prev_quat, out_.written > 0);
+    const bool flip = cols_.has_quat && keep_quaternion_continuous(row, cols_.quat, out_.prev_quat, out_.written > 0);
     const bool as_text = verbatim_ && !flip;
     std::size_t k = 0;
     if (!as_text) {
       for (int c : passthrough_) {
-        const bool q = flip && (c == quat_cols_[0] || c == quat_cols_[1] || c == quat_cols_[2] || c == quat_cols_[3]);
+        const bool q = flip && (c == cols_.quat[0] || c == cols_.quat[1] || c == cols_.quat[2] || c == cols_.quat[3]);
         out_row_[k++] = q ? -row[c] : row[c];
       }
     }
@@ -359,11 +338,9 @@ class Cleaner {
   io::LogReader& reader_;
   const CleanConfig& config_;
   std::vector<std::string> in_cols_, out_header_;
-  std::vector<int> passthrough_, spike_cols_;
-  std::vector<Bound> bounds_;
+  std::vector<int> passthrough_;
+  CleanColumns cols_;  // where the rules find their channels
   int t_col_, roll_col_, pitch_col_, yaw_col_, vn_col_, ve_col_;
-  int quat_cols_[4] = {-1, -1, -1, -1};
-  bool has_quat_ = false;
   std::size_t width_ = 0;
   bool verbatim_ = false;  // rows carry their source text, written unchanged
   std::unique_ptr<RowRing> ring_;

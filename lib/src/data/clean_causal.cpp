@@ -26,22 +26,9 @@ CausalCleaner::CausalCleaner(const CleanConfig& config, const std::vector<std::s
   t_col_ = require_column("time");
   vn_col_ = require_column("north_vel");
   ve_col_ = require_column("east_vel");
-  const char* quat[] = {"w_quat", "x_quat", "y_quat", "z_quat"};
-  has_quat_ = true;
-  for (int j = 0; j < 4; ++j) {
-    quat_cols_[j] = column_index(columns, quat[j]);
-    has_quat_ = has_quat_ && quat_cols_[j] >= 0;
-  }
-  for (const auto& [name, range] : config_.bounds) {
-    const int c = column_index(columns, name);
-    if (c >= 0) bounds_.push_back({c, range.first, range.second});
-  }
-  for (const auto& name : config_.spike.channels) {
-    const int c = column_index(columns, name);
-    if (c >= 0) spike_cols_.push_back(c);
-  }
+  cols_ = resolve_clean_columns(columns, config_);
   const std::size_t h2 = 2 * static_cast<std::size_t>(config_.spike.half_window);  // the previous 2h rows
-  spike_ring_.assign(spike_cols_.size(), std::vector<double>(h2));
+  spike_ring_.assign(cols_.spike.size(), std::vector<double>(h2));
   neighbours_.resize(h2);
   scratch_.resize(h2);
 }
@@ -52,16 +39,15 @@ CausalCleaner::Step CausalCleaner::judge(const double* row) {
   // The per-row checks, in clean's order.
   for (std::size_t c = 0; c < width_; ++c)
     if (!std::isfinite(row[c])) return {CleanVerdict::NonFinite, kNaN};
-  for (const auto& b : bounds_)
-    if (row[b.col] < b.lo || row[b.col] > b.hi) return {CleanVerdict::OutOfBounds, kNaN};
+  if (cols_.outside_bounds(row)) return {CleanVerdict::OutOfBounds, kNaN};
   if (t <= last_valid_t_) return {CleanVerdict::TimeOrder, kNaN};
   const double step = t - last_valid_t_;
   last_valid_t_ = t;
   const bool spike = spike_test(row);
   if (stationary_test(row, t)) return {CleanVerdict::Stationary, step};
   if (spike) return {CleanVerdict::Spike, step};
-  if (has_quat_) {
-    keep_quaternion_continuous(row, quat_cols_, quat_, have_quat_);
+  if (cols_.has_quat) {
+    keep_quaternion_continuous(row, cols_.quat, quat_, have_quat_);
     have_quat_ = true;
   }
   return {CleanVerdict::Accepted, step};
@@ -75,7 +61,7 @@ bool CausalCleaner::spike_test(const double* row) {
   const std::size_t h2 = neighbours_.size();
   bool spike = false;
   if (spike_count_ >= 2) {
-    for (std::size_t k = 0; k < spike_cols_.size() && !spike; ++k) {
+    for (std::size_t k = 0; k < cols_.spike.size() && !spike; ++k) {
       double lo = spike_ring_[k][0], hi = lo;
       for (std::size_t j = 0; j < spike_count_; ++j) {
         neighbours_[j] = spike_ring_[k][j];
@@ -86,7 +72,7 @@ bool CausalCleaner::spike_test(const double* row) {
       for (std::size_t j = 0; j < spike_count_; ++j) scratch_[j] = std::abs(spike_ring_[k][j] - med);
       const double mad = median_inplace(scratch_.data(), spike_count_);
       const double scale = std::max({1.4826 * mad, config_.spike.min_scale, hi - lo});
-      spike = std::abs(row[spike_cols_[k]] - med) > config_.spike.threshold * scale;
+      spike = std::abs(row[cols_.spike[k]] - med) > config_.spike.threshold * scale;
     }
   }
   // An isolated outlier is a spike; a second in a row is a new level (the reference lags a
@@ -97,7 +83,7 @@ bool CausalCleaner::spike_test(const double* row) {
   }
   last_was_spike_ = spike;
   if (!spike) {  // a spike stays out of the reference rows
-    for (std::size_t k = 0; k < spike_cols_.size(); ++k) spike_ring_[k][spike_pos_] = row[spike_cols_[k]];
+    for (std::size_t k = 0; k < cols_.spike.size(); ++k) spike_ring_[k][spike_pos_] = row[cols_.spike[k]];
     spike_pos_ = (spike_pos_ + 1) % h2;
     spike_count_ = std::min(spike_count_ + 1, h2);
   }

@@ -18,4 +18,11 @@ std::vector<const params::Section*> all_sections() {
           &compare_section(), &sweep_section(), &spectral::spectral_section(), &io::format_section()};
 }
 
+void check_across_sections(const nlohmann::json& resolved) {
+  if (resolved.contains("sweep") && !resolved["sweep"].value("grid", nlohmann::json::object()).empty())
+    (void)read_sweep_config(resolved["sweep"], {&data::window_section(), &train::train_section(), &metrics::eval_section()});
+  if (resolved.contains("compare"))
+    (void)read_compare_config(resolved["compare"], resolved.value("train", nlohmann::json::object()));
+}
+
 }  // namespace wavedir::experiment

@@ -9,6 +9,7 @@
 
 #include "wavedir/core/fifo.hpp"
 #include "wavedir/data/clean.hpp"
+#include "wavedir/data/clean_columns.hpp"
 
 namespace wavedir::data {
 
@@ -46,7 +47,7 @@ class CausalCleaner {
   // the previous accepted row's (q and -q are one rotation, as clean writes it); meaningful when
   // has_quaternion().
   const double* quaternion() const { return quat_; }
-  bool has_quaternion() const { return has_quat_; }
+  bool has_quaternion() const { return cols_.has_quat; }
   const CleanConfig& config() const { return config_; }
 
  private:
@@ -56,14 +57,7 @@ class CausalCleaner {
   CleanConfig config_;
   std::size_t width_ = 0;  // values per row
   int t_col_ = -1, vn_col_ = -1, ve_col_ = -1;
-  int quat_cols_[4] = {-1, -1, -1, -1};
-  bool has_quat_ = false;
-  struct Bound {
-    int col;
-    double lo, hi;
-  };
-  std::vector<Bound> bounds_;
-  std::vector<int> spike_cols_;
+  CleanColumns cols_;  // where the rules find their channels
 
   double last_valid_t_;
   // The spike test's reference: [channel][2h] the previous non-spike rows, circular.
