@@ -61,23 +61,47 @@ const std::vector<std::string>& body_features() {
   return f;
 }
 
+const std::vector<std::string>& derived_features() {
+  static const std::vector<std::string> f = {"speed"};
+  return f;
+}
+
+const std::vector<NamedFeatureSet>& named_feature_sets() {
+  static const std::vector<NamedFeatureSet> sets = {{"paper", paper_features()}, {"body", body_features()}};
+  return sets;
+}
+
 namespace {
+
 bool known_feature(const std::string& name) {
-  const auto& p = paper_features();
-  if (std::find(p.begin(), p.end(), name) != p.end()) return true;
-  if (name == "speed") return true;
+  for (const auto* list : {&paper_features(), &derived_features()})
+    if (std::find(list->begin(), list->end(), name) != list->end()) return true;
   const auto& c = canonical_columns();
   return std::find(c.begin(), c.end(), name) != c.end() && name != "time" && name != "wave_dir_deg";
 }
+
+const NamedFeatureSet* find_set(const std::string& name) {
+  for (const auto& set : named_feature_sets())
+    if (set.name == name) return &set;
+  return nullptr;
+}
+
+// "\"paper\", \"body\"": the names a feature spec may give, for its messages.
+std::string set_names() {
+  std::string out;
+  for (const auto& set : named_feature_sets()) out += (out.empty() ? "\"" : ", \"") + set.name + "\"";
+  return out;
+}
+
 }  // namespace
 
 std::string check_features(const nlohmann::json& spec) {
   if (spec.is_string()) {
     const auto s = spec.get<std::string>();
-    if (s == "paper" || s == "body") return "";
-    return "expected \"paper\", \"body\" or a list of feature names, got \"" + s + "\"";
+    if (find_set(s)) return "";
+    return "expected " + set_names() + " or a list of feature names, got \"" + s + "\"";
   }
-  if (!spec.is_array() || spec.empty()) return "expected \"paper\", \"body\" or a non-empty list of feature names";
+  if (!spec.is_array() || spec.empty()) return "expected " + set_names() + " or a non-empty list of feature names";
   std::vector<std::string> seen;
   for (const auto& v : spec) {
     if (!v.is_string()) return "feature names must be strings";
@@ -93,7 +117,7 @@ std::string check_features(const nlohmann::json& spec) {
 std::vector<std::string> resolve_features(const nlohmann::json& spec, const std::string& pointer) {
   const std::string problem = check_features(spec);
   if (!problem.empty()) throw ConfigError(pointer + ": " + problem);
-  if (spec.is_string()) return spec.get<std::string>() == "paper" ? paper_features() : body_features();
+  if (spec.is_string()) return find_set(spec.get<std::string>())->features;
   return spec.get<std::vector<std::string>>();
 }
 

@@ -25,6 +25,15 @@ const std::vector<std::string>& body_features();
 // magnetometer, north/east velocity) or through their change over a window (lat, lon: the
 // course): a model given any of them can read the heading instead of the waves.
 const std::vector<std::string>& heading_features();
+// Features computed from other columns (data/row_features.cpp holds each one's rule): speed.
+const std::vector<std::string>& derived_features();
+// The feature sets a config may name (window.features): paper and body. A new set is one
+// entry here; a new derived feature, its name in derived_features() and its rule in RowFeatures.
+struct NamedFeatureSet {
+  std::string name;
+  std::vector<std::string> features;
+};
+const std::vector<NamedFeatureSet>& named_feature_sets();
 // True when `features` includes any heading feature (paper: true; body: false).
 bool features_carry_heading(const std::vector<std::string>& features);
 
