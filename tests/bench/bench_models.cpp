@@ -1,6 +1,6 @@
 // Training throughput of every model type (windows/s) at the peer's settings: batch 32, one
 // thread, paper shapes (n = 10 -> 9 steps, 26 features), MSE + Adam lr 1e-3 through the
-// Trainer. Compare with /work/shared/peers/torch_bench.py --threads 1 --batch 32 run beside it.
+// Trainer. Compare with the PyTorch peer (PEER of scripts/bench_vs_torch.sh) --threads 1 --batch 32 run beside it.
 //   build/tests/bench/bench_models [--benchmark_filter=cnn]   (items_per_second = windows/s)
 #include <benchmark/benchmark.h>
 
