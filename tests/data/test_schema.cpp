@@ -8,7 +8,7 @@
 using namespace wavedir;
 using namespace wavedir::data;
 
-TEST_CASE("feature sets: a config names one of the table or lists features; messages list the sets", "[schema]") {
+TEST_CASE("feature sets: a config names one of the table or lists features, and messages list the sets", "[schema]") {
   std::vector<std::string> names;
   for (const auto& set : named_feature_sets()) names.push_back(set.name);
   CHECK(names == std::vector<std::string>{"paper", "body"});
