@@ -3,11 +3,30 @@
 # Does nothing when they are all present. Run as root (or with sudo available).
 #   --fuzz  also clang with libFuzzer and the sanitizer runtimes, and llvm-symbolizer for
 #           readable reports (scripts/fuzz.sh; .ci/run passes it).
+#   --build-only  only what configuring and building the Release programs needs;
+#   --rest        only the others (what the tests, the benchmarks and --fuzz add): .ci/run
+#                 installs them while the Release build runs.
 set -euo pipefail
 
-packages=(build-essential cmake ninja-build ccache git libeigen3-dev libcli11-dev libboost-dev nlohmann-json3-dev libspdlog-dev
-          catch2 libbenchmark-dev python3 python3-numpy python3-matplotlib jq)
-if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev llvm-14); fi
+fuzz=0
+part=all
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) fuzz=1 ;;
+    --build-only) part=build ;;
+    --rest) part=rest ;;
+    *) echo "install-deps: unknown option $arg (--fuzz, --build-only, --rest)" >&2; exit 2 ;;
+  esac
+done
+build_packages=(build-essential cmake ninja-build ccache git libeigen3-dev libcli11-dev libboost-dev nlohmann-json3-dev
+                libspdlog-dev catch2)
+rest_packages=(libbenchmark-dev python3 python3-numpy python3-matplotlib jq)
+if [ $fuzz = 1 ]; then rest_packages+=(clang libclang-rt-14-dev llvm-14); fi
+case $part in
+  build) packages=("${build_packages[@]}") ;;
+  rest) packages=("${rest_packages[@]}") ;;
+  *) packages=("${build_packages[@]}" "${rest_packages[@]}") ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
