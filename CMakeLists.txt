@@ -18,7 +18,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+find_program(ENV_PROGRAM env)
+if(CCACHE_PROGRAM AND ENV_PROGRAM)
+  # ccache caches the test programs' precompiled headers (tests/CMakeLists.txt) only with this
+  # sloppiness: the headers hold no __DATE__ or __TIME__.
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${ENV_PROGRAM}" CCACHE_SLOPPINESS=pch_defines,time_macros "${CCACHE_PROGRAM}")
+elseif(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 

@@ -8,6 +8,21 @@ set(WAVEDIR_TEST_CODE_FLAGS "-O0" CACHE STRING "Optimization of the test program
 add_library(wavedir_test_code_flags INTERFACE)
 target_compile_options(wavedir_test_code_flags INTERFACE ${WAVEDIR_TEST_CODE_FLAGS})
 
+# The headers nearly every test file parses, precompiled once (with wavedir_test_support, whose
+# flags and definitions every test program shares) and reused by every test program: at -O0
+# parsing them is a large part of a test file's compile time (docs/reliability.md). The library is
+# not affected. Off by default for GCC with ccache: GCC's .gch differs on every build, so each new
+# build folder would miss the cache for every test file (clang's is reproducible); .ci/run turns
+# it on, its builds being cold.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CCACHE_PROGRAM)
+  set(wavedir_test_pch_default OFF)
+else()
+  set(wavedir_test_pch_default ON)
+endif()
+option(WAVEDIR_TEST_PCH "Precompile the headers the test programs share" ${wavedir_test_pch_default})
+set(wavedir_test_pch_headers <catch2/catch.hpp> <nlohmann/json.hpp> <Eigen/Core> <algorithm> <cmath> <cstdint>
+    <filesystem> <fstream> <sstream> <string> <vector>)
+
 add_library(wavedir_catch_main OBJECT catch_main.cpp)
 target_link_libraries(wavedir_catch_main PUBLIC Catch2::Catch2 PRIVATE wavedir_test_code_flags)
 
@@ -29,6 +44,12 @@ target_link_libraries(wavedir_test_support PUBLIC wavedir_core Catch2::Catch2 PR
 target_compile_definitions(wavedir_test_support PUBLIC
   WAVEDIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WAVEDIR_BINARY="${wavedir_test_binary}")
+if(WAVEDIR_TEST_PCH)
+  target_precompile_headers(wavedir_test_support PRIVATE ${wavedir_test_pch_headers})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(wavedir_test_support PUBLIC -fpch-preprocess)  # what ccache needs to cache them
+  endif()
+endif()
 
 # tests/<area>/test_*.cpp become one executable test_<area>, linked to wavedir_<area>.
 # Test cases tagged [slow] get the ctest label "slow", all others "fast":
@@ -41,6 +62,9 @@ function(wavedir_test_area area link_target)
   add_executable(test_${area} ${sources} $<TARGET_OBJECTS:wavedir_catch_main>)
   target_link_libraries(test_${area} PRIVATE ${link_target} wavedir_test_support Catch2::Catch2 wavedir_warnings
                         wavedir_test_code_flags)
+  if(WAVEDIR_TEST_PCH)
+    target_precompile_headers(test_${area} REUSE_FROM wavedir_test_support)
+  endif()
   # -w NoTests: a ctest entry that matches no test case fails instead of passing with nothing run
   # (a test name holding ';' is split in two by CMake, and unbalanced [ ] join two names: each
   # matched nothing, silently).
