@@ -21,8 +21,23 @@ using wavedir::test::TempDir;
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+#define WAVEDIR_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WAVEDIR_TEST_UNDER_ASAN 1
+#endif
+#endif
+
 constexpr double kMaxSeconds = 1.0;
-constexpr long kMaxRssKib = 64 * 1024;  // the CLI's own footprint is far below; a gigabyte is far above
+// The CLI's own footprint is far below; a gigabyte is far above. Under ASan (the CLI is built
+// with the tests) its shadow memory and allocator alone take about 60 MB: eval on /dev/zero
+// peaked at 65,620 KiB there, against a few MB in Release.
+#ifdef WAVEDIR_TEST_UNDER_ASAN
+constexpr long kMaxRssKib = 128 * 1024;
+#else
+constexpr long kMaxRssKib = 64 * 1024;
+#endif
 
 struct Case {
   std::string what;
@@ -121,7 +136,7 @@ TEST_CASE("/dev/zero, a sparse gigabyte and a file with no line break as a log f
     check_fails_fast(c, sparse, c.sparse_message, logs);
     // The line is read up to its bound (16 MiB, held twice while the buffer doubles; more under
     // ASan's shadow memory), never further: bounded by the line bound, not by the file.
-    check_fails_fast(c, unbroken, "a line longer than 16 MiB", logs, 4 * kMaxRssKib);
+    check_fails_fast(c, unbroken, "a line longer than 16 MiB", logs, 4 * 64 * 1024);
   }
   CHECK_FALSE(wavedir::test::file_exists(out));
   CHECK_FALSE(wavedir::test::file_exists(report));
