@@ -56,7 +56,7 @@ for fmt in "$src"/configs/formats/*.json; do
     [ $first -eq 1 ] || printf '\n%%%%%%%%\n' >>"$out"
     head -c 4096 "$path" >>"$out"
     first=0
-  done < <(jq -r '.sources[].file' "$fmt")
+  done < <(jq -r '.sources[]?.file' "$fmt")  # a binary format (a built-in reader) has no sources
 done
 
 # run_target TARGET: fuzzes one target and writes its summary line to $build/TARGET.result.
