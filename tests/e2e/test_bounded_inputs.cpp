@@ -14,20 +14,13 @@
 
 #include "child_process.hpp"
 #include "run_command.hpp"
+#include "sanitizers.hpp"
 #include "temp_dir.hpp"
 
 using wavedir::test::source_path;
 using wavedir::test::TempDir;
 
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-#define WAVEDIR_TEST_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define WAVEDIR_TEST_UNDER_ASAN 1
-#endif
-#endif
 
 constexpr double kMaxSeconds = 1.0;
 // The CLI's own footprint is far below; a gigabyte is far above. Under ASan (the CLI is built

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "sanitizers.hpp"
 #include "stream_fixture.hpp"
 #include "synthetic.hpp"
 #include "wavedir/train/predict.hpp"
@@ -40,7 +41,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 #pragma GCC diagnostic pop
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !defined(WAVEDIR_TEST_UNDER_ASAN)
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* malloc(std::size_t n) {
   if (counting) ++malloc_calls;

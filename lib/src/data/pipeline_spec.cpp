@@ -71,12 +71,10 @@ PipelineSpec read_pipeline_spec(const std::optional<int>& n, const std::optional
     if (spec.mean.size() != spec.features.size() || spec.stddev.size() != spec.features.size())
       throw DataError(source + ": checkpoint metadata 'standardization' does not hold one mean and std per feature");
   }
-  spec.clean = clean_binder().read(params::with_defaults(clean_section(), section(json_sections, "clean_config", source)));
-  spec.segment =
-      segment_binder().read(params::with_defaults(segment_section(), section(json_sections, "segment_config", source)));
+  spec.clean = clean_binder().read(section(json_sections, "clean_config", source));
+  spec.segment = segment_binder().read(section(json_sections, "segment_config", source));
   const auto& window = section(json_sections, "window_config", source);
-  spec.window =
-      window_binder().read(params::with_defaults(window_section(), window.is_object() ? window : nlohmann::json::object()));
+  spec.window = window_binder().read(window.is_object() ? window : nlohmann::json::object());
   return spec;
 }
 

@@ -16,7 +16,6 @@
 //   WindowConfig c = b.read(resolved_window_section);
 #include <cstdint>
 #include <functional>
-#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -139,8 +138,8 @@ template <class Config>
 class SectionBinder {
  public:
   SectionBinder(std::string name, std::string help) {
-    section_->name = std::move(name);
-    section_->help = std::move(help);
+    section_.name = std::move(name);
+    section_.help = std::move(help);
   }
   SectionBinder(const SectionBinder&) = delete;
   SectionBinder& operator=(const SectionBinder&) = delete;
@@ -211,7 +210,7 @@ class SectionBinder {
     return *this;
   }
 
-  const Section& section() const { return *section_; }
+  const Section& section() const { return section_; }
 
   // The config of a resolved (or partly given, already validated) section: defaults filled,
   // every member set, derived members computed, cross-field checks run (ConfigError listing
@@ -220,31 +219,32 @@ class SectionBinder {
     Config c = bind(section_json);
     std::vector<KeyProblem> problems;
     for (const auto& check : checks_) check(c, problems);
-    if (!problems.empty()) throw ConfigError(format_key_problems(section_->name, problems));
+    if (!problems.empty()) throw ConfigError(format_key_problems(section_.name, problems));
     return c;
   }
 
   // read() after validating `given` against the declarations; problems name `source`.
   Config read_checked(const Json& given, const std::string& source) const {
-    const auto problems = validate({section_.get()}, Json{{section_->name, given}}, source);
+    const auto problems = validate({&section_}, Json{{section_.name, given}}, source);
     if (!problems.empty()) throw ConfigError(format_problems(problems));
     return read(given);
   }
 
  private:
   ParamSettings push(Param p, std::function<void(Config&, const Json&)> set) {
-    section_->params.push_back(std::move(p));
+    section_.params.push_back(std::move(p));
     setters_.push_back(std::move(set));
-    null_values_.push_back(std::make_unique<std::optional<Json>>());
-    return ParamSettings(section_->params.back(), *null_values_.back());
+    null_values_.emplace_back();
+    // Valid until the next declaration: a ParamSettings lives only in its chained call.
+    return ParamSettings(section_.params.back(), null_values_.back());
   }
 
   Config bind(const Json& section_json) const {
-    const Json full = with_defaults(*section_, section_json);
+    const Json full = with_defaults(section_, section_json);
     Config c{};
     for (std::size_t i = 0; i < setters_.size(); ++i) {
-      const Json& value = at(full, section_->params[i].name);
-      const auto& null_value = *null_values_[i];
+      const Json& value = at(full, section_.params[i].name);
+      const auto& null_value = null_values_[i];
       setters_[i](c, value.is_null() && null_value ? *null_value : value);
     }
     for (const auto& derive : finishers_) derive(c);
@@ -252,7 +252,7 @@ class SectionBinder {
   }
 
   void install_cross_check() {
-    section_->cross_check = [this](const Json& resolved) {
+    section_.cross_check = [this](const Json& resolved) {
       std::vector<KeyProblem> problems;
       try {
         const Config c = bind(resolved);
@@ -264,10 +264,10 @@ class SectionBinder {
     };
   }
 
-  // Held by pointer: ParamSettings refer into them while the table grows.
-  std::unique_ptr<Section> section_ = std::make_unique<Section>();
+  // The binder is neither copied nor moved (the cross check holds `this`).
+  Section section_;
   std::vector<std::function<void(Config&, const Json&)>> setters_;
-  std::vector<std::unique_ptr<std::optional<Json>>> null_values_;
+  std::vector<std::optional<Json>> null_values_;  // per declaration: the member value JSON null stands for
   std::vector<std::function<void(Config&)>> finishers_;
   std::vector<std::function<void(const Config&, std::vector<KeyProblem>&)>> checks_;
 };

@@ -37,7 +37,7 @@ struct Param {
   bool max_exclusive = false;  // max itself is out of range: [min, max), as for a direction in deg
   // Type::List: the fields of each entry (names within the entry, their own defaults and
   // ranges); `check` then runs on the whole list once every entry validates.
-  std::vector<Param> record;
+  std::vector<Param> record = {};  // an initializer, so the tables' aggregates need not list it
 };
 
 // A problem of a rule across parameters of one section: `key` is the dotted name it is
@@ -53,7 +53,7 @@ struct Section {
   std::vector<Param> params;
   // Rules across parameters (set by a SectionBinder, core/param_binder.hpp): run by resolve()
   // on the resolved section, so `wavedir check` reports them; empty: none.
-  std::function<std::vector<KeyProblem>(const Json& resolved_section)> cross_check;
+  std::function<std::vector<KeyProblem>(const Json& resolved_section)> cross_check = nullptr;
 };
 
 // Collected problems, all reported at once: each names the source (file or "--set") and the
