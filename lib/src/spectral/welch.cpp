@@ -33,36 +33,46 @@ WelchAccumulator::WelchAccumulator(int segment_samples, double rate_hz) : n_(seg
 void WelchAccumulator::add(const double* z, const double* north, const double* east) {
   const double* channels[3] = {z, north, east};
   static thread_local Eigen::FFT<double> fft;
-  std::vector<std::vector<std::complex<double>>> spectra(3);
-  std::vector<double> tapered(static_cast<std::size_t>(n_));
+  tapered_.resize(static_cast<std::size_t>(n_));
   for (int c = 0; c < 3; ++c) {
     double mean = 0.0;
     for (int i = 0; i < n_; ++i) mean += channels[c][i];
     mean /= n_;
-    for (int i = 0; i < n_; ++i) tapered[static_cast<std::size_t>(i)] = (channels[c][i] - mean) * window_[static_cast<std::size_t>(i)];
-    fft.fwd(spectra[static_cast<std::size_t>(c)], tapered);  // X_k = sum x_i exp(-2 pi i k i / n), all n bins
+    for (int i = 0; i < n_; ++i) tapered_[static_cast<std::size_t>(i)] = (channels[c][i] - mean) * window_[static_cast<std::size_t>(i)];
+    fft.fwd(spectra_[c], tapered_);  // X_k = sum x_i exp(-2 pi i k i / n), all n bins
   }
   for (int k = 1; k <= n_ / 2; ++k) {
     Eigen::Vector3cd x;
-    for (int c = 0; c < 3; ++c) x(c) = spectra[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)];
+    for (int c = 0; c < 3; ++c) x(c) = spectra_[c][static_cast<std::size_t>(k)];
     sum_[static_cast<std::size_t>(k - 1)] += x.conjugate() * x.transpose();  // (i, j) = conj(X_i) X_j
   }
   ++segments_;
 }
 
 CrossSpectra WelchAccumulator::result() const {
-  if (segments_ == 0) throw std::logic_error("WelchAccumulator::result: no segment added");
   CrossSpectra out;
+  WelchAccumulator copy = *this;
+  copy.take_result(out);
+  return out;
+}
+
+void WelchAccumulator::take_result(CrossSpectra& out) {
+  if (segments_ == 0) throw std::logic_error("WelchAccumulator::result: no segment added");
   out.rate_hz = rate_hz_;
   out.segment_samples = n_;
   out.segments = segments_;
+  const auto bins = static_cast<std::size_t>(n_ / 2);
+  out.freq_hz.resize(bins);
+  out.s.resize(bins);
   for (int k = 1; k <= n_ / 2; ++k) {
     // One-sided: the negative frequencies fold onto the positive ones, except at Nyquist.
     const double fold = (2 * k == n_) ? 1.0 : 2.0;
-    out.freq_hz.push_back(k * rate_hz_ / n_);
-    out.s.push_back(sum_[static_cast<std::size_t>(k - 1)] * (fold / (rate_hz_ * window_power_ * segments_)));
+    const auto i = static_cast<std::size_t>(k - 1);
+    out.freq_hz[i] = k * rate_hz_ / n_;
+    out.s[i] = sum_[i] * (fold / (rate_hz_ * window_power_ * segments_));
+    sum_[i].setZero();
   }
-  return out;
+  segments_ = 0;
 }
 
 std::vector<long> segment_starts(long begin, long end, int segment_samples) {

@@ -37,6 +37,9 @@ class WelchAccumulator {
   int segments() const { return segments_; }
   // The averaged spectra; std::logic_error when no segment was added.
   CrossSpectra result() const;
+  // The same into `out`, reusing its storage (no allocation once it has held a result of this
+  // segment length), and forgets the segments, for the next record.
+  void take_result(CrossSpectra& out);
 
  private:
   int n_;
@@ -45,6 +48,9 @@ class WelchAccumulator {
   double window_power_ = 0.0;  // sum w^2
   int segments_ = 0;
   std::vector<Matrix3c> sum_;
+  // Per-segment workspaces, kept so that adding a segment does not allocate.
+  std::vector<double> tapered_;
+  std::vector<std::complex<double>> spectra_[3];
 };
 
 // Segment starts (sample indices) of a 50 %-overlap Welch over [begin, end): begin, begin + n/2,
