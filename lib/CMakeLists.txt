@@ -38,9 +38,10 @@ target_link_libraries(wavedir_sim PRIVATE wavedir_sleef)
 wavedir_area(nn DEPS wavedir_core)
 # nn::gemm (a header template) compiles its libxsmm path wherever it is included.
 target_link_libraries(wavedir_nn PUBLIC wavedir_xsmm)
-wavedir_area(models DEPS wavedir_nn wavedir_io)
-wavedir_area(train DEPS wavedir_models wavedir_data)
 wavedir_area(spectral DEPS wavedir_data)
+# models: the MLP's spectral input computes its features with the spectral area's.
+wavedir_area(models DEPS wavedir_nn wavedir_io wavedir_spectral)
+wavedir_area(train DEPS wavedir_models wavedir_data)
 wavedir_area(experiment DEPS wavedir_train wavedir_sim wavedir_metrics wavedir_spectral)
 wavedir_area(review DEPS wavedir_metrics)
 

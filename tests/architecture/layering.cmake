@@ -7,9 +7,9 @@
 #
 # The allowed-include table: the ONE place where the layering is written down. An area may
 # include its own headers and those of the areas listed for it (the transitive closure of
-# core <- io <- {data, sim, metrics}; nn (core only) <- models (also io) <- train (also data)
-# <- experiment <- apps; spectral (core, io, data) below experiment; review (core, io, metrics)
-# below apps).
+# core <- io <- {data, sim, metrics}; spectral (core, io, data); nn (core only) <- models (also
+# io and spectral) <- train (also data) <- experiment <- apps; review (core, io, metrics) below
+# apps).
 cmake_minimum_required(VERSION 3.22)
 
 set(WAVEDIR_AREAS core io data sim metrics nn models train spectral experiment review apps)
@@ -19,8 +19,8 @@ set(ALLOWED_data       core io)
 set(ALLOWED_sim        core io)
 set(ALLOWED_metrics    core io)
 set(ALLOWED_nn         core)
-set(ALLOWED_models     core io nn)
-set(ALLOWED_train      core io nn models data)
+set(ALLOWED_models     core io data nn spectral)
+set(ALLOWED_train      core io nn models data spectral)
 set(ALLOWED_spectral   core io data)
 set(ALLOWED_experiment core io data sim metrics nn models train spectral)
 set(ALLOWED_review     core io metrics)

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -158,4 +159,47 @@ TEST_CASE("windows in seconds: a rate above the logs', or an n that disagrees, i
     CHECK(a.X == b.X);
     CHECK_FALSE(b.info.contains("resample"));
   }
+}
+
+// The MLP on spectral input (docs/spectral.md "Spectral features") through the CLI: trained on
+// 4 s windows at 5 Hz (19 input rows, bins 0.26 Hz apart: bands 0.6 to 2.4 Hz), it scores a log the same in
+// batch eval as in predict (the stream feeds its input stage the same windows); windows without
+// heave are refused naming the feature, with nothing written.
+TEST_CASE("spectral input: train, eval and predict agree, and windows without heave are refused", "[e2e][seconds][spectral]") {
+  TempDir dir;
+  const std::string inputs = wavedir::test::pool_small_segments(dir);
+  const std::string cfg = " --config " + source_path("configs/window/body-trajectory.json") +
+                          " --set window.duration_s=4 --set window.rate_hz=5";
+  const std::string win = dir.file("win");
+  run_ok("window" + cfg + inputs + " --out " + win);
+  const std::string spectral = " --set train.model.type=mlp --set train.model.input=spectral --set train.model.units=[8]"
+                               " --set train.model.bands_hz=[0.6,1.2,2.4] --set train.epochs=2";
+  const std::string model = dir.file("m.safetensors");
+  const Json t = run_ok("train" + spectral + " --data " + win + " --out " + model);
+  CHECK(t["results"]["model"]["input"] == "spectral");
+  CHECK(t["results"]["model"]["window"]["rate_hz"] == 5.0);
+  const std::string log = dir.write("straight.csv", straight_log());
+  run_ok("eval --model " + model + " --data " + log + " --predictions " + dir.file("batch.csv") + " --report " + dir.file("b.json"));
+  const auto p = run_wavedir("predict --model " + model + " --input " + log + " --out " + dir.file("pred.csv"));
+  INFO(p.err);
+  REQUIRE(p.exit_code == 0);
+  const auto batch = csv_rows(read_text(dir.file("batch.csv")));
+  const auto streamed = csv_rows(read_text(dir.file("pred.csv")));
+  REQUIRE(batch.size() == streamed.size());
+  REQUIRE(batch.size() > 100);
+  const auto& columns = batch[0];
+  const auto at = std::find(columns.begin(), columns.end(), "rel_pred_deg");
+  REQUIRE(at != columns.end());
+  const auto k = static_cast<std::size_t>(at - columns.begin());
+  for (std::size_t i = 1; i < batch.size(); ++i) {
+    INFO("row " << i);
+    CHECK(std::stod(streamed[i][k]) == Approx(std::stod(batch[i][k])).margin(1e-3));
+  }
+
+  const std::string no_heave = dir.file("no-heave");
+  run_ok("window" + cfg + " --set 'window.features=[\"accel_x\",\"pitch_sine\",\"roll_sine\"]'" + inputs + " --out " + no_heave);
+  const auto r = run_wavedir("train" + spectral + " --data " + no_heave + " --out " + dir.file("x.safetensors"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("lack heave_motion") && Catch::Contains("window.features"));
+  CHECK_FALSE(file_exists(dir.file("x.safetensors")));
 }

@@ -109,6 +109,39 @@ TEST_CASE("the MLP's gradients match central differences", "[models][mlp]") {
   check_batch_independence({{"type", "mlp"}, {"features", 4}, {"steps", 3}});
 }
 
+// The spectral input (models/spectral_input.hpp) is a fixed stage under the MLP's layers: 30 s
+// windows at 5 Hz of four features, two bands (15 inputs to the first layer).
+namespace {
+nlohmann::json spectral_mlp_config() {
+  return {{"type", "mlp"},
+          {"features", 4},
+          {"steps", 150},
+          {"units", {5, 4}},
+          {"input", "spectral"},
+          {"bands_hz", {0.1, 0.2, 0.4}},
+          {"window",
+           {{"names", {"speed", "heave_motion", "pitch_sine", "roll_sine"}},
+            {"mean", {1.0, 0.0, 0.0, 0.0}},
+            {"std", {0.5, 0.3, 0.05, 0.08}},
+            {"rate_hz", 5.0}}}};
+}
+}  // namespace
+
+TEST_CASE("the MLP on spectral input: its first layer reads the features, gradients match central differences",
+          "[models][mlp][spectral]") {
+  auto m = make_model<float>(spectral_mlp_config(), 1);
+  CHECK(m->parameter("layers.0.weight").shape == std::vector<std::int64_t>{5, 15});
+  CHECK(m->config().at("input") == "spectral");
+  CHECK(m->config().at("window").at("rate_hz") == 5.0);
+  check_model_gradients(spectral_mlp_config(), 3, 2.0);
+  check_von_mises_gradients(spectral_mlp_config(), 47);
+  check_batch_independence(spectral_mlp_config());
+  // Without the windows' description (a sweep's probe): refused, saying why.
+  auto bare = spectral_mlp_config();
+  bare.erase("window");
+  CHECK_THROWS_WITH(make_model<float>(bare), Catch::Contains("train takes from the window file"));
+}
+
 TEST_CASE("the CNN has PyTorch's keys and the 32, 64 channel default", "[models][cnn]") {
   auto m = make_model<float>({{"type", "cnn"}, {"features", 26}, {"steps", 9}});
   const std::vector<std::pair<std::string, std::vector<std::int64_t>>> expected = {

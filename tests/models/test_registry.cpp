@@ -29,7 +29,12 @@ TEST_CASE("every registry entry builds its type at its defaults", "[models][regi
     CHECK(!type->torch_class.empty());
     auto m = make_model<double>({{"type", type->name}, {"features", 3}, {"steps", 4}});
     CHECK(m->type() == type->name);
-    for (const auto& p : type->hyperparameters) CHECK(m->config().at(p.name) == p.default_value);
+    for (const auto& p : type->hyperparameters) {
+      INFO(p.name);
+      // A key that is off unless given (mlp's input, bands_hz) stays out of the config while null.
+      if (p.omit_when_null) CHECK_FALSE(m->config().contains(p.name));
+      else CHECK(m->config().at(p.name) == p.default_value);
+    }
     for (const auto& shared : type->shared_from_lstm) CHECK(find_hyperparameter(*model_registry().front(), shared));
   }
   CHECK_THROWS_WITH(find_model_type("gru"), Catch::Contains("'gru' is unknown"));

@@ -151,7 +151,7 @@ TrainingResult run_train(const nlohmann::json& config, const data::WindowSet& tr
     }
   }
   if (!run.model)
-    run.model = models::make_model<float>(train::model_config(train_config, train_set.features, train_set.steps),
+    run.model = models::make_model<float>(train::model_config(train_config, train_set),
                                           train_config.seed);
   train::Trainer trainer(*run.model, train_config);
   train::ResumeHooks hooks;

@@ -140,7 +140,11 @@ std::unique_ptr<Model<T>> make_model(const nlohmann::json& config, std::uint64_t
   const ModelType& type = find_model_type(config.at("type").get<std::string>());
   const Index features = positive_int(config, "features", kMaxFeatures);
   const Index steps = positive_int(config, "steps", kMaxSteps);
-  std::unique_ptr<Model<T>> model = builder<T>(type)(features, steps, resolve_hyperparameters(type, config), model_loss(config));
+  nlohmann::json hyperparameters = resolve_hyperparameters(type, config);
+  // What a model's input stage reads of the windows (models/spectral_input.hpp): not a
+  // hyperparameter a user sets, train writes it from the window file.
+  if (config.contains("window")) hyperparameters["window"] = config.at("window");
+  std::unique_ptr<Model<T>> model = builder<T>(type)(features, steps, hyperparameters, model_loss(config));
   Rng rng(seed);
   model->reset_parameters(rng);
   model->mark_params_changed();

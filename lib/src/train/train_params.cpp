@@ -3,6 +3,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/param_binder.hpp"
 #include "wavedir/models/registry.hpp"
+#include "wavedir/models/spectral_input.hpp"
 
 namespace wavedir::train {
 
@@ -101,6 +102,14 @@ nlohmann::json model_config(const TrainConfig& config, std::int64_t features, st
   m["features"] = features;
   m["steps"] = steps;
   if (config.loss != nn::Loss::Mse) m["loss"] = nn::loss_name(config.loss);
+  return m;
+}
+
+nlohmann::json model_config(const TrainConfig& config, const data::WindowSet& windows) {
+  nlohmann::json m = model_config(config, windows.features, windows.steps);
+  if (m.value("input", nlohmann::json()) == "spectral")
+    m["window"] = models::spectral_window_description(windows.feature_names, windows.feature_mean, windows.feature_std,
+                                                      windows.rate_hz);
   return m;
 }
 

@@ -10,6 +10,7 @@
 
 #include "wavedir/core/param_binder.hpp"
 #include "wavedir/core/params.hpp"
+#include "wavedir/data/window_set.hpp"
 #include "wavedir/nn/loss.hpp"
 
 namespace wavedir::train {
@@ -49,5 +50,8 @@ const params::Section& train_section();
 // The model config for make_model(): the section's model object plus features and steps, and
 // "loss" when it is not the paper's mse.
 nlohmann::json model_config(const TrainConfig& config, std::int64_t features, std::int64_t steps);
+// The same for the windows of `windows`: a model whose input stage reads them (train.model.input
+// "spectral") gets their description too (models/spectral_input.hpp).
+nlohmann::json model_config(const TrainConfig& config, const data::WindowSet& windows);
 
 }  // namespace wavedir::train
