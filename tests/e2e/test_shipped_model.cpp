@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_schema.hpp"
 #include "run_command.hpp"
 #include "temp_dir.hpp"
 
@@ -101,4 +102,39 @@ TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Catch::Contains("the input has no column 'heave_accel', which the model needs"));
   CHECK_FALSE(wavedir::test::file_exists(dir.file("p2.csv")));
+}
+
+// eval.fuse (docs/metrics.md "Fused estimate") on the same log: the report's results.fused holds
+// the learned, spectral and fused rows on the windows where both answer; a spectral estimate of
+// negligible concentration leaves the learned row, one of overwhelming concentration the
+// spectral row (no outliers in either case); --causal and a window file are refused by name.
+TEST_CASE("eval.fuse: the fused row beside the learned and spectral ones on the same windows", "[e2e][model][fused]") {
+  TempDir dir;
+  auto r = run_wavedir("simulate --config " + source_path("configs/sim/sea-test.json") +
+                       " --set simulate.randomize.trajectories=6 --out " + dir.file("sim"));
+  REQUIRE(r.exit_code == 0);
+  // traj_05: the first of sea-test's logs whose spectral windows are not all flagged.
+  const std::string base = "eval --model " + source_path(kModel) + " --data " + dir.file("sim/traj_05.csv") +
+                           " --set eval.fuse.window_s=60 --set eval.fuse.outlier=0";
+  const auto fused_block = [&](const std::string& kappa, const std::string& name) {
+    const auto e = run_wavedir(base + " --set eval.fuse.kappa=" + kappa + " --report " + dir.file(name));
+    INFO(e.err);
+    REQUIRE(e.exit_code == 0);
+    const auto report = nlohmann::json::parse(read_text(dir.file(name)));
+    CHECK(wavedir::test::validate_report(report).empty());  // docs/schemas/eval.schema.json's results.fused
+    return report["results"]["fused"];
+  };
+  const auto weak = fused_block("1e-6", "weak.json");
+  REQUIRE(weak["windows"].get<int>() > 10);
+  const auto median = [](const nlohmann::json& row) { return row["median_abs_err_deg"].get<double>(); };
+  CHECK(median(weak["fused"]) == Approx(median(weak["learned"])).margin(0.3));
+  const auto strong = fused_block("1e6", "strong.json");
+  CHECK(strong["windows"] == weak["windows"]);
+  CHECK(median(strong["fused"]) == Approx(median(strong["spectral"])).margin(0.3));
+  CHECK(median(strong["learned"]) == median(weak["learned"]));
+
+  r = run_wavedir(base + " --causal --report " + dir.file("c.json"));
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/eval/fuse/window_s") && Catch::Contains("--causal"));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("c.json")));
 }

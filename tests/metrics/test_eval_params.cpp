@@ -13,10 +13,12 @@ TEST_CASE("eval section defaults", "[metrics][params]") {
   CHECK(c.smooth_s == 16.0);
   CHECK_FALSE(c.reference_dir_deg.has_value());
   CHECK_FALSE(c.max_gap_s.has_value());
-  // Every declared name is one of docs/design.md §5's (plus max_gap_s), declared once.
+  CHECK_FALSE(c.fuse.window_s.has_value());  // the fused estimate is off unless asked for
+  // Every declared name is one of docs/design.md §5's, declared once.
   std::vector<std::string> names;
   for (const auto& p : eval_section().params) names.push_back(p.name);
-  CHECK(names == std::vector<std::string>{"mape_floor", "smooth_s", "reference_dir_deg", "max_gap_s"});
+  CHECK(names == std::vector<std::string>{"mape_floor", "smooth_s", "reference_dir_deg", "max_gap_s", "fuse.window_s",
+                                          "fuse.kappa", "fuse.outlier"});
   CHECK(eval_section().name == "eval");
 }
 

@@ -22,6 +22,7 @@
 #include "wavedir/metrics/metric_table.hpp"
 #include "wavedir/metrics/predictions.hpp"
 #include "wavedir/models/checkpoint.hpp"
+#include "wavedir/nn/loss.hpp"
 #include "wavedir/train/predict.hpp"
 
 namespace wavedir::experiment {
@@ -136,7 +137,8 @@ BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& s, const Trai
 
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
                                  const data::PipelineSpec& spec, const std::optional<double>& reference_dir_deg,
-                                 const io::FormatOverrides& format_overrides) {
+                                 const io::FormatOverrides& format_overrides, const metrics::FuseConfig* fuse,
+                                 std::vector<std::vector<SpectralDirection>>* spectral) {
   const auto& clean_cfg = spec.clean;
   const auto& seg_cfg = spec.segment;
   auto win = spec.window;
@@ -171,6 +173,7 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
     io::CsvReader header(seg);
     all_have_truth = all_have_truth && header.column_index("wave_dir_deg") >= 0;
     segmented.push_back(seg);
+    if (fuse && spectral) spectral->push_back(spectral_directions(seg, *fuse->window_s, fused_step_s(*fuse)));
   }
   if (all_have_truth) {
     win.wave_dir_deg = "column";
@@ -200,6 +203,14 @@ EvalResult run_eval(const std::string& model_path, const std::vector<std::string
   run.model_sha256 = model_sha256;
   const auto& meta = ckpt.meta;
   const bool window_file = data.size() == 1 && fs::path(data[0]).extension() == ".safetensors";
+  // The fusion needs the logs (a window file holds no heave series for the spectral estimate)
+  // and the model's calibrated concentrations: refused before any work.
+  if (config.fuse.window_s && window_file)
+    throw ConfigError("/eval/fuse/window_s: the fused estimate runs the spectral estimate on logs: give logs with --data, not a window file");
+  if (config.fuse.window_s && ckpt.model->loss() != nn::Loss::VonMises)
+    throw ConfigError("/eval/fuse/window_s: fuses by the model's concentrations; this model was trained with train.loss \"" +
+                      nn::loss_name(ckpt.model->loss()) + "\": use a von_mises model (calibrated: train.kappa_calibration)");
+  std::vector<std::vector<SpectralDirection>> spectral;
   const auto spec = data::read_pipeline_spec(meta, window_file ? data::PipelineUse::Windows : data::PipelineUse::Logs, model_path);
   const auto& features = spec.features;
   data::WindowSet set;
@@ -227,13 +238,18 @@ EvalResult run_eval(const std::string& model_path, const std::vector<std::string
                    data[0]);
     }
   } else {
-    set = windows_for_logs(data, format_path, spec, config.reference_dir_deg, format_overrides);
+    set = windows_for_logs(data, format_path, spec, config.reference_dir_deg, format_overrides,
+                           config.fuse.window_s ? &config.fuse : nullptr, &spectral);
     for (std::size_t k = 0; k < data.size(); ++k)
       run.inputs.push_back({data[k], set.info["sources"][k]["rows"].get<std::int64_t>(), std::nullopt});
   }
   if (set.count == 0) throw DataError(data[0] + ": no window to evaluate");
   run.samples = predict_samples(*ckpt.model, set, models::calibration_of(ckpt.meta));
   run.evaluation = metrics::evaluate(run.samples, config);
+  nlohmann::json fused;
+  if (config.fuse.window_s)
+    fused = fused_results(fuse_samples(run.samples, spectral, fused_step_s(config.fuse) + 1.0 / set.rate_hz, config.fuse),
+                          config.fuse, config);
 
   // Training-free rows, from the training directions the checkpoint recorded.
   TrainingDirections training;
@@ -248,6 +264,7 @@ EvalResult run_eval(const std::string& model_path, const std::vector<std::string
                  {"features", features},
                  {"features_carry_heading", data::features_carry_heading(features)},
                  {"model", meta.model}};
+  if (!fused.is_null()) run.results["fused"] = fused;
   return run;
 }
 
@@ -257,6 +274,9 @@ EvalRun run_eval_command(const std::string& model_path, const std::vector<std::s
   const auto eval_config = metrics::eval_binder().read_checked(config.at("eval"), "eval config");
   if (causal && data.size() == 1 && fs::path(data[0]).extension() == ".safetensors")
     throw ConfigError("--causal scores raw logs as predict streams them, not a window file: give logs with --data");
+  if (causal && eval_config.fuse.window_s)
+    throw ConfigError("/eval/fuse/window_s: the fused estimate is batch eval's (its spectral windows are computed over whole logs); "
+                      "--causal and predict do not fuse yet");
   const auto overrides = io::format_overrides_from_config(config);
   const auto run = causal ? run_eval_causal(model_path, data, format_path, eval_config, overrides)
                           : run_eval(model_path, data, format_path, eval_config, overrides);
@@ -278,6 +298,7 @@ EvalRun run_eval_command(const std::string& model_path, const std::vector<std::s
                       {"features_carry_heading", run.results["features_carry_heading"]},
                       {"model", run.results["model"]}};
   if (causal) report.results()["causal"] = run.results["causal"];
+  if (run.results.contains("fused")) report.results()["fused"] = run.results["fused"];
   report.finish();
   if (!outputs.report.empty()) report.write(outputs.report);
   return out;

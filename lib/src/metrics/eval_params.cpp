@@ -27,6 +27,25 @@ const params::SectionBinder<EvalConfig>& eval_binder() {
         b.add("max_gap_s", "A time step above this restarts the moving average; none = 1.5 x the median time step",
               &EvalConfig::max_gap_s)
             .check(params::check_positive);
+        // Added after reports and baselines existed: each stays out of the config while null.
+        b.add("fuse.window_s",
+              "eval on logs with a von_mises model: also the spectral vessel estimate over windows of this many seconds "
+              "(every window_s / 12) and each window's fusion of the two by their calibrated uncertainties, reported "
+              "beside them on the windows where both answer (results.fused, docs/metrics.md \"Fused estimate\"); null: off",
+              &EvalConfig::fuse, &FuseConfig::window_s)
+            .range(10.0, 3600.0)
+            .omit_when_null();
+        b.add("fuse.kappa",
+              "the spectral estimate's von Mises concentration in the fusion; null: 70.2, measured on the training seas "
+              "of configs/sim/sea-random.json",
+              &EvalConfig::fuse, &FuseConfig::kappa)
+            .check(params::check_positive)
+            .omit_when_null();
+        b.add("fuse.outlier",
+              "the spectral estimate's outlier share in the fusion, [0, 1); null: 0.152, measured with fuse.kappa's default",
+              &EvalConfig::fuse, &FuseConfig::outlier)
+            .range_below(0.0, 1.0)
+            .omit_when_null();
       });
   return binder;
 }

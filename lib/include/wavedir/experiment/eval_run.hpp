@@ -11,6 +11,7 @@
 
 #include "wavedir/data/pipeline_spec.hpp"
 #include "wavedir/data/window_set.hpp"
+#include "wavedir/experiment/fused_estimate.hpp"
 #include "wavedir/experiment/train_run.hpp"
 #include "wavedir/io/format_params.hpp"
 #include "wavedir/io/report.hpp"
@@ -77,9 +78,11 @@ BaselineEvaluations evaluate_baselines(const metrics::EvalSamples& samples, cons
 
 // The windows of new logs, prepared as the checkpoint's training windows were: through clean,
 // segment and window with the settings and statistics of `spec` (data::read_pipeline_spec
-// with PipelineUse::Logs).
+// with PipelineUse::Logs). With `fuse` (eval.fuse.window_s set), each segmented log's
+// unflagged spectral windows too, into `spectral` (one list per log).
 data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std::string& format_path,
                                  const data::PipelineSpec& spec, const std::optional<double>& reference_dir_deg,
-                                 const io::FormatOverrides& format_overrides = {});
+                                 const io::FormatOverrides& format_overrides = {}, const metrics::FuseConfig* fuse = nullptr,
+                                 std::vector<std::vector<SpectralDirection>>* spectral = nullptr);
 
 }  // namespace wavedir::experiment

@@ -10,11 +10,20 @@
 
 namespace wavedir::metrics {
 
+// eval.fuse.*: the fused estimate of eval on logs (experiment/fused_estimate.hpp); off while
+// window_s is null.
+struct FuseConfig {
+  std::optional<double> window_s;  // the spectral windows' length, s
+  std::optional<double> kappa;     // the spectral estimate's concentration (null: measured default)
+  std::optional<double> outlier;   // its outlier share, [0, 1) (null: measured default)
+};
+
 struct EvalConfig {
   double mape_floor = 0.05;                  // > 0: denominator floor of the MAPE terms
   double smooth_s = kPaperSmoothS;           // trailing moving-average window, s; 0 = off
   std::optional<double> reference_dir_deg;   // true wave direction (from), [0, 360); none = no error
   std::optional<double> max_gap_s;           // time step that restarts smoothing; none = inferred
+  FuseConfig fuse;
 };
 
 // Declarations of mape_floor, smooth_s, reference_dir_deg and max_gap_s, bound to EvalConfig

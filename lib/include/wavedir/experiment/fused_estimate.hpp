@@ -1,0 +1,60 @@
+#pragma once
+// The fused estimate of eval (eval.fuse.*, docs/metrics.md "Fused estimate"): each window's
+// learned direction and the latest unflagged `spectral --mode vessel` estimate of the same log
+// that ends at or before the window's target row, combined by their calibrated uncertainties.
+// Each is a mixture (1 - w) VonMises(mu, kappa) + w Uniform (the learned one's kappa and w from
+// the checkpoint's calibration, the spectral one's from eval.fuse.kappa and .outlier); the fused
+// direction is where the product of the two densities is largest (a flat prior), so that two
+// estimates that agree sharpen and one that is far off (an outlier of either) yields to the
+// other instead of dragging the mean between them.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wavedir/metrics/eval_params.hpp"
+#include "wavedir/metrics/metrics.hpp"
+#include "wavedir/metrics/samples.hpp"
+
+namespace wavedir::experiment {
+
+// One unflagged spectral window of a log: where it ends (s, the log's time) and its direction
+// (from, rad, clockwise from north).
+struct SpectralDirection {
+  double end_s = 0.0;
+  double dir_from_rad = 0.0;
+};
+
+// The spectral windows' step for `config`: window_s / 12 (5 s for 60 s windows).
+inline double fused_step_s(const metrics::FuseConfig& config) { return *config.window_s / 12.0; }
+
+// The unflagged spectral windows of a segmented log: `spectral --mode vessel` at its defaults
+// with spectral.window_s = `window_s` and windows every `step_s`, ordered by end time. A log
+// with no estimate (too short for one window) gives none.
+std::vector<SpectralDirection> spectral_directions(const std::string& segmented_csv, double window_s, double step_s);
+
+// The direction (rad, (-pi, pi]) where the product of the mixtures (1 - w_a) VM(a, kappa_a) + w_a U
+// and (1 - w_b) VM(b, kappa_b) + w_b U is largest: over a 0.5-degree grid and the three
+// candidates a, b and the product of the von Mises parts' mode, the first largest.
+double fuse_directions(double a, double kappa_a, double w_a, double b, double kappa_b, double w_b);
+
+// The three rows on the windows where both answer: the learned estimate alone, the spectral one
+// alone (its direction as a prediction of rel = yaw - dir) and the fused one. `spectral[k]` is
+// log k's (trajectory k of `learned`); a spectral window pairs with a learned window whose target
+// time t satisfies end_s <= t < end_s + `max_age_s`.
+struct FusedRows {
+  metrics::EvalSamples learned, spectral, fused;
+};
+FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<std::vector<SpectralDirection>>& spectral,
+                       double max_age_s, const metrics::FuseConfig& config);
+
+// The results.fused block of an eval report: window_s, kappa, outlier, windows, and the
+// summary metrics of each row.
+nlohmann::json fused_results(const FusedRows& rows, const metrics::FuseConfig& config, const metrics::EvalConfig& eval);
+
+// eval.fuse.kappa and .outlier when unset: spectral vessel's 60 s windows measured against the
+// truth of 62 training logs of configs/sim/sea-random.json (docs/metrics.md "Fused estimate").
+constexpr double kSpectralKappa = 70.2;
+constexpr double kSpectralOutlier = 0.152;
+
+}  // namespace wavedir::experiment

@@ -1,0 +1,143 @@
+#include "wavedir/experiment/fused_estimate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "wavedir/core/angles.hpp"
+#include "wavedir/core/error.hpp"
+#include "wavedir/core/von_mises.hpp"
+#include "wavedir/metrics/metric_table.hpp"
+#include "wavedir/spectral/analysis.hpp"
+#include "wavedir/spectral/record.hpp"
+#include "wavedir/spectral/spectral_params.hpp"
+
+namespace wavedir::experiment {
+
+std::vector<SpectralDirection> spectral_directions(const std::string& segmented_csv, double window_s, double step_s) {
+  spectral::SpectralConfig config;
+  try {
+    config = spectral::spectral_binder().read_checked(
+        nlohmann::json{{"mode", "vessel"}, {"window_s", window_s}, {"step_s", step_s}}, "eval.fuse");
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string("eval.fuse.window_s: the spectral estimate cannot use it (") + e.what() + ")");
+  }
+  std::vector<SpectralDirection> out;
+  spectral::Analysis analysis;
+  try {
+    analysis = spectral::analyse(spectral::load_record(segmented_csv, "", config), config);
+  } catch (const DataError& e) {
+    // A log too short for one spectral segment: it has no spectral estimate to fuse.
+    spdlog::warn("eval.fuse: no spectral estimate on a log ({})", e.what());
+    return out;
+  }
+  for (const auto& w : analysis.windows) {
+    if (!w.estimate.flags.empty()) continue;
+    out.push_back({w.start_s + window_s, deg_to_rad(w.estimate.band.dir_from_deg)});
+  }
+  std::sort(out.begin(), out.end(), [](const SpectralDirection& a, const SpectralDirection& b) { return a.end_s < b.end_s; });
+  return out;
+}
+
+namespace {
+
+double log_mixture(double theta, double mu, double kappa, double outlier) {
+  const double von_mises = std::exp(kappa * (std::cos(theta - mu) - 1.0) + kappa - std::log(2.0 * kPi) - vonmises::log_bessel_i0(kappa));
+  return std::log((1.0 - outlier) * von_mises + outlier / (2.0 * kPi));
+}
+
+}  // namespace
+
+double fuse_directions(double a, double kappa_a, double w_a, double b, double kappa_b, double w_b) {
+  const double product_mode = std::atan2(kappa_a * std::sin(a) + kappa_b * std::sin(b), kappa_a * std::cos(a) + kappa_b * std::cos(b));
+  std::vector<double> candidates = {a, b, product_mode};
+  for (int k = 0; k < 720; ++k) candidates.push_back(-kPi + kPi * k / 360.0);
+  double best = candidates.front(), best_density = -INFINITY;
+  for (const double theta : candidates) {
+    const double d = log_mixture(theta, a, kappa_a, w_a) + log_mixture(theta, b, kappa_b, w_b);
+    if (d > best_density) {
+      best_density = d;
+      best = theta;
+    }
+  }
+  return wrap_pi(best);
+}
+
+FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<std::vector<SpectralDirection>>& spectral,
+                       double max_age_s, const metrics::FuseConfig& config) {
+  const double kappa_s = config.kappa.value_or(kSpectralKappa), outlier_s = config.outlier.value_or(kSpectralOutlier);
+  std::vector<std::size_t> kept;
+  std::vector<double> spectral_dir;
+  for (std::size_t i = 0; i < learned.size(); ++i) {
+    const auto k = static_cast<std::size_t>(learned.trajectory_of(i));
+    if (k >= spectral.size()) continue;
+    const auto& windows = spectral[k];
+    // The latest window that ends at or before the target row: nothing after it is used.
+    const auto after = std::upper_bound(windows.begin(), windows.end(), learned.time[i] + 1e-9,
+                                        [](double t, const SpectralDirection& w) { return t < w.end_s; });
+    if (after == windows.begin()) continue;
+    const auto& w = *(after - 1);
+    if (learned.time[i] - w.end_s >= max_age_s) continue;
+    kept.push_back(i);
+    spectral_dir.push_back(w.dir_from_rad);
+  }
+  auto subset = [&](const metrics::EvalSamples& s) {
+    metrics::EvalSamples out;
+    auto pick = [&](const auto& from, auto& to) {
+      if (from.empty()) return;
+      for (const auto i : kept) to.push_back(from[i]);
+    };
+    pick(s.cos_pred, out.cos_pred);
+    pick(s.sin_pred, out.sin_pred);
+    pick(s.cos_true, out.cos_true);
+    pick(s.sin_true, out.sin_true);
+    pick(s.yaw, out.yaw);
+    pick(s.time, out.time);
+    pick(s.transect, out.transect);
+    pick(s.trajectory, out.trajectory);
+    pick(s.lat, out.lat);
+    pick(s.lon, out.lon);
+    pick(s.north_m, out.north_m);
+    pick(s.east_m, out.east_m);
+    pick(s.kappa, out.kappa);
+    out.outlier = s.outlier;
+    return out;
+  };
+  FusedRows rows{subset(learned), {}, {}};
+  rows.spectral = rows.learned;
+  rows.fused = rows.learned;
+  rows.spectral.kappa.clear();  // the rows without a calibrated concentration of their own state none
+  rows.fused.kappa.clear();
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    const double yaw = rows.learned.yaw[j];
+    // rel = yaw - dir (docs/design.md §3): the learned absolute direction is yaw - rel_pred.
+    const double learned_dir = yaw - std::atan2(rows.learned.sin_pred[j], rows.learned.cos_pred[j]);
+    const double fused_dir = fuse_directions(learned_dir, rows.learned.kappa[j], rows.learned.outlier, spectral_dir[j], kappa_s, outlier_s);
+    rows.spectral.cos_pred[j] = std::cos(yaw - spectral_dir[j]);
+    rows.spectral.sin_pred[j] = std::sin(yaw - spectral_dir[j]);
+    rows.fused.cos_pred[j] = std::cos(yaw - fused_dir);
+    rows.fused.sin_pred[j] = std::sin(yaw - fused_dir);
+  }
+  return rows;
+}
+
+nlohmann::json fused_results(const FusedRows& rows, const metrics::FuseConfig& config, const metrics::EvalConfig& eval) {
+  auto summary = [&](const metrics::EvalSamples& s) {
+    const auto e = metrics::evaluate(s, eval);
+    nlohmann::json j;
+    for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) j[m.key] = e.metrics.value(m.key, nlohmann::json());
+    return j;
+  };
+  nlohmann::json out = {{"window_s", *config.window_s},
+                        {"kappa", config.kappa.value_or(kSpectralKappa)},
+                        {"outlier", config.outlier.value_or(kSpectralOutlier)},
+                        {"windows", rows.learned.size()}};
+  if (rows.learned.size() == 0) return out;
+  out["learned"] = summary(rows.learned);
+  out["spectral"] = summary(rows.spectral);
+  out["fused"] = summary(rows.fused);
+  return out;
+}
+
+}  // namespace wavedir::experiment
