@@ -9,8 +9,15 @@ namespace wavedir::io {
 
 NewFolders::NewFolders(const std::vector<Folder>& candidates) {
   std::error_code ec;
-  for (const auto& c : candidates)
-    if (!fs::exists(c.path, ec)) missing_.push_back({fs::path(c.path).lexically_normal().string(), c.with_contents});
+  for (const auto& c : candidates) {
+    if (fs::exists(c.path, ec)) continue;
+    const fs::path path = fs::path(c.path).lexically_normal();
+    missing_.push_back({path.string(), c.with_contents});
+    // The parents it needs are made too (OUT of OUT/rung-2/shard-1): removed when left empty.
+    for (fs::path p = path.parent_path(); !p.empty() && p != p.root_path() && !fs::exists(p, ec); p = p.parent_path())
+      if (std::none_of(missing_.begin(), missing_.end(), [&](const Folder& f) { return f.path == p.string(); }))
+        missing_.push_back({p.string(), false});
+  }
   // A folder's path is longer than its parent's: the longest first removes children first.
   std::stable_sort(missing_.begin(), missing_.end(), [](const Folder& a, const Folder& b) { return a.path.size() > b.path.size(); });
 }
