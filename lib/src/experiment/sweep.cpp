@@ -1,5 +1,7 @@
 #include "wavedir/experiment/sweep.hpp"
 
+#include "sweep_outputs.hpp"
+
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -30,9 +32,6 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 namespace {
-
-constexpr const char* kTrialFormat = "wavedir.sweep.trial";
-constexpr int kTrialFormatVersion = 1;
 
 // "003-n=10-hidden=20-layers=1-lr=0.001": the grid index keeps it unique, the values make it
 // readable; only file-name-safe characters.
@@ -81,88 +80,9 @@ const WindowSetEntry& window_set(WindowSetEntry& e, const std::vector<std::strin
   return e;
 }
 
-// A sweep row's model: its type, hyperparameters and size.
-Json sweep_model(const Json& model_config, const Json& parameters) {
-  Json model = row_model(model_config, parameters);
-  model["type"] = model_config.value("type", Json());
-  return model;
-}
-
 // A configuration of the plan: what its row shows besides the aggregate.
 Json configuration_info(const std::string& id, const SweepPoint& point, const Json& model_config, std::int64_t parameters) {
   return {{"id", id}, {"index", point.index}, {"params", point.params}, {"model", sweep_model(model_config, parameters)}};
-}
-
-// One row per configuration with at least one trial in `run` (a shard: only its own); with
-// halving, each marked with the epochs it reached.
-std::vector<TableRow> sweep_rows(const Json& configurations, const TrialEngineResult& run, const Json& halving) {
-  std::set<std::string> present;
-  for (const auto& t : run.trials) present.insert(t.spec.group);
-  std::vector<TableRow> rows;
-  for (const auto& c : configurations) {
-    const std::string id = c.at("id").get<std::string>();
-    if (!present.count(id)) continue;
-    TableRow row = aggregate_row(run, id);
-    SweepRowInfo info;
-    info.id = id;
-    info.index = c.at("index").get<std::size_t>();
-    info.params = c.at("params");
-    row.model = c.at("model");
-    // The trained model's config and size (what a trial recorded), else the probe's.
-    if (const auto trial = last_ok_trial(run, id)) {
-      if (!trial->model.is_null())
-        row.model = sweep_model(trial->model, trial->model.value("parameters", c["model"]["parameters"]));
-      if (trial->training) info.train_windows = trial->training->train_windows;
-      info.test_windows = trial->test_windows;
-    }
-    if (halving.is_object()) {
-      info.epochs = halving.at("epochs_reached").at(id).get<int>();
-      info.partial = *info.epochs < halving.at("epochs").get<int>();
-    }
-    row.sweep = info;
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-Json best_rows(const std::vector<TableRow>& rows) {
-  Json best = Json::object();
-  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Seeds)) {
-    if (!m.lower_is_better) continue;
-    const TableRow* pick = nullptr;
-    double value = 0.0;
-    for (const auto& row : rows) {
-      if (row.sweep && row.sweep->partial) continue;  // stopped at a rung: a shorter training
-      const auto it = row.metrics.find(m.key);
-      if (it == row.metrics.end() || !it->second.mean) continue;
-      const double v = *it->second.mean;
-      if (!pick || (*m.lower_is_better ? v < value : v > value)) {
-        pick = &row;
-        value = v;
-      }
-    }
-    if (pick) best[m.key] = {{"id", pick->sweep->id}, {"params", pick->sweep->params}, {"mean", value},
-                             {"lower_is_better", *m.lower_is_better}};
-  }
-  return best;
-}
-
-// The table, the best rows and the files, for a run and for a merge alike.
-void write_sweep_outputs(SweepRun& out, const TrialEngineResult& run, const Json& results_base, const std::string& out_dir) {
-  out.rows = sweep_rows(results_base.at("configurations"), run, results_base.value("halving", Json()));
-  out.table = to_json(out.rows);
-  out.trained = run.run;
-  out.reused = run.reused;
-  Json results = results_base;
-  results["table"] = out.table;
-  results["best"] = best_rows(out.rows);
-  results["trials"] = trial_list(run, out_dir);
-  results["trained"] = out.trained;
-  results["reused"] = out.reused;
-  out.report.results() = results;
-  const auto varied = results.at("varied").get<std::vector<std::string>>();
-  write_outputs(out.report, run, out_dir, "sweep", [&](const Json&) { return sweep_csv(out.rows, varied); },
-                [&](const Json& final_results) { return sweep_markdown(out.rows, final_results); });
 }
 
 }  // namespace
@@ -179,19 +99,24 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
     if (!from_logs && axis.key.rfind("window.", 0) == 0)
       throw ConfigError("/sweep/grid/" + axis.key + ": a window key needs the segmented logs (--input), not a window folder (--data)");
   const bool halving = sc.search == "halving";
+  if (sc.rung > 0 && !halving)
+    throw ConfigError("/sweep/rung: a rung of successive halving; only with sweep.search \"halving\"");
   if (halving) {
-    if (sc.shard_count > 1)
-      throw ConfigError("/sweep/shard: successive halving (sweep.search \"halving\") ranks every configuration at each "
-                        "rung, so it does not split into shards; run it as one job with --jobs (on Slurm, one task "
-                        "with several CPUs)");
+    if (sc.shard_count > 1 && sc.rung == 0)
+      throw ConfigError("/sweep/shard: successive halving ranks every configuration at each rung, so its shards are "
+                        "those of one rung: give the rung (--rung R, merged with `wavedir sweep merge --rung R`; "
+                        "docs/sweep.md), or run every rung as one job with --jobs");
     for (const auto& axis : sc.grid)
       if (axis.key == "train.epochs")
         throw ConfigError("/sweep/grid/train.epochs: successive halving decides how long each configuration trains "
                           "(sweep.halving); give train.epochs, the last rung, in the train section");
   }
+  // A shard of a rung writes its own folder in OUT (the CLI's output folder, sweep_output_dir);
+  // OUT itself holds the merges' rung files and trials.
+  const std::string dir = sweep_output_dir(config, out_dir);
   // Window sets an older wavedir was building when killed (SIGKILL) left ".tmp-<hash>-<pid>"
   // folders in OUT/windows/: removed here.
-  if (from_logs) io::remove_stale_temp_folders((fs::path(out_dir) / "windows").string());
+  if (from_logs) io::remove_stale_temp_folders((fs::path(dir) / "windows").string());
   const auto indices = sweep_indices(sc);  // each configuration made as the plan reaches it
   const std::vector<std::string> varied = varied_keys(sc);
 
@@ -199,7 +124,12 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
                       {"eval", params::with_defaults(metrics::eval_section(), config.value("eval", Json::object()))}};
   if (from_logs) base_config["window"] = params::with_defaults(data::window_section(), config.value("window", Json::object()));
   const int epochs = base_config["train"].at("epochs").get<int>();
-  if (halving) (void)halving_rungs(sc.halving, epochs);  // min_epochs above train.epochs: refused before any work
+  if (halving) {
+    const auto rungs = halving_rungs(sc.halving, epochs);  // min_epochs above train.epochs: refused before any work
+    if (static_cast<std::size_t>(sc.rung) > rungs.size())
+      throw ConfigError("/sweep/rung: " + std::to_string(sc.rung) + " is out of range: this halving has " +
+                        std::to_string(rungs.size()) + " rung(s)");
+  }
 
   // What determines the data: the window folder's files, or the logs (hashed once).
   SweepRun out;
@@ -283,7 +213,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
                sc.shard_index, sc.shard_count, sets.size());
 
   const auto options =
-      front_end_options("sweep", out_dir, kTrialFormat, kTrialFormatVersion, sc.jobs, sc.shard_index, sc.shard_count);
+      front_end_options("sweep", dir, kSweepTrialFormat, kSweepTrialFormatVersion, sc.jobs, sc.shard_index, sc.shard_count);
   metrics::eval_binder().read_checked(base_config["eval"], "eval config");  // validated before any work
   const auto run_one = [&](const TrialSpec& spec, const TrialContinuation& continuation,
                            const std::function<void()>& epoch_done) {
@@ -293,10 +223,13 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   TrialEngineResult run;
   Json halving_results;
   if (halving) {
-    auto h = run_halving(specs, sc.halving, epochs, options, run_one, callbacks);
+    auto h = sc.rung > 0 ? run_halving_rung(specs, sc.halving, epochs, sc.rung, out_dir, plan_hash(specs, options), options,
+                                            run_one, callbacks)
+                         : run_halving(specs, sc.halving, epochs, options, run_one, callbacks);
     run = std::move(h.trials);
     halving_results = {{"min_epochs", sc.halving.min_epochs}, {"eta", sc.halving.eta},   {"metric", sc.halving.metric},
                        {"epochs", epochs},                    {"rungs", h.rungs},        {"epochs_reached", h.epochs_reached}};
+    if (sc.rung > 0) halving_results["rung"] = sc.rung;
   } else {
     run = run_scored_trials(
         specs, options,
@@ -323,7 +256,7 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
                        {"data", from_logs ? Json(data.inputs) : Json(data.data_dir)},
                        {"window_sets", window_sets}};
   if (halving) results_base["halving"] = halving_results;
-  write_sweep_outputs(out, run, results_base, out_dir);
+  write_sweep_outputs(out, run, results_base, dir);
   return out;
 }
 
@@ -332,18 +265,7 @@ SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>
   std::vector<Json> shards;
   for (const auto& dir : shard_dirs) {
     const std::string path = (fs::path(dir) / "sweep.json").string();
-    if (!fs::is_regular_file(path)) throw ConfigError(path + ": missing (not the output of `wavedir sweep`)");
-    Json j;
-    try {
-      // Bounded (core/text_file); duplicate keys and 1e400 named with their pointer.
-      j = parse_json_data(read_text_file(path, kReportTextMaxBytes, "report", TextFileRole::Data), path);
-    } catch (const Error&) {
-      throw;  // named already, or Interrupted
-    } catch (const std::exception& e) {
-      throw DataError(path + ": unreadable (" + std::string(e.what()) + ")");
-    }
-    if (j.value("command", "") != "sweep" || !j.contains("results") || !j["results"].contains("plan_hash"))
-      throw ConfigError(path + ": not the report of `wavedir sweep`");
+    Json j = read_sweep_report(dir);
     if (!shards.empty() && j["results"]["plan_hash"] != shards.front()["results"]["plan_hash"])
       throw ConfigError(path + ": a shard of another sweep (plan hash " + j["results"]["plan_hash"].get<std::string>().substr(0, 12) +
                         ", " + shard_dirs.front() + " has " +
@@ -352,12 +274,17 @@ SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>
     shards.push_back(std::move(j));
   }
   const Json& first = shards.front();
-  if (first["results"].contains("halving"))
-    throw ConfigError(shard_dirs.front() + "/sweep.json: a successive-halving sweep, which runs as one job, not as shards to merge");
+  if (first["results"].contains("halving")) {
+    const Json& h = first["results"]["halving"];
+    throw ConfigError(shard_dirs.front() + "/sweep.json: a successive-halving sweep" +
+                      (h.contains("rung") ? ", a shard of rung " + h["rung"].dump() + ": merge its rung with `wavedir sweep merge --rung " +
+                                                h["rung"].dump() + " --out OUT`"
+                                          : std::string(" run as one job: nothing to merge")));
+  }
   std::vector<TrialSpec> specs;
   for (const auto& s : first["results"]["plan"]) specs.push_back(spec_from_json(s));
   const int jobs = first.value("threads", 1);
-  const auto options = front_end_options("sweep", out_dir, kTrialFormat, kTrialFormatVersion, jobs);
+  const auto options = front_end_options("sweep", out_dir, kSweepTrialFormat, kSweepTrialFormatVersion, jobs);
   if (plan_hash(specs, options) != first["results"]["plan_hash"])
     throw DataError(shard_dirs.front() + "/sweep.json: its plan does not match its plan hash (edited by hand?)");
   std::vector<std::string> trial_dirs;
@@ -365,15 +292,7 @@ SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>
   const auto run = collect_trials(specs, options, trial_dirs);
 
   SweepRun out;
-  Json config = first.value("config", Json::object());
-  if (config.contains("sweep")) config["sweep"]["shard"] = "1/1";
-  out.report.set_config(config);
-  out.report.set_threads(jobs);
-  for (const auto& in : first.value("inputs", Json::array()))
-    out.report.add_input_hashed(in.value("path", ""), in.value("sha256", ""),
-                                in.contains("rows") && in["rows"].is_number_integer()
-                                    ? std::optional<std::int64_t>(in["rows"].get<std::int64_t>())
-                                    : std::nullopt);
+  start_merge_report(out.report, first);
   Json results_base = first["results"];
   for (const char* k : {"table", "best", "trials", "trained", "reused"}) results_base.erase(k);
   results_base["shard"] = "1/1";

@@ -59,6 +59,28 @@ SweepRun run_sweep(const nlohmann::json& config, const SweepData& data, const st
 // a trial is missing from every folder (a shard that did not finish).
 SweepRun merge_sweeps(const std::string& out_dir, const std::vector<std::string>& shard_dirs);
 
+// Successive halving across jobs (docs/sweep.md "Halving on a cluster"). A shard of rung R
+// (sweep.rung R, sweep.shard K/N) writes its trials and report to rung_shard_dir(OUT, R, K) =
+// OUT/rung-R/shard-K, continuing the configurations and pause states the merge of rung R - 1
+// left in OUT; sweep_output_dir is the folder a run with `config` writes (OUT itself unless a
+// rung is given).
+std::string rung_shard_dir(const std::string& out_dir, int rung, int shard);
+std::string sweep_output_dir(const nlohmann::json& config, const std::string& out_dir);
+
+// The merge of rung R: the trials of its shards (`shard_dirs`, or every OUT/rung-R/shard-K)
+// copied into OUT/trials, ranked as one process ranks them, and OUT/rung-R.json written: the
+// rungs so far, the epochs each configuration reached and the configurations that go on, with
+// their pause states linked into OUT/trials. The last rung's merge also writes sweep.json,
+// sweep.csv and sweep.md, the one-process run's table, and removes the pause states.
+// ConfigError: no shard, shards of different plans or of another rung, a rung out of range, no
+// OUT/rung-(R-1).json or one of another plan; DataError: a trial missing from every shard.
+SweepRun merge_sweep_rung(const std::string& out_dir, int rung, const std::vector<std::string>& shard_dirs = {});
+
+// What a config plans, before any work (`wavedir sweep --plan`, for scripts/slurm/submit-sweep.sh):
+// {search, configurations, seeds, trials} and for halving `rungs`: [{rung, epochs,
+// configurations, trials}], each rung's counts the most it can train. ConfigError as run_sweep.
+nlohmann::json sweep_plan_summary(const nlohmann::json& config);
+
 // The table as CSV (id, the varied keys, every summary metric's mean and std, parameters,
 // timings) and as Markdown (the paper's Table II columns first: n, hidden, layers, lr, MAPE,
 // angular score; then the other varied keys and metrics). `results` is sweep.json's results.

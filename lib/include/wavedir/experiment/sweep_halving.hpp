@@ -36,6 +36,37 @@ struct HalvingRun {
   nlohmann::json rungs = nlohmann::json::array();
 };
 
+// The plan's configurations for halving: plan order, each with its trials (one per seed), and
+// the rungs' epochs.
+struct HalvingPlan {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const TrialSpec*>> by_group;
+  std::vector<int> rungs;
+  int epochs = 0;  // train.epochs, the last rung
+};
+HalvingPlan halving_plan(const std::vector<TrialSpec>& specs, const SweepHalving& halving, int epochs);
+
+// The trials of rung `rung` (0-based) of the configurations `alive`, each with where it
+// continues from (the previous rung's pause state in `pause_from_dir`) and where it pauses
+// (`pause_to_dir`, the folder of this rung's trial files). One process runs every rung with both
+// folders its OUT/trials; a shard of a rung reads the merge's and writes its own.
+struct RungTrials {
+  std::vector<TrialSpec> specs;
+  std::map<std::string, TrialContinuation> continuation;  // by spec id
+};
+RungTrials rung_trials(const HalvingPlan& plan, std::size_t rung, const std::vector<std::string>& alive,
+                       const std::string& pause_from_dir, const std::string& pause_to_dir);
+
+// The file name of the pause state of trial `trial_id` (the plan's id) after `epochs` epochs.
+std::string pause_file_name(const std::string& trial_id, int epochs);
+
+// The configurations of `alive` that go on after a rung, in plan order: the best 1/eta (at
+// least one) by the mean over seeds of `halving.metric` in `trials` (group -> its trials at the
+// rung); ties go to the earlier configuration, one with no ok trial ranks last.
+std::vector<std::string> rung_survivors(const std::vector<std::string>& alive,
+                                        const std::map<std::string, std::vector<TrialResult>>& trials,
+                                        const SweepHalving& halving);
+
 // Runs one rung trial: the spec and where its training starts and pauses.
 using RunRungTrial =
     std::function<ScoredTrial(const TrialSpec& spec, const TrialContinuation& continuation, const std::function<void()>& epoch_done)>;
@@ -45,5 +76,14 @@ using RunRungTrial =
 // a configuration with no ok trial ranks last.
 HalvingRun run_halving(const std::vector<TrialSpec>& specs, const SweepHalving& halving, int epochs,
                        const TrialEngineOptions& options, const RunRungTrial& run_trial, const TrialCallbacks& callbacks);
+
+// One shard of rung `rung` (1-based) across jobs: the configurations OUT/rung-(R-1).json kept
+// (every one at rung 1), each continuing from its pause state in OUT/trials, trained into
+// options.trials_dir (the shard's own folder) and paused there. `rungs` and `epochs_reached`
+// are those of the earlier rungs and this one (its `kept` empty: the merge decides).
+// ConfigError: a rung out of range, no previous merge, or one of another plan (`plan_hash`).
+HalvingRun run_halving_rung(const std::vector<TrialSpec>& specs, const SweepHalving& halving, int epochs, int rung,
+                            const std::string& out_dir, const std::string& plan_hash, const TrialEngineOptions& options,
+                            const RunRungTrial& run_trial, const TrialCallbacks& callbacks);
 
 }  // namespace wavedir::experiment

@@ -58,6 +58,7 @@ struct SweepConfig {
   std::uint64_t space_seed = 0;
   int jobs = 1;
   int shard_index = 1, shard_count = 1;
+  int rung = 0;  // halving across jobs: only this rung (1-based); 0: every rung in this process
   std::size_t max_points = 1000;  // the largest grid planned (sweep.max_points)
 };
 
