@@ -99,10 +99,10 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
     if (!from_logs && axis.key.rfind("window.", 0) == 0)
       throw ConfigError("/sweep/grid/" + axis.key + ": a window key needs the segmented logs (--input), not a window folder (--data)");
   const bool halving = sc.search == "halving";
-  if (sc.rung > 0 && !halving)
+  if (sc.rung_number() > 0 && !halving)
     throw ConfigError("/sweep/rung: a rung of successive halving; only with sweep.search \"halving\"");
   if (halving) {
-    if (sc.shard_count > 1 && sc.rung == 0)
+    if (sc.shard_count > 1 && sc.rung_number() == 0)
       throw ConfigError("/sweep/shard: successive halving ranks every configuration at each rung, so its shards are "
                         "those of one rung: give the rung (--rung R, merged with `wavedir sweep merge --rung R`; "
                         "docs/sweep.md), or run every rung as one job with --jobs");
@@ -126,8 +126,8 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   const int epochs = base_config["train"].at("epochs").get<int>();
   if (halving) {
     const auto rungs = halving_rungs(sc.halving, epochs);  // min_epochs above train.epochs: refused before any work
-    if (static_cast<std::size_t>(sc.rung) > rungs.size())
-      throw ConfigError("/sweep/rung: " + std::to_string(sc.rung) + " is out of range: this halving has " +
+    if (static_cast<std::size_t>(sc.rung_number()) > rungs.size())
+      throw ConfigError("/sweep/rung: " + std::to_string(sc.rung_number()) + " is out of range: this halving has " +
                         std::to_string(rungs.size()) + " rung(s)");
   }
 
@@ -223,13 +223,13 @@ SweepRun run_sweep(const Json& config, const SweepData& data, const std::string&
   TrialEngineResult run;
   Json halving_results;
   if (halving) {
-    auto h = sc.rung > 0 ? run_halving_rung(specs, sc.halving, epochs, sc.rung, out_dir, plan_hash(specs, options), options,
+    auto h = sc.rung_number() > 0 ? run_halving_rung(specs, sc.halving, epochs, sc.rung_number(), out_dir, plan_hash(specs, options), options,
                                             run_one, callbacks)
                          : run_halving(specs, sc.halving, epochs, options, run_one, callbacks);
     run = std::move(h.trials);
     halving_results = {{"min_epochs", sc.halving.min_epochs}, {"eta", sc.halving.eta},   {"metric", sc.halving.metric},
                        {"epochs", epochs},                    {"rungs", h.rungs},        {"epochs_reached", h.epochs_reached}};
-    if (sc.rung > 0) halving_results["rung"] = sc.rung;
+    if (sc.rung_number() > 0) halving_results["rung"] = sc.rung_number();
   } else {
     run = run_scored_trials(
         specs, options,

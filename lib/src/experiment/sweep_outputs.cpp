@@ -120,7 +120,7 @@ void start_merge_report(io::Report& report, const Json& shard_report) {
   Json config = shard_report.value("config", Json::object());
   if (config.contains("sweep")) {
     config["sweep"]["shard"] = "1/1";
-    if (config["sweep"].contains("rung")) config["sweep"]["rung"] = 0;
+    config["sweep"].erase("rung");  // the merged table is the whole sweep's, as one process writes it
   }
   report.set_config(config);
   report.set_threads(shard_report.value("threads", 1));

@@ -194,11 +194,12 @@ const params::SectionBinder<SweepConfig>& sweep_binder() {
               &SweepConfig::halving, &SweepHalving::metric)
             .check(check_halving_metric);
         b.add("rung",
-              "successive halving across jobs: 0 runs every rung here; R >= 1 trains only rung R (its shard: "
+              "successive halving across jobs: null or 0 runs every rung here; R >= 1 trains only rung R (its shard: "
               "sweep.shard) of the configurations that `wavedir sweep merge --rung R-1` kept in the same --out "
               "(--rung; docs/sweep.md)",
               &SweepConfig::rung)
-            .range(0, 1000);
+            .range(0, 1000)
+            .omit_when_null();
         b.add_custom("shard",
                      "K/N: run only shard K of N of the trials (balanced by cost; --shard), for cluster job arrays; "
                      "`wavedir sweep merge` combines the shards",

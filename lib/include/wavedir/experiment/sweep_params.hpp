@@ -58,7 +58,10 @@ struct SweepConfig {
   std::uint64_t space_seed = 0;
   int jobs = 1;
   int shard_index = 1, shard_count = 1;
-  int rung = 0;  // halving across jobs: only this rung (1-based); 0: every rung in this process
+  // Halving across jobs: only this rung (1-based); null or 0: every rung in this process. Null
+  // stays out of the config (a job-placement key: it must not move the config's hash).
+  std::optional<int> rung;
+  int rung_number() const { return rung.value_or(0); }
   std::size_t max_points = 1000;  // the largest grid planned (sweep.max_points)
 };
 
