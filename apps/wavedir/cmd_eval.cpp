@@ -25,7 +25,7 @@ void add_eval_command(CLI::App& app) {
     run_command(
         spec, o->common,
         [&](const nlohmann::json& config) {
-          return experiment::run_eval_command(f.path("--model"), f.paths("--data"), f.path("--format"), config,
+          return experiment::run_eval_command(f.paths("--model"), f.paths("--data"), f.path("--format"), config,
                                               {o->report.path, f.path("--predictions")}, o->causal)
               .to_report();
         },

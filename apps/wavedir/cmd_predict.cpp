@@ -33,7 +33,7 @@ void add_predict_command(CLI::App& app) {
     run_command(
         spec, o->common,
         [&](const nlohmann::json& config) {
-          const auto run = experiment::run_predict_command(o->common.files.path("--model"), o->input, o->format, config,
+          const auto run = experiment::run_predict_command(o->common.files.paths("--model"), o->input, o->format, config,
                                                            {o->out, o->report});
           spdlog::info("predict: {} lines, {} estimates ({} steady), {} resets", run.stats.lines, run.stats.estimates,
                        run.stats.steady, run.stats.resets);

@@ -170,3 +170,68 @@ TEST_CASE("an unknown loss is a usage error naming the key, with a suggestion, a
   CHECK(r.err.find("did you mean \"von_mises\"?") != std::string::npos);
   CHECK_FALSE(file_exists(dir.file("m.safetensors")));
 }
+
+// Ensembles (docs/metrics.md "Ensembles"): two von Mises models of one pipeline (seeds 0 and 1)
+// given as --model twice. eval reports each member's row beside the ensemble's, those rows
+// equal to the members' own evals; eval --causal and predict combine the same way row by row;
+// the ensemble's direction is the concentration-weighted mean of the members' (checked on
+// predict's lines); a member of another pipeline is refused naming it.
+TEST_CASE("an ensemble of two models: members' rows, the combination in eval, eval --causal and predict", "[e2e][loss][ensemble]") {
+  TempDir dir;
+  const std::string inputs = wavedir::test::pool_small_segments(dir);
+  const std::string win = dir.file("win");
+  run_ok("window --config " + source_path("configs/window/body-trajectory.json") + inputs + " --out " + win);
+  const std::string small = " --set train.loss=von_mises --set train.model.hidden=4 --set train.epochs=2 --set train.batch_size=64";
+  const std::string a = dir.file("a.safetensors"), b = dir.file("b.safetensors");
+  run_ok("train" + small + " --set train.seed=0 --data " + win + " --out " + a);
+  run_ok("train" + small + " --set train.seed=1 --data " + win + " --out " + b);
+  const std::string test = " --data " + win + "/test.safetensors";
+  const Json ea = run_ok("eval --model " + a + test + " --report " + dir.file("ea.json"));
+  const Json eb = run_ok("eval --model " + b + test + " --report " + dir.file("eb.json"));
+  const Json ens = run_ok("eval --model " + a + " --model " + b + test + " --report " + dir.file("e.json"));
+  CHECK(wavedir::test::validate_report(ens).empty());  // docs/schemas/eval.schema.json's results.ensemble
+  const auto& members = ens["results"]["ensemble"]["members"];
+  REQUIRE(members.size() == 2);
+  CHECK(members[0]["model"] == a);
+  CHECK(members[0]["metrics"]["angular_score_deg"] == ea["metrics"]["angular_score_deg"]);
+  CHECK(members[1]["metrics"]["angular_score_deg"] == eb["metrics"]["angular_score_deg"]);
+  CHECK(ens["metrics"]["angular_score_deg"] != ea["metrics"]["angular_score_deg"]);
+  CHECK(ens["inputs"].size() == 3);  // both checkpoints and the windows
+
+  // The stream: predict's lines are eval --causal's, and each is the members' combination.
+  const std::string log = inputs.substr(inputs.rfind(' ') + 1);
+  run_ok("eval --causal --model " + a + " --model " + b + " --data " + log + " --predictions " + dir.file("c.csv") +
+         " --report " + dir.file("c.json"));
+  for (const auto& [model, name] : {std::pair<std::string, std::string>{" --model " + a, "pa.csv"}, {" --model " + b, "pb.csv"},
+                                    {" --model " + a + " --model " + b, "p.csv"}}) {
+    const auto r = run_wavedir("predict" + model + " --input " + log + " --out " + dir.file(name));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+  }
+  const auto pred = number_column(read_text(dir.file("p.csv")), "wave_dir_pred_deg");
+  const auto causal = number_column(read_text(dir.file("c.csv")), "wave_dir_pred_deg");
+  const auto da = number_column(read_text(dir.file("pa.csv")), "wave_dir_pred_deg");
+  const auto db = number_column(read_text(dir.file("pb.csv")), "wave_dir_pred_deg");
+  const auto ka = number_column(read_text(dir.file("pa.csv")), "confidence");
+  REQUIRE(pred.size() == da.size());
+  REQUIRE(pred.size() == db.size());
+  REQUIRE(!pred.empty());
+  CHECK(causal.size() <= pred.size());  // eval --causal scores the steady rows only
+  // Each ensemble direction lies on the shorter arc between its members' (a weighted mean).
+  for (std::size_t i = 0; i < pred.size(); ++i) {
+    const auto arc = [](double x, double y) { return std::abs(std::remainder(x - y, 360.0)); };
+    INFO("row " << i << ": " << da[i] << ", " << db[i] << " -> " << pred[i]);
+    CHECK(arc(pred[i], da[i]) + arc(pred[i], db[i]) == Approx(arc(da[i], db[i])).margin(1e-6));
+  }
+  CHECK(ka.size() == da.size());
+
+  // A member whose windows are another n: refused by name, nothing written.
+  const std::string win12 = dir.file("win12");
+  run_ok("window --config " + source_path("configs/window/body-trajectory.json") + " --set window.n=12" + inputs + " --out " + win12);
+  const std::string c = dir.file("c.safetensors");
+  run_ok("train" + small + " --data " + win12 + " --out " + c);
+  const auto r = run_wavedir("eval --model " + a + " --model " + c + test + " --report " + dir.file("bad.json"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains(c) && Catch::Contains("differs from") && Catch::Contains("in n"));
+  CHECK_FALSE(file_exists(dir.file("bad.json")));
+}

@@ -26,7 +26,7 @@ TEST_CASE("predict command: the header, a line per estimate, and the report's co
   const nlohmann::json config = {{"eval", params::with_defaults(metrics::eval_section(), nlohmann::json::object())},
                                  {"format", params::with_defaults(io::format_section(), nlohmann::json::object())}};
   const auto predictions = dir.file("pred.csv"), report = dir.file("report.json");
-  const auto result = experiment::run_predict_command(model, log, "", config, {predictions, report});
+  const auto result = experiment::run_predict_command({model}, log, "", config, {predictions, report});
 
   // The log has no fix: the position columns are north_m, east_m.
   const auto columns = experiment::stream_prediction_columns({"north_m", "east_m"});

@@ -76,7 +76,7 @@ TEST_CASE("eval refuses a checkpoint or windows of another feature definition, s
   const auto windows = dir.file("windows.safetensors");
   data::save_windows(set, windows);
   // The same model and windows of this build's definition evaluate.
-  CHECK(std::int64_t(experiment::run_eval(current, {windows}, "", {}).samples.cos_pred.size()) == set.count);
+  CHECK(std::int64_t(experiment::run_eval({current}, {windows}, "", {}).samples.cos_pred.size()) == set.count);
 
   // A checkpoint whose windows recorded no version predates it: version 1, alt over the transect.
   auto stale_meta = run.checkpoint_meta;
@@ -90,7 +90,7 @@ TEST_CASE("eval refuses a checkpoint or windows of another feature definition, s
     models::save_checkpoint(*run.model, old_model, meta);
   }
   try {
-    experiment::run_eval(old_model, {windows}, "", {});
+    experiment::run_eval({old_model}, {windows}, "", {});
     FAIL("expected a DataError");
   } catch (const DataError& e) {
     CHECK_THAT(e.what(), Catch::Contains(old_model) && Catch::Contains("feature definition version 1") &&
@@ -101,6 +101,6 @@ TEST_CASE("eval refuses a checkpoint or windows of another feature definition, s
   old_set.info = nlohmann::json::object();
   const auto old_windows = dir.file("old_windows.safetensors");
   data::save_windows(old_set, old_windows);
-  CHECK_THROWS_WITH(experiment::run_eval(current, {old_windows}, "", {}),
+  CHECK_THROWS_WITH(experiment::run_eval({current}, {old_windows}, "", {}),
                     Catch::Contains(old_windows) && Catch::Contains("feature definition version 1"));
 }

@@ -53,8 +53,10 @@ constexpr bool kRequired = true, kOptional = false;
 FileRole format_input() {
   return in_flag({"--format", "format file for another export (configs/formats/)", kOptional, false, PathCheck::File});
 }
-FileRole model_input() {
-  return in_flag({"--model,-m", "checkpoint written by `wavedir train`", kRequired, false, PathCheck::File});
+// eval's and predict's --model: repeated, an ensemble of checkpoints of one pipeline.
+FileRole models_input() {
+  return in_flag({"--model,-m", "checkpoint written by `wavedir train`; repeat for an ensemble of models of one pipeline "
+                  "(docs/metrics.md \"Ensembles\")", kRequired, true, PathCheck::File});
 }
 FileRole report_output() { return out_flag({"--report", "also write the report JSON here"}); }
 
@@ -106,7 +108,7 @@ std::vector<CommandSpec> declare() {
       // --report is eval's own flag (it also takes the deprecated --out).
       {"eval",
        {&metrics::eval_section(), &io::format_section()},
-       {model_input(),
+       {models_input(),
         in_flag({"--data,-d", "TEST.safetensors, or one or more logs (CSV, or exports with --format)", kRequired, true,
             PathCheck::FileOrFolder}),
         format_input(), out("--report"), out_flag({"--predictions", "per-window predictions CSV"})}},
@@ -136,7 +138,7 @@ std::vector<CommandSpec> declare() {
       // predict adds its other flags itself (--input's default, --format's tie to --input).
       {"predict",
        {&metrics::eval_section(), &io::format_section()},
-       {model_input(), in("--input"), in("--format"), out("--out"), out("--report")}},
+       {models_input(), in("--input"), in("--format"), out("--out"), out("--report")}},
       // --report is spectral's own flag (it also takes the deprecated --out).
       {"spectral",
        {&spectral::spectral_section(), &io::format_section()},

@@ -1,5 +1,6 @@
 #include "wavedir/experiment/eval_run.hpp"
 #include "wavedir/experiment/predict_run.hpp"
+#include "wavedir/experiment/ensemble.hpp"
 
 #include <unistd.h>
 
@@ -195,12 +196,22 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
   return std::move(result.train);
 }
 
-EvalResult run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
+EvalResult run_eval(const std::vector<std::string>& model_paths, const std::vector<std::string>& data, const std::string& format_path,
                  const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
   EvalResult run;
-  std::string model_sha256;
-  auto ckpt = models::load_checkpoint(model_path, &model_sha256);
-  run.model_sha256 = model_sha256;
+  if (model_paths.empty()) throw ConfigError("eval: a --model is required");
+  const std::string& model_path = model_paths.front();
+  // Every member of an ensemble, hashed as it is read; the first one's pipeline is everyone's.
+  std::vector<models::Checkpoint> members;
+  std::vector<models::CheckpointMeta> metas;
+  for (const auto& path : model_paths) {
+    std::string sha256;
+    members.push_back(models::load_checkpoint(path, &sha256));
+    metas.push_back(members.back().meta);
+    run.model_sha256s.push_back(sha256);
+  }
+  check_ensemble(model_paths, metas);
+  auto& ckpt = members.front();
   const auto& meta = ckpt.meta;
   const bool window_file = data.size() == 1 && fs::path(data[0]).extension() == ".safetensors";
   // The fusion needs the logs (a window file holds no heave series for the spectral estimate)
@@ -244,7 +255,9 @@ EvalResult run_eval(const std::string& model_path, const std::vector<std::string
       run.inputs.push_back({data[k], set.info["sources"][k]["rows"].get<std::int64_t>(), std::nullopt});
   }
   if (set.count == 0) throw DataError(data[0] + ": no window to evaluate");
-  run.samples = predict_samples(*ckpt.model, set, models::calibration_of(ckpt.meta));
+  std::vector<metrics::EvalSamples> member_samples;
+  for (auto& m : members) member_samples.push_back(predict_samples(*m.model, set, models::calibration_of(m.meta)));
+  run.samples = combine_samples(member_samples);
   run.evaluation = metrics::evaluate(run.samples, config);
   nlohmann::json fused;
   if (config.fuse.window_s)
@@ -265,10 +278,17 @@ EvalResult run_eval(const std::string& model_path, const std::vector<std::string
                  {"features_carry_heading", data::features_carry_heading(features)},
                  {"model", meta.model}};
   if (!fused.is_null()) run.results["fused"] = fused;
+  // An ensemble's members, each on the same windows: rows of their own beside the ensemble's.
+  if (members.size() > 1) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (std::size_t k = 0; k < members.size(); ++k)
+      rows.push_back({{"model", model_paths[k]}, {"metrics", summary(metrics::evaluate(member_samples[k], config))}});
+    run.results["ensemble"] = {{"members", rows}};
+  }
   return run;
 }
 
-EvalRun run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
+EvalRun run_eval_command(const std::vector<std::string>& model_paths, const std::vector<std::string>& data,
                                    const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs,
                                    bool causal) {
   const auto eval_config = metrics::eval_binder().read_checked(config.at("eval"), "eval config");
@@ -278,14 +298,16 @@ EvalRun run_eval_command(const std::string& model_path, const std::vector<std::s
     throw ConfigError("/eval/fuse/window_s: the fused estimate is batch eval's (its spectral windows are computed over whole logs); "
                       "--causal and predict do not fuse yet");
   const auto overrides = io::format_overrides_from_config(config);
-  const auto run = causal ? run_eval_causal(model_path, data, format_path, eval_config, overrides)
-                          : run_eval(model_path, data, format_path, eval_config, overrides);
+  const auto run = causal ? run_eval_causal(model_paths, data, format_path, eval_config, overrides)
+                          : run_eval(model_paths, data, format_path, eval_config, overrides);
   if (!outputs.predictions.empty()) metrics::write_predictions_csv(outputs.predictions, run.samples, run.evaluation);
   EvalRun out;
   auto& report = out.report;
   report.set_config(config);
-  if (run.model_sha256) report.add_input_read(model_path, *run.model_sha256);
-  else report.add_input(model_path);
+  for (std::size_t k = 0; k < model_paths.size(); ++k) {
+    if (k < run.model_sha256s.size()) report.add_input_read(model_paths[k], run.model_sha256s[k]);
+    else report.add_input(model_paths[k]);
+  }
   for (const auto& in : run.inputs) {
     if (in.sha256) report.add_input_read(in.path, *in.sha256, in.rows);
     else report.add_input(in.path, in.rows);
@@ -299,6 +321,7 @@ EvalRun run_eval_command(const std::string& model_path, const std::vector<std::s
                       {"model", run.results["model"]}};
   if (causal) report.results()["causal"] = run.results["causal"];
   if (run.results.contains("fused")) report.results()["fused"] = run.results["fused"];
+  if (run.results.contains("ensemble")) report.results()["ensemble"] = run.results["ensemble"];
   report.finish();
   if (!outputs.report.empty()) report.write(outputs.report);
   return out;

@@ -10,10 +10,12 @@
 #include <spdlog/spdlog.h>
 
 #include "wavedir/core/angles.hpp"
+#include "wavedir/core/trailing_circular_mean.hpp"
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/data/pipeline_spec.hpp"
 #include "wavedir/data/schema.hpp"
+#include "wavedir/experiment/ensemble.hpp"
 #include "wavedir/io/atomic_file.hpp"
 #include "wavedir/io/csv.hpp"
 #include "wavedir/io/log_reader.hpp"
@@ -28,11 +30,83 @@ nlohmann::json StreamStats::to_json() const {
   return {{"lines", lines}, {"estimates", estimates}, {"steady", steady}, {"resets", resets}, {"rows_dropped", dropped}};
 }
 
-StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
+namespace {
+
+// The streams of an ensemble's members (experiment/ensemble.hpp): one Predictor per checkpoint
+// of one pipeline, fed the same rows, so that they give their estimates for the same rows; each
+// is combined into the ensemble's, whose smoothing runs over the ensemble's own directions with
+// the predictor's rule (restarted with every run of steady estimates).
+class EnsembleStream {
+ public:
+  EnsembleStream(const std::vector<std::string>& model_paths, const std::vector<std::string>& columns,
+                 const train::PredictorConfig& config)
+      : smooth_s_(config.smooth_s), smoother_(config.smooth_s > 0.0 ? config.smooth_s : 1.0) {
+    std::vector<models::Checkpoint> checkpoints;
+    std::vector<models::CheckpointMeta> metas;
+    for (const auto& path : model_paths) {
+      checkpoints.push_back(models::load_checkpoint(path));
+      metas.push_back(checkpoints.back().meta);
+    }
+    check_ensemble(model_paths, metas);
+    for (std::size_t k = 0; k < checkpoints.size(); ++k)
+      members_.emplace_back(std::move(checkpoints[k]), columns, model_paths[k], config);
+    answers_.resize(members_.size());
+  }
+  train::Predictor& first() { return members_.front(); }
+  void push(const double* row) {
+    for (auto& m : members_) m.push(row);
+  }
+  void push_unreadable(const std::string& why) {
+    for (auto& m : members_) m.push_unreadable(why);
+  }
+  template <typename Emit>
+  void emit(const Emit& emit_one) {
+    const auto& lead = members_.front();
+    if (members_.size() == 1) {
+      for (std::size_t i = 0; i < lead.estimates(); ++i) emit_one(lead.estimate(i));
+      return;
+    }
+    for (std::size_t i = 0; i < lead.estimates(); ++i) {
+      train::Estimate e = lead.estimate(i);
+      for (std::size_t k = 0; k < members_.size(); ++k) {
+        const auto& m = members_[k];
+        // The same pipeline gives the same rows to every member (check_ensemble).
+        if (m.estimates() != lead.estimates() || m.estimate(i).time != e.time)
+          throw std::logic_error("ensemble: the members' streams went out of step");
+        const auto& x = m.estimate(i);
+        answers_[k] = {x.cos_pred, x.sin_pred, x.kappa, x.outlier};
+      }
+      const auto a = combine_answers(answers_.data(), answers_.size());
+      e.cos_pred = a.cos_pred;
+      e.sin_pred = a.sin_pred;
+      e.kappa = a.kappa;
+      e.outlier = a.outlier;
+      e.wave_dir_pred_deg = absolute_direction_deg(e.yaw, std::atan2(e.sin_pred, e.cos_pred));
+      e.wave_dir_smooth_deg = std::numeric_limits<double>::quiet_NaN();
+      if (e.steady) {
+        if (e.run != run_) smoother_.restart();
+        run_ = e.run;
+        if (smooth_s_ > 0.0) e.wave_dir_smooth_deg = smoother_.add(e.time, e.wave_dir_pred_deg);
+      }
+      emit_one(e);
+    }
+  }
+
+ private:
+  std::vector<train::Predictor> members_;
+  std::vector<MemberAnswer> answers_;
+  double smooth_s_;
+  TrailingCircularMean smoother_;
+  std::int64_t run_ = -1;
+};
+
+}  // namespace
+
+StreamStats stream_predictions(const std::vector<std::string>& model_paths, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
                                const ColumnsSink& start, const io::FormatOverrides& format_overrides) {
   io::require_format_file(format_overrides, input, format_path);
-  auto checkpoint = models::load_checkpoint(model_path);
+  if (model_paths.empty()) throw ConfigError("predict: a --model is required");
   StreamStats stats;
   const std::string name = input == "-" ? "<stdin>" : input;
   train::PredictorConfig named = config;
@@ -44,41 +118,38 @@ StreamStats stream_predictions(const std::string& model_path, const std::string&
     stats.steady += e.steady ? 1 : 0;
     sink(e);
   };
-  auto emit = [&](const train::Predictor& p) {
-    for (std::size_t i = 0; i < p.estimates(); ++i) emit_one(p.estimate(i));
-  };
-  auto finish = [&](const train::Predictor& p) {
+  auto finish = [&](train::Predictor& p) {
     stats.resets = p.resets();
     stats.dropped = p.dropped();
   };
   if (format_path.empty()) {
     io::StreamCsvReader reader(input);
-    train::Predictor predictor(std::move(checkpoint), reader.header(), model_path, named);
-    predictor.set_reset_handler(warn);
-    if (start) start(predictor.position_columns());
+    EnsembleStream stream(model_paths, reader.header(), named);
+    stream.first().set_reset_handler(warn);  // the members reset on the same rows: one report
+    if (start) start(stream.first().position_columns());
     for (;;) {
       const auto status = reader.next(row);
       if (status == io::StreamCsvReader::Status::End) break;
       if ((++stats.lines & 0xfff) == 0) throw_if_interrupted();
       if (status == io::StreamCsvReader::Status::Bad) {
-        predictor.push_unreadable(reader.error());
+        stream.push_unreadable(reader.error());
         continue;
       }
-      predictor.push(row.data());
-      emit(predictor);
+      stream.push(row.data());
+      stream.emit(emit_one);
     }
-    finish(predictor);
+    finish(stream.first());
   } else {
     auto reader = io::open_log(input, format_path, format_overrides);
-    train::Predictor predictor(std::move(checkpoint), reader->columns(), model_path, named);
-    predictor.set_reset_handler(warn);
-    if (start) start(predictor.position_columns());
+    EnsembleStream stream(model_paths, reader->columns(), named);
+    stream.first().set_reset_handler(warn);
+    if (start) start(stream.first().position_columns());
     while (reader->next(row)) {
       if ((++stats.lines & 0xfff) == 0) throw_if_interrupted();
-      predictor.push(row.data());
-      emit(predictor);
+      stream.push(row.data());
+      stream.emit(emit_one);
     }
-    finish(predictor);
+    finish(stream.first());
   }
   return stats;
 }
@@ -137,7 +208,7 @@ const std::string& PredictionLine::format(const train::Estimate& e) {
   return text_;
 }
 
-PredictRun run_predict_command(const std::string& model_path, const std::string& input,
+PredictRun run_predict_command(const std::vector<std::string>& model_paths, const std::string& input,
                                          const std::string& format_path, const nlohmann::json& config,
                                          const PredictOutputs& outputs) {
   train::PredictorConfig predictor_config;
@@ -162,12 +233,12 @@ PredictRun run_predict_command(const std::string& model_path, const std::string&
     line = std::make_unique<PredictionLine>(position_columns);
   };
   result.stats = stream_predictions(
-      model_path, input, format_path, predictor_config, [&](const train::Estimate& e) { write(line->format(e)); }, start,
+      model_paths, input, format_path, predictor_config, [&](const train::Estimate& e) { write(line->format(e)); }, start,
       io::format_overrides_from_config(config));
   if (file) file->commit();
   auto& report = result.report;
   report.set_config(config);
-  report.add_input(model_path, std::nullopt);
+  for (const auto& path : model_paths) report.add_input(path, std::nullopt);
   if (input == "-") {
     report.add_input_hashed("-", "", result.stats.lines);  // a stream has no file to hash
   } else {
@@ -180,8 +251,10 @@ PredictRun run_predict_command(const std::string& model_path, const std::string&
   return result;
 }
 
-EvalResult run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
+EvalResult run_eval_causal(const std::vector<std::string>& model_paths, const std::vector<std::string>& logs, const std::string& format_path,
                         const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides) {
+  if (model_paths.empty()) throw ConfigError("eval: a --model is required");
+  const std::string& model_path = model_paths.front();
   const auto meta = models::load_checkpoint(model_path).meta;
   // The checks each stream's Predictor makes, once before the first log.
   const auto spec = data::read_pipeline_spec(meta, data::PipelineUse::Stream, model_path);
@@ -194,7 +267,7 @@ EvalResult run_eval_causal(const std::string& model_path, const std::vector<std:
   nlohmann::json streams = nlohmann::json::array();
   for (std::size_t k = 0; k < logs.size(); ++k) {
     std::int64_t max_run = -1;
-    const auto stats = stream_predictions(model_path, logs[k], format_path, pc, [&](const train::Estimate& e) {
+    const auto stats = stream_predictions(model_paths, logs[k], format_path, pc, [&](const train::Estimate& e) {
       if (!e.steady) return;
       double truth = e.wave_dir_true;
       if (std::isnan(truth)) {

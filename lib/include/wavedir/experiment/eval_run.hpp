@@ -34,14 +34,15 @@ struct EvalResult {
   metrics::EvalSamples samples;
   metrics::Evaluation evaluation;
   nlohmann::json results;  // metrics, baselines, windows, model
-  std::optional<std::string> model_sha256;  // the checkpoint's, when hashed as it was read
+  std::vector<std::string> model_sha256s;  // each checkpoint's, when hashed as it was read
   std::vector<EvalInput> inputs;
 };
 
 // `data`: one .safetensors window file, or one or more logs (CSV, or exports read through
 // `format_path`). A log whose rate differs from the checkpoint's by more than 2 % is refused.
 // `format_overrides` replace the format file's values (the config's `format` section).
-EvalResult run_eval(const std::string& model_path, const std::vector<std::string>& data, const std::string& format_path,
+// Several `model_paths`: an ensemble of checkpoints of one pipeline (experiment/ensemble.hpp).
+EvalResult run_eval(const std::vector<std::string>& model_paths, const std::vector<std::string>& data, const std::string& format_path,
                  const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides = {});
 
 // `wavedir eval`: where its outputs go (predictions optional: "" = not written).
@@ -55,7 +56,7 @@ struct EvalRun {
 // run_eval (or, with `causal`, run_eval_causal of experiment/predict_run.hpp) with the resolved
 // eval section in `config`, then the predictions CSV and the report, each written atomically.
 // ConfigError naming the key for a bad eval section.
-EvalRun run_eval_command(const std::string& model_path, const std::vector<std::string>& data,
+EvalRun run_eval_command(const std::vector<std::string>& model_paths, const std::vector<std::string>& data,
                                    const std::string& format_path, const nlohmann::json& config, const EvalOutputs& outputs,
                                    bool causal = false);
 

@@ -37,7 +37,7 @@ using ColumnsSink = std::function<void(const std::vector<std::string>& position_
 // reset is logged as one warning. A garbled line never stops the stream. `start`, when given,
 // is called once with the Predictor's position_columns() as soon as the input's header is
 // read, before any estimate. `format_overrides` replace the format file's values.
-StreamStats stream_predictions(const std::string& model_path, const std::string& input, const std::string& format_path,
+StreamStats stream_predictions(const std::vector<std::string>& model_paths, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
                                const ColumnsSink& start = {}, const io::FormatOverrides& format_overrides = {});
 
@@ -74,7 +74,7 @@ struct PredictRun {
 // stream_predictions with the resolved eval and format sections in `config`: the header as soon
 // as the input's columns are known, then one line per estimate, then the report. DataError when
 // standard output cannot be written.
-PredictRun run_predict_command(const std::string& model_path, const std::string& input,
+PredictRun run_predict_command(const std::vector<std::string>& model_paths, const std::string& input,
                                          const std::string& format_path, const nlohmann::json& config,
                                          const PredictOutputs& outputs);
 
@@ -83,7 +83,7 @@ PredictRun run_predict_command(const std::string& model_path, const std::string&
 // transect (the smoothing restarts with it). Positions as the window stage keeps them: lat, lon
 // when every log has a fix, else north_m, east_m (each log's from its first accepted row). Truth: the log's wave_dir_deg, else
 // config.reference_dir_deg (ConfigError when neither). DataError when nothing is steady.
-EvalResult run_eval_causal(const std::string& model_path, const std::vector<std::string>& logs, const std::string& format_path,
+EvalResult run_eval_causal(const std::vector<std::string>& model_paths, const std::vector<std::string>& logs, const std::string& format_path,
                         const metrics::EvalConfig& config, const io::FormatOverrides& format_overrides = {});
 
 }  // namespace wavedir::experiment
