@@ -106,6 +106,16 @@ TEST_CASE("training steps and one-window predictions do not allocate", "[train][
   expect_no_allocation({{"type", "transformer"}, {"d_model", 128}, {"heads", 8}, {"ff", 512}, {"layers", 2}}, 29, 26);
   expect_no_allocation({{"type", "resnet18"}, {"width", 0.25}}, 9, 26);
   expect_no_allocation({{"type", "resnet18"}}, 9, 26);  // width 1.0: 512 x 1536 convolution products
+  // The MLP on spectral input: its fixed stage (Welch segment, FFT, band moments) included.
+  expect_no_allocation({{"type", "mlp"},
+                        {"input", "spectral"},
+                        {"bands_hz", {0.1, 0.2, 0.4}},
+                        {"window",
+                         {{"names", {"speed", "heave_motion", "pitch_sine", "roll_sine"}},
+                          {"mean", {0.0, 0.0, 0.0, 0.0}},
+                          {"std", {1.0, 1.0, 1.0, 1.0}},
+                          {"rate_hz", 5.0}}}},
+                       150, 4);
 }
 
 TEST_CASE("streaming prediction does not allocate once its rings are warm: memory does not grow", "[train][alloc][predict]") {
