@@ -130,6 +130,18 @@ TEST_CASE("eval.fuse: the fused row beside the learned and spectral ones on the 
   CHECK(median(weak["fused"]) == Approx(median(weak["learned"])).margin(0.3));
   const auto strong = fused_block("1e6", "strong.json");
   CHECK(strong["windows"] == weak["windows"]);
+  // The predictions CSV gains the spectral and fused directions, filled on the paired windows.
+  r = run_wavedir(base + " --predictions " + dir.file("p.csv") + " --report " + dir.file("p.json"));
+  REQUIRE(r.exit_code == 0);
+  {
+    std::stringstream rows(read_text(dir.file("p.csv")));
+    std::string header, line;
+    std::getline(rows, header);
+    CHECK_THAT(header, Catch::EndsWith(",wave_dir_spectral_deg,wave_dir_fused_deg"));
+    int paired = 0;
+    while (std::getline(rows, line)) paired += line.substr(line.rfind(',') + 1) != "nan";
+    CHECK(paired == weak["windows"].get<int>());
+  }
   CHECK(median(strong["fused"]) == Approx(median(strong["spectral"])).margin(0.3));
   CHECK(median(strong["learned"]) == median(weak["learned"]));
 

@@ -260,9 +260,11 @@ EvalResult run_eval(const std::vector<std::string>& model_paths, const std::vect
   run.samples = combine_samples(member_samples);
   run.evaluation = metrics::evaluate(run.samples, config);
   nlohmann::json fused;
-  if (config.fuse.window_s)
-    fused = fused_results(fuse_samples(run.samples, spectral, fused_step_s(config.fuse) + 1.0 / set.rate_hz, config.fuse),
-                          config.fuse, config);
+  if (config.fuse.window_s) {
+    const auto rows = fuse_samples(run.samples, spectral, fused_step_s(config.fuse) + 1.0 / set.rate_hz, config.fuse);
+    fused = fused_results(rows, config.fuse, config);
+    run.extra_columns = fused_columns(rows, run.samples.size());
+  }
 
   // Training-free rows, from the training directions the checkpoint recorded.
   TrainingDirections training;
@@ -300,7 +302,8 @@ EvalRun run_eval_command(const std::vector<std::string>& model_paths, const std:
   const auto overrides = io::format_overrides_from_config(config);
   const auto run = causal ? run_eval_causal(model_paths, data, format_path, eval_config, overrides)
                           : run_eval(model_paths, data, format_path, eval_config, overrides);
-  if (!outputs.predictions.empty()) metrics::write_predictions_csv(outputs.predictions, run.samples, run.evaluation);
+  if (!outputs.predictions.empty())
+    metrics::write_predictions_csv(outputs.predictions, run.samples, run.evaluation, run.extra_columns);
   EvalRun out;
   auto& report = out.report;
   report.set_config(config);

@@ -104,7 +104,7 @@ FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<st
     out.outlier = s.outlier;
     return out;
   };
-  FusedRows rows{subset(learned), {}, {}};
+  FusedRows rows{subset(learned), {}, {}, kept};
   rows.spectral = rows.learned;
   rows.fused = rows.learned;
   rows.spectral.kappa.clear();  // the rows without a calibrated concentration of their own state none
@@ -120,6 +120,17 @@ FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<st
     rows.fused.sin_pred[j] = std::sin(yaw - fused_dir);
   }
   return rows;
+}
+
+std::vector<metrics::ExtraColumn> fused_columns(const FusedRows& rows, std::size_t learned_windows) {
+  std::vector<metrics::ExtraColumn> out = {{"wave_dir_spectral_deg", std::vector<double>(learned_windows, std::nan(""))},
+                                           {"wave_dir_fused_deg", std::vector<double>(learned_windows, std::nan(""))}};
+  for (std::size_t j = 0; j < rows.windows.size(); ++j) {
+    const double yaw = rows.learned.yaw[j];
+    out[0].values[rows.windows[j]] = absolute_direction_deg(yaw, std::atan2(rows.spectral.sin_pred[j], rows.spectral.cos_pred[j]));
+    out[1].values[rows.windows[j]] = absolute_direction_deg(yaw, std::atan2(rows.fused.sin_pred[j], rows.fused.cos_pred[j]));
+  }
+  return out;
 }
 
 nlohmann::json fused_results(const FusedRows& rows, const metrics::FuseConfig& config, const metrics::EvalConfig& eval) {

@@ -36,6 +36,7 @@ struct EvalResult {
   nlohmann::json results;  // metrics, baselines, windows, model
   std::vector<std::string> model_sha256s;  // each checkpoint's, when hashed as it was read
   std::vector<EvalInput> inputs;
+  std::vector<metrics::ExtraColumn> extra_columns;  // appended to the predictions CSV (eval.fuse's)
 };
 
 // `data`: one .safetensors window file, or one or more logs (CSV, or exports read through

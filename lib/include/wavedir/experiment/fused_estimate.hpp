@@ -14,6 +14,7 @@
 
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/metrics.hpp"
+#include "wavedir/metrics/predictions.hpp"
 #include "wavedir/metrics/samples.hpp"
 
 namespace wavedir::experiment {
@@ -44,7 +45,11 @@ double fuse_directions(double a, double kappa_a, double w_a, double b, double ka
 // time t satisfies end_s <= t < end_s + `max_age_s`.
 struct FusedRows {
   metrics::EvalSamples learned, spectral, fused;
+  std::vector<std::size_t> windows;  // the paired windows' indices into the learned samples
 };
+// The spectral and fused absolute directions (deg, [0, 360)) of every learned window, NaN where
+// it has no spectral partner: the predictions CSV's wave_dir_spectral_deg, wave_dir_fused_deg.
+std::vector<metrics::ExtraColumn> fused_columns(const FusedRows& rows, std::size_t learned_windows);
 FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<std::vector<SpectralDirection>>& spectral,
                        double max_age_s, const metrics::FuseConfig& config);
 

@@ -27,7 +27,15 @@ std::vector<std::string> prediction_columns(const EvalSamples& samples);
 // interval, NaN without a concentration.
 std::vector<double> prediction_row(const EvalSamples& samples, const Evaluation& evaluation, std::size_t i);
 
-// Writes every row atomically through io::CsvWriter (nothing is left behind on failure).
-void write_predictions_csv(const std::string& path, const EvalSamples& samples, const Evaluation& evaluation);
+// A column appended after those, one value per sample (NaN is written "nan", as a missing smoothed value).
+struct ExtraColumn {
+  std::string name;
+  std::vector<double> values;
+};
+
+// Writes every row atomically through io::CsvWriter (nothing is left behind on failure), with
+// `extra` columns after the others (eval.fuse's).
+void write_predictions_csv(const std::string& path, const EvalSamples& samples, const Evaluation& evaluation,
+                           const std::vector<ExtraColumn>& extra = {});
 
 }  // namespace wavedir::metrics
