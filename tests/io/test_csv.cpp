@@ -72,6 +72,36 @@ TEST_CASE("CsvReader reads nan, NaN, inf, -inf and empty cells", "[io][csv]") {
   CHECK(std::isnan(reader.number(4)));
 }
 
+TEST_CASE("CsvReader::numbers with unused columns checks their cells as number() does", "[io][csv]") {
+  TempDir dir;
+  const auto path = dir.write("a.csv", "a,b,c,d\n1.5,2.5,-3,4e2\n1.5, 7 ,+3,\"8\"\n1,nan,inf,-inf\n1,1e999,2,3\n1,2,x,4\n");
+  CsvReader reader(path);
+  const std::vector<unsigned char> used = {1, 0, 0, 0};
+  double row[4];
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);
+  CHECK(row[0] == 1.5);  // used: its value
+  CHECK(row[1] == 0.0);  // plain and unused: checked, not converted
+  CHECK(row[2] == 0.0);
+  CHECK(row[3] == 0.0);
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);  // not plain: converted, as number() does
+  CHECK(row[1] == 7.0);
+  CHECK(row[2] == 3.0);
+  CHECK(row[3] == 8.0);
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);  // non-finite cells keep their value, so a caller still sees them
+  CHECK(std::isnan(row[1]));
+  CHECK(row[2] == std::numeric_limits<double>::infinity());
+  CHECK(row[3] == -std::numeric_limits<double>::infinity());
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);
+  CHECK(row[1] == std::numeric_limits<double>::infinity());  // out of range: as strtod reads it
+  REQUIRE(reader.next());
+  CHECK(data_error_of([&] { reader.numbers(row, 4, used); }) == path + ":6:3: non-numeric value 'x' in column 'c'");
+  CHECK_THROWS_AS(reader.numbers(row, 4, std::vector<unsigned char>(3, 1)), std::out_of_range);
+}
+
 TEST_CASE("CsvReader handles CRLF, a missing final newline, a BOM and quoted names", "[io][csv]") {
   TempDir dir;
   const auto path = dir.write("a.csv", "\xEF\xBB\xBF\"time\",x\r\n1,2\r\n3,4");

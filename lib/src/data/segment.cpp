@@ -163,6 +163,11 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
   header.push_back("transect");
   io::CsvWriter writer(output, header);
   std::vector<double> values(reader.header().size()), out_row(header.size());
+  // Rows that go out verbatim need only the values the rule reads; the other cells are checked
+  // but not converted (every value is when the old ids are replaced, as they are re-formatted).
+  std::vector<unsigned char> used(values.size(), c.transect >= 0 ? 1 : 0);
+  for (int col : {c.time, c.yaw, c.vn, c.ve, c.piece})
+    if (col >= 0) used[static_cast<std::size_t>(col)] = 1;
   // A row goes out with its transect id: its fields verbatim when the input has no transect
   // column (only the id is formatted), else every value re-formatted without the old id.
   // Automatic transects are known only once their run lasts long enough: until then the run's
@@ -205,11 +210,12 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
   while (reader.next()) {
     ++index;
     if ((index & 0x3fff) == 0) throw_if_interrupted();
-    // Every cell of a row that may go out is parsed, so that a non-numeric cell is an error
+    // Every cell of a row that may go out is checked, so that a non-numeric cell is an error
     // (file, line, column) even where the value is passed through verbatim. (Manual ranges
     // read only the time of the rows outside them, and replace the old ids unread.)
     const auto parse_row = [&]() {
-      if (!manual || c.transect < 0) return reader.numbers(values.data(), values.size());
+      if (c.transect < 0) return reader.numbers(values.data(), values.size(), used);
+      if (!manual) return reader.numbers(values.data(), values.size());
       for (std::size_t i = 0; i < values.size(); ++i)
         if (static_cast<int>(i) != c.transect) values[i] = reader.number(static_cast<int>(i));
     };

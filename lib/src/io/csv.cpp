@@ -20,6 +20,7 @@
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/suggest.hpp"
+#include "wavedir/io/plain_number.hpp"
 
 namespace wavedir::io {
 namespace {
@@ -304,6 +305,22 @@ void CsvReader::numbers(double* out, std::size_t count) const {
   if (count > impl_->fields.size())
     throw std::out_of_range("CsvReader::numbers: " + std::to_string(count) + " of " + std::to_string(impl_->fields.size()) + " fields");
   for (std::size_t i = 0; i < count; ++i) out[i] = impl_->parse(cell_text(impl_->fields[i]), static_cast<int>(i));
+}
+
+void CsvReader::numbers(double* out, std::size_t count, const std::vector<unsigned char>& used) const {
+  if (count > impl_->fields.size() || used.size() != count)
+    throw std::out_of_range("CsvReader::numbers: " + std::to_string(count) + " of " + std::to_string(impl_->fields.size()) +
+                            " fields, " + std::to_string(used.size()) + " flags");
+  const char* const readable_end = impl_->buffer.data() + impl_->buffer.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string_view field = impl_->fields[i];
+    // A plain cell has no spaces or quotes: the field is the cell.
+    if (!used[i] && is_plain_finite_number(field, readable_end)) {
+      out[i] = 0.0;
+      continue;
+    }
+    out[i] = impl_->parse(cell_text(field), static_cast<int>(i));
+  }
 }
 
 namespace {

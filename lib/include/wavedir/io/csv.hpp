@@ -57,6 +57,11 @@ class CsvReader {
   // number() of the first `count` fields (count <= field_count()) into out[0..count), in order:
   // one call per row for a reader that wants every cell.
   void numbers(double* out, std::size_t count) const;
+  // numbers() for a reader that uses only some of the values: a cell whose column has
+  // `used[column]` 0 is still checked, with the same error for a bad cell, but when it is
+  // plainly a finite number (io/plain_number.hpp) it is not converted: out[column] is 0.0.
+  // A non-finite or unusual cell is converted as number() does. `used` has count entries.
+  void numbers(double* out, std::size_t count, const std::vector<unsigned char>& used) const;
   // The current row's text as it is in the file (without the line break), valid until next().
   std::string_view line_text() const;
 
