@@ -112,7 +112,12 @@ TEST_CASE("the sorted window gives the full recomputation's median, MAD and verd
     std::vector<double> values;
     for (int step = 0; step < 300; ++step) {
       const auto action = rng() % 8;
-      if (!values.empty() && (values.size() == capacity || action < 2)) {
+      if (!values.empty() && action == 3) {  // a row in for a row out, as a tested row slides
+        const double v = draw();
+        window.slide(v);
+        values.erase(values.begin());
+        values.push_back(v);
+      } else if (!values.empty() && (values.size() == capacity || action < 2)) {
         window.pop_front();
         values.erase(values.begin());
       } else if (!values.empty() && action == 2) {
@@ -132,6 +137,32 @@ TEST_CASE("the sorted window gives the full recomputation's median, MAD and verd
       check_same(window, values, values.back());
       window.pop_front();
       values.erase(values.begin());
+    }
+  }
+}
+
+TEST_CASE("a slide leaves the window as pop_front then push_back does, value for value", "[robust]") {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 100; ++trial) {
+    const std::size_t capacity = 1 + static_cast<std::size_t>(rng() % 20);
+    SortedWindow slid(capacity), popped(capacity);
+    const auto draw = [&]() { return static_cast<double>(static_cast<int>(rng() % 7) - 3) * ((rng() & 1) ? 1.0 : -1.0) * 0.5; };
+    for (std::size_t i = 0; i < 1 + rng() % capacity; ++i) {
+      const double v = draw();
+      slid.push_back(v);
+      popped.push_back(v);
+    }
+    for (int step = 0; step < 200; ++step) {
+      const double v = draw();
+      slid.slide(v);
+      popped.pop_front();
+      popped.push_back(v);
+      REQUIRE(slid.size() == popped.size());
+      // The same values in the same places, signed zeros included, so every later step agrees too.
+      REQUIRE(bits(slid.median()) == bits(popped.median()));
+      REQUIRE(bits(slid.min()) == bits(popped.min()));
+      REQUIRE(bits(slid.max()) == bits(popped.max()));
+      REQUIRE(bits(slid.mad(0.25)) == bits(popped.mad(0.25)));
     }
   }
 }

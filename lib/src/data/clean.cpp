@@ -238,7 +238,12 @@ class Cleaner {
     double* row = ring_->at(seq);
     const std::int64_t h = config_.spike.half_window;
     const std::int64_t lo = std::max(ring_->front_seq(), seq - h), hi = std::min(ring_->end_seq() - 1, seq + h);
-    // The channels' sorted windows slide to [lo, hi]: the rows leaving, then those entering.
+    // The channels' sorted windows slide to [lo, hi]: the rows leaving, then those entering
+    // (one row in for one out, as a row is tested, in one pass).
+    for (; spike_begin_ < lo && spike_end_ <= hi && spike_end_ > spike_begin_; ++spike_begin_, ++spike_end_) {
+      const double* entering = ring_->at(spike_end_);
+      for (std::size_t k = 0; k < cols_.spike.size(); ++k) spike_windows_[k].slide(entering[cols_.spike[k]]);
+    }
     for (; spike_begin_ < lo; ++spike_begin_)
       for (auto& window : spike_windows_) window.pop_front();
     for (; spike_end_ <= hi; ++spike_end_) {

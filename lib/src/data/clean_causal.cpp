@@ -78,8 +78,10 @@ bool CausalCleaner::spike_test(const double* row) {
   if (!spike) {  // a spike stays out of the reference rows
     const bool full = spike_count_ == spike_capacity_;
     for (std::size_t k = 0; k < cols_.spike.size(); ++k) {
-      if (full) spike_windows_[k].pop_front();
-      spike_windows_[k].push_back(row[cols_.spike[k]]);
+      if (full)
+        spike_windows_[k].slide(row[cols_.spike[k]]);
+      else
+        spike_windows_[k].push_back(row[cols_.spike[k]]);
     }
     spike_count_ = std::min(spike_count_ + 1, spike_capacity_);
   }

@@ -55,6 +55,19 @@ void SortedWindow::pop_back() {
   --size_;
 }
 
+void SortedWindow::slide(double value) {
+  double* const v = sorted_.data();
+  const double leaving = order_[front_];
+  front_ = slot(1);
+  order_[slot(size_ - 1)] = value;
+  // The leaving value's place (the first equal one, as erase_sorted takes) is a gap that moves
+  // to where insert_sorted would put the value: after the values not greater than it.
+  std::size_t i = static_cast<std::size_t>(std::lower_bound(v, v + size_, leaving) - v);
+  for (; i + 1 < size_ && v[i + 1] <= value; ++i) v[i] = v[i + 1];
+  for (; i > 0 && v[i - 1] > value; --i) v[i] = v[i - 1];
+  v[i] = value;
+}
+
 void SortedWindow::clear() { front_ = size_ = 0; }
 
 double SortedWindow::median() const {

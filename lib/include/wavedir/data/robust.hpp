@@ -22,6 +22,9 @@ class SortedWindow {
   void push_back(double value);  // size() < capacity()
   void pop_front();              // the oldest value; not empty
   void pop_back();               // the newest value; not empty
+  // pop_front() then push_back(value), with the same result, in one pass over the values that
+  // lie between the one leaving and the one entering. Not empty.
+  void slide(double value);
   void clear();
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return order_.size(); }
