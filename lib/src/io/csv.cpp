@@ -28,7 +28,7 @@ namespace {
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "CsvReader's split finds separators in little-endian words");
 
 constexpr std::size_t kChunkBytes = 1 << 20;  // one read() call per MiB of input
-constexpr std::size_t kWriteFlushBytes = 1 << 20;
+constexpr std::size_t kWriteBufferBytes = 1 << 20;
 
 std::string_view trim_spaces(std::string_view text) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
@@ -342,41 +342,47 @@ void append_number(std::string& out, double value) {
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header, char separator)
-    : file_(path), columns_(header.size()), separator_(separator) {
+    : file_(path), columns_(header.size()), separator_(separator), buffer_(kWriteBufferBytes, '\0') {
   if (header.empty()) throw std::invalid_argument("CsvWriter: empty header for " + path);
-  buffer_.reserve(kWriteFlushBytes + 4096);
+  std::string line;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i].find(separator) != std::string::npos || header[i].find('\n') != std::string::npos)
       throw std::invalid_argument("CsvWriter: column name '" + header[i] + "' contains the separator or a newline");
-    if (i > 0) buffer_ += separator_;
-    buffer_ += header[i];
+    if (i > 0) line += separator_;
+    line += header[i];
   }
-  buffer_ += '\n';
+  line += '\n';
+  std::memcpy(room(line.size()), line.data(), line.size());
+  used_ += line.size();
+}
+
+// The buffer keeps its size and a count of the bytes in use, so that a row is formatted in
+// place without the zero fill a resize would do for every row.
+char* CsvWriter::room(std::size_t bytes) {
+  if (used_ + bytes > buffer_.size()) {
+    file_.write(buffer_.data(), used_);
+    used_ = 0;
+    if (bytes > buffer_.size()) buffer_.resize(bytes);
+  }
+  return buffer_.data() + used_;
 }
 
 void CsvWriter::row(const double* values, std::size_t count) {
   if (count != columns_)
     throw std::invalid_argument("CsvWriter: row of " + std::to_string(count) + " values for " + std::to_string(columns_) + " columns in " + file_.path());
-  // Format straight into the buffer: one resize per row instead of a growth check per character.
-  const std::size_t start = buffer_.size();
-  buffer_.resize(start + count * (kMaxNumberChars + 1) + 1);
-  char* out = buffer_.data() + start;
+  char* const start = room(count * (kMaxNumberChars + 1) + 1);
+  char* out = start;
   for (std::size_t i = 0; i < count; ++i) {
     if (i > 0) *out++ = separator_;
     out = write_number(out, values[i]);
   }
   *out++ = '\n';
-  buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
-  if (buffer_.size() >= kWriteFlushBytes) {
-    file_.write(buffer_);
-    buffer_.clear();
-  }
+  used_ += static_cast<std::size_t>(out - start);
 }
 
 void CsvWriter::row_after_text(std::string_view fields_text, const double* values, std::size_t count) {
-  const std::size_t start = buffer_.size();
-  buffer_.resize(start + fields_text.size() + count * (kMaxNumberChars + 1) + 1);
-  char* out = buffer_.data() + start;
+  char* const start = room(fields_text.size() + count * (kMaxNumberChars + 1) + 1);
+  char* out = start;
   std::memcpy(out, fields_text.data(), fields_text.size());
   out += fields_text.size();
   for (std::size_t i = 0; i < count; ++i) {
@@ -384,16 +390,12 @@ void CsvWriter::row_after_text(std::string_view fields_text, const double* value
     out = write_number(out, values[i]);
   }
   *out++ = '\n';
-  buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
-  if (buffer_.size() >= kWriteFlushBytes) {
-    file_.write(buffer_);
-    buffer_.clear();
-  }
+  used_ += static_cast<std::size_t>(out - start);
 }
 
 void CsvWriter::commit() {
-  file_.write(buffer_);
-  buffer_.clear();
+  file_.write(buffer_.data(), used_);
+  used_ = 0;
   file_.commit();
 }
 

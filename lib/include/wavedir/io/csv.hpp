@@ -88,10 +88,12 @@ class CsvWriter {
   const std::string& path() const;
 
  private:
+  char* room(std::size_t bytes);  // where `bytes` more fit in buffer_, flushing it first if need be
   AtomicFile file_;
   std::size_t columns_;
   char separator_;
   std::string buffer_;
+  std::size_t used_ = 0;  // bytes of buffer_ not yet written
 };
 
 }  // namespace wavedir::io
