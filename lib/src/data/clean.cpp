@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include <spdlog/spdlog.h>
 
@@ -74,6 +75,9 @@ class Cleaner {
       }
     }
     verbatim_ = passthrough_.size() == in_cols_.size();
+    // Rows going out verbatim need only the values the rules read: the other cells are checked,
+    // not converted (a row re-formatted for a quaternion flip converts them from its text).
+    if (verbatim_ && reader_.use_only(columns_read(in_cols_, cols_))) used_ = columns_read(in_cols_, cols_);
     for (const auto& name : added) out_header_.push_back(name);
     writer_ = std::make_unique<io::CsvWriter>(output, out_header_);
     // Ring rows: the input row, then its spike flag.
@@ -118,6 +122,7 @@ class Cleaner {
       if (verbatim_ && !text.empty()) {
         ring_->push(row.data(), text);
       } else {
+        if (!used_.empty()) throw std::logic_error("clean: a row without its text from a source that left values out");
         verbatim_ = false;
         ring_->push(row.data());
       }
@@ -390,6 +395,7 @@ class Cleaner {
     const bool as_text = verbatim_ && !flip;
     std::size_t k = 0;
     if (!as_text) {
+      if (!used_.empty()) io::fill_unused_numbers(ring_->text(seq), used_, ring_->at(seq));
       for (int c : passthrough_) {
         const bool q = flip && (c == cols_.quat[0] || c == cols_.quat[1] || c == cols_.quat[2] || c == cols_.quat[3]);
         out_row_[k++] = q ? -row[c] : row[c];
@@ -435,6 +441,7 @@ class Cleaner {
   int disp_[3] = {-1, -1, -1};  // disp_up, disp_north, disp_east
   std::size_t width_ = 0;
   bool verbatim_ = false;  // rows carry their source text, written unchanged
+  std::vector<unsigned char> used_;  // per input column, whether its values are read (empty: all are)
   std::unique_ptr<RowRing> ring_;
   std::unique_ptr<io::CsvWriter> writer_;
   std::vector<double> out_row_;

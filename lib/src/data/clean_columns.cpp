@@ -24,4 +24,17 @@ CleanColumns resolve_clean_columns(const std::vector<std::string>& columns, cons
   return out;
 }
 
+std::vector<unsigned char> columns_read(const std::vector<std::string>& columns, const CleanColumns& resolved) {
+  std::vector<unsigned char> read(columns.size(), 0);
+  const auto mark = [&read](int c) {
+    if (c >= 0) read[static_cast<std::size_t>(c)] = 1;
+  };
+  for (const char* name : {"time", "roll", "pitch", "yaw", "north_vel", "east_vel", "disp_up", "disp_north", "disp_east"})
+    mark(column_index(columns, name));
+  for (int c : resolved.quat) mark(c);
+  for (const auto& bound : resolved.bounds) mark(bound.col);
+  for (int c : resolved.spike) mark(c);
+  return read;
+}
+
 }  // namespace wavedir::data

@@ -280,21 +280,30 @@ namespace {
 
 std::string_view cell_text(std::string_view field) { return unquote(trim_spaces(field)); }
 
-}  // namespace
-
-// The cell as a number, or the error for it (number()'s rules).
-double CsvReader::Impl::parse(std::string_view cell, int column) const {
-  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
+// The cell as a number (number()'s rules); false when it is not one.
+bool to_number(std::string_view cell, double& value) {
+  if (cell.empty()) {
+    value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
   const char* first = cell.data();
   const char* const last = first + cell.size();
   if (*first == '+' && cell.size() > 1) ++first;  // from_chars rejects an explicit plus sign
-  double value = 0.0;
   const auto [stop, error] = std::from_chars(first, last, value);  // also reads nan, NaN, inf, -inf
-  if (stop == last) {
-    if (error == std::errc()) return value;
-    // Out of range: from_chars leaves `value` alone; strtod gives +-inf or the denormal/zero.
-    if (error == std::errc::result_out_of_range) return std::strtod(std::string(cell).c_str(), nullptr);
-  }
+  if (stop != last) return false;
+  if (error == std::errc()) return true;
+  // Out of range: from_chars leaves `value` alone; strtod gives +-inf or the denormal/zero.
+  if (error != std::errc::result_out_of_range) return false;
+  value = std::strtod(std::string(cell).c_str(), nullptr);
+  return true;
+}
+
+}  // namespace
+
+// The cell as a number, or the error for it.
+double CsvReader::Impl::parse(std::string_view cell, int column) const {
+  double value = 0.0;
+  if (to_number(cell, value)) return value;
   throw DataError(located(path, line_number, column + 1,
                           "non-numeric value '" + shortened(cell) + "' in column '" + header[static_cast<std::size_t>(column)] + "'"));
 }
@@ -320,6 +329,16 @@ void CsvReader::numbers(double* out, std::size_t count, const std::vector<unsign
       continue;
     }
     out[i] = impl_->parse(cell_text(field), static_cast<int>(i));
+  }
+}
+
+void fill_unused_numbers(std::string_view line, const std::vector<unsigned char>& used, double* out) {
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    const std::size_t comma = std::min(line.find(',', start), line.size());
+    if (!used[i] && !to_number(cell_text(line.substr(start, comma - start)), out[i]))
+      throw std::logic_error("fill_unused_numbers: field " + std::to_string(i + 1) + " is not a number");
+    start = comma + 1;
   }
 }
 

@@ -16,16 +16,24 @@ class CanonicalLogReader : public LogReader {
   std::int64_t line() const override { return reader_.line(); }
   const std::string& path() const override { return reader_.path(); }
   std::string_view row_text() const override { return reader_.line_text(); }
+  bool use_only(const std::vector<unsigned char>& used) override {
+    used_ = used;
+    return true;
+  }
 
   bool next(std::vector<double>& row) override {
     if (!reader_.next()) return false;
     row.resize(reader_.header().size());
-    reader_.numbers(row.data(), row.size());
+    if (used_.empty())
+      reader_.numbers(row.data(), row.size());
+    else
+      reader_.numbers(row.data(), row.size(), used_);
     return true;
   }
 
  private:
   CsvReader reader_;
+  std::vector<unsigned char> used_;  // empty: every value is read
 };
 
 }  // namespace

@@ -30,4 +30,9 @@ struct CleanColumns {
 
 CleanColumns resolve_clean_columns(const std::vector<std::string>& columns, const CleanConfig& config);
 
+// Per column of the log, 1 when batch clean reads its values (time, the Euler angles, the
+// horizontal velocity, the displacements, the quaternion, the bounded and spike-tested
+// channels), 0 when it only passes them through.
+std::vector<unsigned char> columns_read(const std::vector<std::string>& columns, const CleanColumns& resolved);
+
 }  // namespace wavedir::data

@@ -70,6 +70,11 @@ class CsvReader {
   std::unique_ptr<Impl> impl_;
 };
 
+// The values numbers(out, count, used) left as 0.0, from the row's text (line_text() of a
+// reader with the default options): the fields of `line` whose `used` flag is 0 are converted
+// into out[field] as number() does. The line's cells were checked when it was read.
+void fill_unused_numbers(std::string_view line, const std::vector<unsigned char>& used, double* out);
+
 // Shortest text that parses back to the same double ("nan", "inf", "-inf" for non-finite).
 // Appends to `out`.
 void append_number(std::string& out, double value);

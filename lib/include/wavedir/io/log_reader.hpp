@@ -28,6 +28,14 @@ class LogReader {
   // The current row's text when the source is a comma-separated canonical CSV (so a stage can
   // pass unchanged values through verbatim instead of re-formatting them); empty otherwise.
   virtual std::string_view row_text() const { return {}; }
+  // Tells the source which values the caller reads (one flag per column): a cell of a column
+  // flagged 0 is still checked, with the same errors, but a plainly finite one may be left as
+  // 0.0 instead of converted (CsvReader::numbers). True when the source does so; only a source
+  // with row_text() does, so that the values can be had from it (fill_unused_numbers).
+  virtual bool use_only(const std::vector<unsigned char>& used) {
+    (void)used;
+    return false;
+  }
 };
 
 // Opens `input`: a canonical CSV when `format_path` is empty, else an export described by the
