@@ -135,6 +135,45 @@ TEST_CASE("clean: a quaternion whose dot product with the previous row's is nega
   for (std::size_t i = 1; i < qw.size(); ++i) CHECK(std::hypot(qw[i] - qw[i - 1], qz[i] - qz[i - 1]) < 0.02);
 }
 
+TEST_CASE("clean: columns no rule reads pass through verbatim, and re-formatted exactly in a flipped row",
+          "[clean][conventions]") {
+  // alt and lat are only passed through: written as they are in a row that goes out verbatim,
+  // and re-formatted from their exact values in a row whose quaternion is negated (rows 11 on),
+  // the unusual cells too ("+2.50" is 2.5, " 7" is 7, 1e-400 reads as 0, "inf" drops its row).
+  test::TempDir dir;
+  std::string text = "time,roll,pitch,yaw,north_vel,east_vel,w_quat,x_quat,y_quat,z_quat,alt,lat\n";
+  const char* alt[] = {"1.50", "+2.50", " 7", "1e-400", "0.1"};
+  for (int i = 0; i <= 20; ++i) {
+    const double y = (170.0 + i) * M_PI / 180.0;
+    double qw = std::cos(y / 2), qz = std::sin(y / 2);
+    if (qw < 0) qw = -qw, qz = -qz;
+    std::string row;
+    for (double v : {i * 0.125, 0.0, 0.0, std::remainder(y, 2 * M_PI), 1.0, 0.0, qw, 0.0, 0.0, qz}) {
+      io::append_number(row, v);
+      row += ',';
+    }
+    text += row + alt[i % 5] + "," + (i == 13 ? "inf" : "48.40") + "\n";
+  }
+  const auto raw = dir.write("raw.csv", text);
+  const auto out = dir.file("clean.csv");
+  CleanConfig c = test_config();
+  c.spike.channels.clear();
+  const auto r = clean_log(raw, "", out, c);
+  CHECK(r.dropped.at("non_finite") == 1);
+  io::CsvReader in(out);
+  const int a = in.require_column("alt"), l = in.require_column("lat"), t = in.require_column("time");
+  int rows = 0;
+  while (in.next()) {
+    ++rows;
+    const int i = static_cast<int>(std::lround(in.number(t) * 8));
+    const bool flipped = i >= 11;  // from 181 deg on
+    const char* expected_flipped[] = {"1.5", "2.5", "7", "0", "0.1"};
+    CHECK(in.field(a) == (flipped ? expected_flipped[i % 5] : std::string(alt[i % 5]) == " 7" ? "7" : alt[i % 5]));
+    CHECK(in.field(l) == (flipped ? "48.4" : "48.40"));
+  }
+  CHECK(rows == 20);
+}
+
 TEST_CASE("clean: a file with a header and no rows is an error naming it, and nothing is written", "[clean][bad-input]") {
   test::TempDir dir;
   // Before: exit 0 and an empty cleaned log, which segment and window then failed on.
