@@ -361,7 +361,8 @@ void append_number(std::string& out, double value) {
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header, char separator)
-    : file_(path), columns_(header.size()), separator_(separator), buffer_(kWriteBufferBytes, '\0') {
+    : file_(path), columns_(header.size()), separator_(separator), buffer_(new char[kWriteBufferBytes]),
+      capacity_(kWriteBufferBytes) {
   if (header.empty()) throw std::invalid_argument("CsvWriter: empty header for " + path);
   std::string line;
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -375,15 +376,19 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& he
   used_ += line.size();
 }
 
-// The buffer keeps its size and a count of the bytes in use, so that a row is formatted in
-// place without the zero fill a resize would do for every row.
+// The buffer is not initialized (its pages are touched only as rows fill them) and keeps a
+// count of the bytes in use, so that a row is formatted in place without the zero fill a
+// resize would do for every row.
 char* CsvWriter::room(std::size_t bytes) {
-  if (used_ + bytes > buffer_.size()) {
-    file_.write(buffer_.data(), used_);
+  if (used_ + bytes > capacity_) {
+    file_.write(buffer_.get(), used_);
     used_ = 0;
-    if (bytes > buffer_.size()) buffer_.resize(bytes);
+    if (bytes > capacity_) {
+      buffer_.reset(new char[bytes]);
+      capacity_ = bytes;
+    }
   }
-  return buffer_.data() + used_;
+  return buffer_.get() + used_;
 }
 
 void CsvWriter::row(const double* values, std::size_t count) {
@@ -413,7 +418,7 @@ void CsvWriter::row_after_text(std::string_view fields_text, const double* value
 }
 
 void CsvWriter::commit() {
-  file_.write(buffer_.data(), used_);
+  file_.write(buffer_.get(), used_);
   used_ = 0;
   file_.commit();
 }

@@ -97,8 +97,8 @@ class CsvWriter {
   AtomicFile file_;
   std::size_t columns_;
   char separator_;
-  std::string buffer_;
-  std::size_t used_ = 0;  // bytes of buffer_ not yet written
+  std::unique_ptr<char[]> buffer_;
+  std::size_t capacity_ = 0, used_ = 0;  // bytes of buffer_, of them not yet written
 };
 
 }  // namespace wavedir::io
