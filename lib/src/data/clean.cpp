@@ -484,13 +484,15 @@ class Cleaner {
 }  // namespace
 
 CleanResult clean_log(const std::string& input, const std::string& format_path, const std::string& output,
-                      const CleanConfig& config, const io::FormatOverrides& format_overrides) {
-  auto reader = io::open_log(input, format_path, format_overrides);
+                      const CleanConfig& config, const io::FormatOverrides& format_overrides, std::string* input_sha256) {
+  auto reader = io::open_log(input, format_path, format_overrides, input_sha256 != nullptr);
   std::optional<DeployedSpan> span;
   if (config.deployment.on() && is_displacement_record(reader->columns()))
     span = find_deployed_span_of(input, format_path, format_overrides, config, reader->path());
   Cleaner cleaner(*reader, output, config, span);
-  return cleaner.run();
+  CleanResult result = cleaner.run();
+  if (input_sha256) *input_sha256 = reader->sha256_hex();
+  return result;
 }
 
 }  // namespace wavedir::data

@@ -140,7 +140,7 @@ Columns find_columns(const io::CsvReader& r) {
 }  // namespace
 
 SegmentResult segment_log(const std::string& input, const std::string& manual_path, const std::string& output,
-                          const SegmentConfig& config) {
+                          const SegmentConfig& config, std::string* input_sha256) {
   SegmentResult result;
   const bool manual = !manual_path.empty();
   std::vector<std::pair<double, double>> time_ranges;  // manual: the ranges to keep, by time
@@ -151,7 +151,9 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
     result.mode = "automatic";
   }
 
-  io::CsvReader reader(input);
+  io::CsvOptions options;
+  options.sha256 = input_sha256 != nullptr;
+  io::CsvReader reader(input, options);
   const Columns c = find_columns(reader);
   std::vector<std::string> header;
   std::vector<int> passthrough;
@@ -273,6 +275,7 @@ SegmentResult segment_log(const std::string& input, const std::string& manual_pa
     for (auto& tr : result.transects) tr.mean_heading_deg = wrap360(rad_to_deg(headings[static_cast<std::size_t>(tr.id)].mean()));
   }
   result.rows_in = index + 1;
+  if (input_sha256) *input_sha256 = reader.sha256_hex();
   throw_if_interrupted();  // the last chance before the output exists
   writer.commit();
   return result;

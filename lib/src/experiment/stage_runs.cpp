@@ -71,12 +71,14 @@ StageRun run_clean_command(const nlohmann::json& config, const std::string& inpu
   check_not_an_input(output, {input});
   io::Report report("clean");
   const auto start = std::chrono::steady_clock::now();
+  std::string input_sha256;
   const auto result =
-      data::clean_log(input, format_path, output, clean_config, io::format_overrides_from_config(config));
-  // Hashed once the log has been read, so that a file that is no log (a sparse gigabyte) is
-  // refused by its first block instead of hashed whole first. The output is still staged in
-  // the command's transaction: an interrupt while hashing leaves none.
-  const auto input_index = report.add_input(input);
+      data::clean_log(input, format_path, output, clean_config, io::format_overrides_from_config(config), &input_sha256);
+  // Hashed as the log was read (a file that is no log, a sparse gigabyte, is refused by its
+  // first block before it is hashed whole); a source that could not hash as it read (a
+  // format's files) is hashed now. The output is still staged in the command's transaction: an
+  // interrupt while hashing leaves none.
+  const auto input_index = input_sha256.empty() ? report.add_input(input) : report.add_input_read(input, input_sha256);
   // Beside the log, how it was cleaned: segment, window and train carry it on to the checkpoint.
   data::write_provenance(output, {{"clean", config["clean"]}});
   report.set_config(config);
@@ -93,10 +95,12 @@ StageRun run_segment_command(const nlohmann::json& config, const std::string& in
   nlohmann::json stages = data::read_provenance(input);  // how the input was cleaned, if it says
   stages["segment"] = config["segment"];
   io::Report report("segment");
-  const auto result = data::segment_log(input, transects_path, output, segment_config);
-  // Hashed once read, as in clean: the input and the transects file (within its bound), so
-  // that neither a gigabyte given as a log nor one given as transects is hashed before refused.
-  const auto input_index = report.add_input(input);
+  std::string input_sha256;
+  const auto result = data::segment_log(input, transects_path, output, segment_config, &input_sha256);
+  // The input hashed as it was read, as in clean, and the transects file once read (within its
+  // bound), so that neither a gigabyte given as a log nor one given as transects is hashed
+  // before refused.
+  const auto input_index = input_sha256.empty() ? report.add_input(input) : report.add_input_read(input, input_sha256);
   data::write_provenance(output, stages);
   if (!transects_path.empty()) report.add_input(transects_path, static_cast<std::int64_t>(result.transects.size()));
   report.set_config(config);

@@ -19,6 +19,7 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
+#include "wavedir/core/sha256.hpp"
 #include "wavedir/core/suggest.hpp"
 #include "wavedir/io/plain_number.hpp"
 
@@ -65,6 +66,8 @@ struct CsvReader::Impl {
   std::vector<std::string> header;
   std::vector<std::string_view> fields;  // views into `buffer`, valid until the next refill
   std::string_view current_line;         // the row handed out by next(), also a view
+  std::unique_ptr<Sha256> sha;           // fed every byte read (CsvOptions::sha256)
+  std::string digest;                    // sha256_hex() once computed
 
   double parse(std::string_view cell, int column) const;
 
@@ -87,6 +90,7 @@ struct CsvReader::Impl {
     const ssize_t got = read_interruptible(fd, buffer.data() + end, buffer.size() - end);
     if (got < 0) throw DataError(located(path, line_number + 1, 0, std::string("read error: ") + std::strerror(errno)));
     if (got == 0) at_eof = true;
+    if (sha) sha->update(buffer.data() + end, static_cast<std::size_t>(got));
     end += static_cast<std::size_t>(got);
     if (!checked_text) check_text();
   }
@@ -224,6 +228,7 @@ CsvReader::CsvReader(const std::string& path, CsvOptions options) : impl_(std::m
   struct stat info {};
   const bool small = fstat(impl_->fd, &info) == 0 && S_ISREG(info.st_mode) && static_cast<std::uint64_t>(info.st_size) < kChunkBytes;
   impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : kChunkBytes);
+  if (options.sha256 && S_ISREG(info.st_mode)) impl_->sha = std::make_unique<Sha256>();
   impl_->fields.reserve(64);
   impl_->read_header();
 }
@@ -264,6 +269,21 @@ bool CsvReader::next() {
     throw DataError(located(impl_->path, impl_->line_number, 0, "expected " + expected + " fields, found " + std::to_string(found)));
   }
   return true;
+}
+
+std::string CsvReader::sha256_hex() {
+  Impl& in = *impl_;
+  if (!in.sha || !in.digest.empty()) return in.digest;
+  // Every byte read so far was hashed as it arrived: the rest is read, hashed and dropped.
+  in.begin = in.end = 0;
+  in.fields.clear();
+  while (!in.at_eof) {
+    throw_if_interrupted();
+    in.refill();
+    in.begin = in.end = 0;
+  }
+  in.digest = in.sha->finish_hex();
+  return in.digest;
 }
 
 std::int64_t CsvReader::line() const { return impl_->line_number; }

@@ -10,12 +10,13 @@ namespace {
 // A canonical CSV: every column of its header, in the header's order; `time` is required.
 class CanonicalLogReader : public LogReader {
  public:
-  explicit CanonicalLogReader(const std::string& path) : reader_(path) { reader_.require_column("time"); }
+  CanonicalLogReader(const std::string& path, bool sha256) : reader_(path, options(sha256)) { reader_.require_column("time"); }
 
   const std::vector<std::string>& columns() const override { return reader_.header(); }
   std::int64_t line() const override { return reader_.line(); }
   const std::string& path() const override { return reader_.path(); }
   std::string_view row_text() const override { return reader_.line_text(); }
+  std::string sha256_hex() override { return reader_.sha256_hex(); }
   bool use_only(const std::vector<unsigned char>& used) override {
     used_ = used;
     return true;
@@ -32,15 +33,21 @@ class CanonicalLogReader : public LogReader {
   }
 
  private:
+  static CsvOptions options(bool sha256) {
+    CsvOptions o;
+    o.sha256 = sha256;
+    return o;
+  }
   CsvReader reader_;
   std::vector<unsigned char> used_;  // empty: every value is read
 };
 
 }  // namespace
 
-std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path, const FormatOverrides& overrides) {
+std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path, const FormatOverrides& overrides,
+                                    bool sha256) {
   require_format_file(overrides, input, format_path);
-  if (format_path.empty()) return std::make_unique<CanonicalLogReader>(input);
+  if (format_path.empty()) return std::make_unique<CanonicalLogReader>(input, sha256);
   LogFormat format = load_format(format_path);
   if (overrides.yaw_offset_deg) format.yaw_offset_deg = *overrides.yaw_offset_deg;
   return detail::open_format_log(input, format);

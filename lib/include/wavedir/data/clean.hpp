@@ -117,8 +117,10 @@ std::string clean_drop_rule_hint(const std::string& reason);
 
 // Reads `input` (canonical CSV, or through `format_path` with `format_overrides` in place of
 // its values), writes the cleaned CSV to `output` atomically. DataError on bad input (nothing
-// is written).
+// is written). `input_sha256`, when given, gets the SHA-256 of the input's bytes as they were
+// read, or "" when they were not hashed (io::LogReader::sha256_hex).
 CleanResult clean_log(const std::string& input, const std::string& format_path, const std::string& output,
-                      const CleanConfig& config, const io::FormatOverrides& format_overrides = {});
+                      const CleanConfig& config, const io::FormatOverrides& format_overrides = {},
+                      std::string* input_sha256 = nullptr);
 
 }  // namespace wavedir::data

@@ -77,8 +77,9 @@ struct SegmentResult {
 // Reads a cleaned CSV (one streaming pass; a FIFO too), writes the rows inside transects with a
 // `transect` column. `manual_path` empty: automatic transects, whose rows are held back
 // (data/pending_rows.hpp: memory bounded, the rest in a temporary file) until their run lasts
-// segment.min_duration_s.
+// segment.min_duration_s. `input_sha256`, when given, gets the SHA-256 of the input's bytes as
+// they were read ("" for a FIFO: io::CsvReader::sha256_hex).
 SegmentResult segment_log(const std::string& input, const std::string& manual_path, const std::string& output,
-                          const SegmentConfig& config);
+                          const SegmentConfig& config, std::string* input_sha256 = nullptr);
 
 }  // namespace wavedir::data

@@ -28,6 +28,9 @@ struct CsvOptions {
   std::vector<std::string> column_names;
   // A row may carry up to this many unnamed fields after the named ones (ignored).
   int extra_fields = 0;
+  // A regular file's bytes are hashed as they are read (CsvReader::sha256_hex), so that a
+  // command's report need not read the file again.
+  bool sha256 = false;
 };
 
 class CsvReader {
@@ -64,6 +67,10 @@ class CsvReader {
   void numbers(double* out, std::size_t count, const std::vector<unsigned char>& used) const;
   // The current row's text as it is in the file (without the line break), valid until next().
   std::string_view line_text() const;
+  // With CsvOptions::sha256: reads what is left of the file unparsed and returns the SHA-256 of
+  // all its bytes (64 hex characters); next() is false from then on. Empty for a FIFO or pipe,
+  // or without the option.
+  std::string sha256_hex();
 
  private:
   struct Impl;

@@ -36,6 +36,10 @@ class LogReader {
     (void)used;
     return false;
   }
+  // Opened with `sha256` (open_log): the SHA-256 of the file's bytes, hashed as they were read
+  // (what next() has not read is read for it). Empty when the source does not hash: it is not
+  // one regular file read whole (a FIFO, a format's sources), or was opened without it.
+  virtual std::string sha256_hex() { return {}; }
 };
 
 // Opens `input`: a canonical CSV when `format_path` is empty, else an export described by the
@@ -43,8 +47,9 @@ class LogReader {
 // Errors are DataError (bad data, naming file:line:column) or ConfigError (bad format file,
 // naming the file and the JSON key). `overrides` replace the format file's values (the config's
 // `format` section); given with no format file they are a ConfigError naming the key.
+// `sha256`: a canonical CSV hashes its bytes as it reads them (sha256_hex()).
 std::unique_ptr<LogReader> open_log(const std::string& input, const std::string& format_path = "",
-                                    const FormatOverrides& overrides = {});
+                                    const FormatOverrides& overrides = {}, bool sha256 = false);
 
 struct LogFormat;
 // The same with a format already loaded (load_format) and possibly adjusted by the caller.
