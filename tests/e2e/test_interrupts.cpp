@@ -1,5 +1,5 @@
 // Ctrl-C and SIGTERM end every command with exit 130 and no output: late in a run (clean and
-// segment hash their input before committing, and check for the signal while hashing), and
+// segment hash their input as they read it, before committing), and
 // while a command is blocked reading a FIFO or standard input (reads return at the signal).
 #include <catch2/catch.hpp>
 
@@ -44,23 +44,23 @@ TEST_CASE("SIGINT late in clean or segment exits 130 and leaves no output", "[e2
   const auto raw = dir.file("raw.csv");
   const std::int64_t size = test::write_long_log(raw, 300000, test::Motion::Moving);
   const std::vector<std::string> clean = {"--log-level", "error", "clean", "--input", raw, "--out", dir.file("out.csv")};
-  // clean and segment read their input twice (the hash, then the rows). The signal comes
-  // when more than half of the last read is done: a command that hashed after committing its
-  // output was hashing by then, ignored the signal and exited 0.
-  SECTION("clean, 60% into its last read") {
-    const auto end = signal_after_reading(clean, size + size * 6 / 10, SIGINT, logs);
+  // clean and segment read their input once, hashing it as they go. The signal comes when more
+  // than half of the read is done (once, a command that hashed after committing its output was
+  // hashing by then, ignored the signal and exited 0), or early.
+  SECTION("clean, 60% into its read") {
+    const auto end = signal_after_reading(clean, size * 6 / 10, SIGINT, logs);
     REQUIRE(end.exited);
     CHECK(end.exit_code == 130);
     CHECK_THAT(test::read_text(logs.file("err.txt")), Catch::Contains("interrupted"));
   }
-  SECTION("clean, while hashing") {
-    const auto end = signal_after_reading(clean, size / 2, SIGINT, logs);
+  SECTION("clean, a quarter into its read") {
+    const auto end = signal_after_reading(clean, size / 4, SIGINT, logs);
     REQUIRE(end.exited);
     CHECK(end.exit_code == 130);
   }
-  SECTION("segment, 50% into its last read") {
+  SECTION("segment, 50% into its read") {
     const std::vector<std::string> segment = {"--log-level", "error", "segment", "--input", raw, "--out", dir.file("out.csv")};
-    const auto end = signal_after_reading(segment, size + size / 2, SIGINT, logs);
+    const auto end = signal_after_reading(segment, size / 2, SIGINT, logs);
     REQUIRE(end.exited);
     CHECK(end.exit_code == 130);
   }

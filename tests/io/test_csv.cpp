@@ -7,6 +7,7 @@
 
 #include "temp_dir.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/sha256.hpp"
 #include "wavedir/io/csv.hpp"
 
 using wavedir::DataError;
@@ -100,6 +101,31 @@ TEST_CASE("CsvReader::numbers with unused columns checks their cells as number()
   REQUIRE(reader.next());
   CHECK(data_error_of([&] { reader.numbers(row, 4, used); }) == path + ":6:3: non-numeric value 'x' in column 'c'");
   CHECK_THROWS_AS(reader.numbers(row, 4, std::vector<unsigned char>(3, 1)), std::out_of_range);
+}
+
+TEST_CASE("CsvReader with sha256 hashes the file's bytes as it reads them", "[io][csv]") {
+  TempDir dir;
+  // Over three 1 MiB read chunks, so that the hash spans refills; and a file read only in part.
+  std::string text = "\xEF\xBB\xBFtime,x\r\n";
+  for (int i = 0; text.size() < (std::size_t{3} << 20); ++i) text += std::to_string(i) + ",0.125\r\n\n";
+  const auto path = dir.write("a.csv", text);
+  CsvOptions options;
+  options.sha256 = true;
+  {
+    CsvReader reader(path, options);
+    std::int64_t rows = 0;
+    while (reader.next()) ++rows;
+    CHECK(rows > 100000);
+    CHECK(reader.sha256_hex() == wavedir::sha256_file_hex(path));
+    CHECK(reader.sha256_hex() == wavedir::sha256_file_hex(path));  // the same when asked again
+  }
+  {
+    CsvReader reader(path, options);
+    REQUIRE(reader.next());
+    CHECK(reader.sha256_hex() == wavedir::sha256_file_hex(path));  // the rest is read for it
+    CHECK_FALSE(reader.next());
+  }
+  CHECK(CsvReader(path).sha256_hex().empty());  // not asked for
 }
 
 TEST_CASE("CsvReader handles CRLF, a missing final newline, a BOM and quoted names", "[io][csv]") {
