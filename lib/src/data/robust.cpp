@@ -60,12 +60,22 @@ void SortedWindow::slide(double value) {
   const double leaving = order_[front_];
   front_ = slot(1);
   order_[slot(size_ - 1)] = value;
-  // The leaving value's place (the first equal one, as erase_sorted takes) is a gap that moves
-  // to where insert_sorted would put the value: after the values not greater than it.
-  std::size_t i = static_cast<std::size_t>(std::lower_bound(v, v + size_, leaving) - v);
-  for (; i + 1 < size_ && v[i + 1] <= value; ++i) v[i] = v[i + 1];
-  for (; i > 0 && v[i - 1] > value; --i) v[i] = v[i - 1];
-  v[i] = value;
+  // The leaving value's place is the first equal one (erase_sorted's), i; without it, the
+  // entering value goes after the values not greater than it (insert_sorted's place), j. Both
+  // are counts, which vectorize and do not branch on the data as a search does; the values
+  // between the two places move by one.
+  std::size_t i = 0, j = 0;
+  for (std::size_t k = 0; k < size_; ++k) {
+    i += v[k] < leaving;
+    j += v[k] <= value;
+  }
+  j -= leaving <= value;  // the leaving value was counted if it is not greater
+  if (j >= i) {
+    for (std::size_t k = i; k < j; ++k) v[k] = v[k + 1];
+  } else {
+    for (std::size_t k = i; k > j; --k) v[k] = v[k - 1];
+  }
+  v[j] = value;
 }
 
 void SortedWindow::clear() { front_ = size_ = 0; }
