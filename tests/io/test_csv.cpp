@@ -128,6 +128,27 @@ TEST_CASE("CsvReader with sha256 hashes the file's bytes as it reads them", "[io
   CHECK(CsvReader(path).sha256_hex().empty());  // not asked for
 }
 
+TEST_CASE("CsvReader refuses a file with a NUL byte in its first MiB, though it reads in smaller pieces", "[io][csv]") {
+  TempDir dir;
+  std::string text = "time,x\n";
+  while (text.size() < (std::size_t{2} << 20)) text += "1.25,2.5\n";
+  for (const std::size_t at : {std::size_t{10}, std::size_t{300} << 10, (std::size_t{1} << 20) - 1}) {
+    std::string bad = text;
+    bad[at] = '\0';
+    const auto path = dir.write("bad.csv", bad);
+    CHECK(data_error_of([&] { CsvReader reader(path); }) == path + ": not a text file; use --format with a binary format (docs/formats.md)");
+  }
+  // Past the first MiB it is a bad cell like any other.
+  std::string late = text;
+  late[(std::size_t{1} << 20) + 3] = '\0';
+  const auto path = dir.write("late.csv", late);
+  CsvReader reader(path);
+  CHECK_THAT(data_error_of([&] {
+               while (reader.next()) reader.number(0), reader.number(1);
+             }),
+             Catch::Contains("non-numeric value"));
+}
+
 TEST_CASE("CsvReader handles CRLF, a missing final newline, a BOM and quoted names", "[io][csv]") {
   TempDir dir;
   const auto path = dir.write("a.csv", "\xEF\xBB\xBF\"time\",x\r\n1,2\r\n3,4");

@@ -28,8 +28,12 @@ namespace {
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "CsvReader's split finds separators in little-endian words");
 
-constexpr std::size_t kChunkBytes = 1 << 20;  // one read() call per MiB of input
-constexpr std::size_t kWriteBufferBytes = 1 << 20;
+constexpr std::size_t kChunkBytes = 1 << 20;  // a stream's read buffer; the bytes checked for NUL
+// A regular file is read, and rows are written, 256 KiB at a time: pieces that stay in the
+// core's cache between the kernel's copy and the parse or format (whole commands 5 to 10 %
+// faster than with 1 MiB on the simulator's sea logs).
+constexpr std::size_t kReadBytes = 1 << 18;
+constexpr std::size_t kWriteBufferBytes = 1 << 18;
 
 std::string_view trim_spaces(std::string_view text) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
@@ -99,8 +103,21 @@ struct CsvReader::Impl {
   // in its first bytes. Refused at once, before it is split into "lines" of random length.
   void check_text() {
     checked_text = true;
-    if (end > 0 && std::memchr(buffer.data(), '\0', end) != nullptr)
-      throw DataError(located(path, 0, 0, "not a text file; use --format with a binary format (docs/formats.md)"));
+    if (end > 0 && std::memchr(buffer.data(), '\0', end) != nullptr) refuse_binary();
+  }
+  void refuse_binary() const {
+    throw DataError(located(path, 0, 0, "not a text file; use --format with a binary format (docs/formats.md)"));
+  }
+  // The check of a regular file read in smaller pieces: over its first kChunkBytes, as when the
+  // first read was that large.
+  void check_text_ahead() {
+    std::vector<char> head(kChunkBytes);
+    ssize_t got;
+    while ((got = ::pread(fd, head.data(), head.size(), 0)) < 0 && errno == EINTR) {
+    }
+    if (got < 0) throw DataError(located(path, 1, 0, std::string("read error: ") + std::strerror(errno)));
+    if (std::memchr(head.data(), '\0', static_cast<std::size_t>(got)) != nullptr) refuse_binary();
+    checked_text = true;
   }
 
   // The next physical line without its "\n" or "\r\n"; false at the end of the file.
@@ -226,9 +243,11 @@ CsvReader::CsvReader(const std::string& path, CsvOptions options) : impl_(std::m
   // A small regular file gets a buffer of its size (plus one byte, so that the read that
   // finds the end does not grow it), not a whole chunk; refill() grows it for longer lines.
   struct stat info {};
-  const bool small = fstat(impl_->fd, &info) == 0 && S_ISREG(info.st_mode) && static_cast<std::uint64_t>(info.st_size) < kChunkBytes;
-  impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : kChunkBytes);
-  if (options.sha256 && S_ISREG(info.st_mode)) impl_->sha = std::make_unique<Sha256>();
+  const bool regular = fstat(impl_->fd, &info) == 0 && S_ISREG(info.st_mode);
+  const bool small = regular && static_cast<std::uint64_t>(info.st_size) < kChunkBytes;
+  impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : regular ? kReadBytes : kChunkBytes);
+  if (regular && !small) impl_->check_text_ahead();
+  if (options.sha256 && regular) impl_->sha = std::make_unique<Sha256>();
   impl_->fields.reserve(64);
   impl_->read_header();
 }
