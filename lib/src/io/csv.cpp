@@ -30,8 +30,8 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "CsvReader's split find
 
 constexpr std::size_t kChunkBytes = 1 << 20;  // a stream's read buffer; the bytes checked for NUL
 // A regular file is read, and rows are written, 256 KiB at a time: pieces that stay in the
-// core's cache between the kernel's copy and the parse or format (whole commands 5 to 10 %
-// faster than with 1 MiB on the simulator's sea logs).
+// core's cache between the kernel's copy and the parse or format (3 to 8 % faster than 1 MiB
+// on the simulator's sea logs).
 constexpr std::size_t kReadBytes = 1 << 18;
 constexpr std::size_t kWriteBufferBytes = 1 << 18;
 
