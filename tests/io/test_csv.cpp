@@ -7,6 +7,7 @@
 
 #include "temp_dir.hpp"
 #include "wavedir/core/error.hpp"
+#include "wavedir/core/sha256.hpp"
 #include "wavedir/io/csv.hpp"
 
 using wavedir::DataError;
@@ -70,6 +71,82 @@ TEST_CASE("CsvReader reads nan, NaN, inf, -inf and empty cells", "[io][csv]") {
   CHECK(reader.number(2) == std::numeric_limits<double>::infinity());
   CHECK(reader.number(3) == -std::numeric_limits<double>::infinity());
   CHECK(std::isnan(reader.number(4)));
+}
+
+TEST_CASE("CsvReader::numbers with unused columns checks their cells as number() does", "[io][csv]") {
+  TempDir dir;
+  const auto path = dir.write("a.csv", "a,b,c,d\n1.5,2.5,-3,4e2\n1.5, 7 ,+3,\"8\"\n1,nan,inf,-inf\n1,1e999,2,3\n1,2,x,4\n");
+  CsvReader reader(path);
+  const std::vector<unsigned char> used = {1, 0, 0, 0};
+  double row[4];
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);
+  CHECK(row[0] == 1.5);  // used: its value
+  CHECK(row[1] == 0.0);  // plain and unused: checked, not converted
+  CHECK(row[2] == 0.0);
+  CHECK(row[3] == 0.0);
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);  // not plain: converted, as number() does
+  CHECK(row[1] == 7.0);
+  CHECK(row[2] == 3.0);
+  CHECK(row[3] == 8.0);
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);  // non-finite cells keep their value, so a caller still sees them
+  CHECK(std::isnan(row[1]));
+  CHECK(row[2] == std::numeric_limits<double>::infinity());
+  CHECK(row[3] == -std::numeric_limits<double>::infinity());
+  REQUIRE(reader.next());
+  reader.numbers(row, 4, used);
+  CHECK(row[1] == std::numeric_limits<double>::infinity());  // out of range: as strtod reads it
+  REQUIRE(reader.next());
+  CHECK(data_error_of([&] { reader.numbers(row, 4, used); }) == path + ":6:3: non-numeric value 'x' in column 'c'");
+  CHECK_THROWS_AS(reader.numbers(row, 4, std::vector<unsigned char>(3, 1)), std::out_of_range);
+}
+
+TEST_CASE("CsvReader with sha256 hashes the file's bytes as it reads them", "[io][csv]") {
+  TempDir dir;
+  // Over three 1 MiB read chunks, so that the hash spans refills; and a file read only in part.
+  std::string text = "\xEF\xBB\xBFtime,x\r\n";
+  for (int i = 0; text.size() < (std::size_t{3} << 20); ++i) text += std::to_string(i) + ",0.125\r\n\n";
+  const auto path = dir.write("a.csv", text);
+  CsvOptions options;
+  options.sha256 = true;
+  {
+    CsvReader reader(path, options);
+    std::int64_t rows = 0;
+    while (reader.next()) ++rows;
+    CHECK(rows > 100000);
+    CHECK(reader.sha256_hex() == wavedir::sha256_file_hex(path));
+    CHECK(reader.sha256_hex() == wavedir::sha256_file_hex(path));  // the same when asked again
+  }
+  {
+    CsvReader reader(path, options);
+    REQUIRE(reader.next());
+    CHECK(reader.sha256_hex() == wavedir::sha256_file_hex(path));  // the rest is read for it
+    CHECK_FALSE(reader.next());
+  }
+  CHECK(CsvReader(path).sha256_hex().empty());  // not asked for
+}
+
+TEST_CASE("CsvReader refuses a file with a NUL byte in its first MiB, though it reads in smaller pieces", "[io][csv]") {
+  TempDir dir;
+  std::string text = "time,x\n";
+  while (text.size() < (std::size_t{2} << 20)) text += "1.25,2.5\n";
+  for (const std::size_t at : {std::size_t{10}, std::size_t{300} << 10, (std::size_t{1} << 20) - 1}) {
+    std::string bad = text;
+    bad[at] = '\0';
+    const auto path = dir.write("bad.csv", bad);
+    CHECK(data_error_of([&] { CsvReader reader(path); }) == path + ": not a text file; use --format with a binary format (docs/formats.md)");
+  }
+  // Past the first MiB it is a bad cell like any other.
+  std::string late = text;
+  late[(std::size_t{1} << 20) + 3] = '\0';
+  const auto path = dir.write("late.csv", late);
+  CsvReader reader(path);
+  CHECK_THAT(data_error_of([&] {
+               while (reader.next()) reader.number(0), reader.number(1);
+             }),
+             Catch::Contains("non-numeric value"));
 }
 
 TEST_CASE("CsvReader handles CRLF, a missing final newline, a BOM and quoted names", "[io][csv]") {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include <spdlog/spdlog.h>
 
@@ -74,6 +75,9 @@ class Cleaner {
       }
     }
     verbatim_ = passthrough_.size() == in_cols_.size();
+    // Rows going out verbatim need only the values the rules read: the other cells are checked,
+    // not converted (a row re-formatted for a quaternion flip converts them from its text).
+    if (verbatim_ && reader_.use_only(columns_read(in_cols_, cols_))) used_ = columns_read(in_cols_, cols_);
     for (const auto& name : added) out_header_.push_back(name);
     writer_ = std::make_unique<io::CsvWriter>(output, out_header_);
     // Ring rows: the input row, then its spike flag.
@@ -118,6 +122,7 @@ class Cleaner {
       if (verbatim_ && !text.empty()) {
         ring_->push(row.data(), text);
       } else {
+        if (!used_.empty()) throw std::logic_error("clean: a row without its text from a source that left values out");
         verbatim_ = false;
         ring_->push(row.data());
       }
@@ -238,7 +243,12 @@ class Cleaner {
     double* row = ring_->at(seq);
     const std::int64_t h = config_.spike.half_window;
     const std::int64_t lo = std::max(ring_->front_seq(), seq - h), hi = std::min(ring_->end_seq() - 1, seq + h);
-    // The channels' sorted windows slide to [lo, hi]: the rows leaving, then those entering.
+    // The channels' sorted windows slide to [lo, hi]: the rows leaving, then those entering
+    // (one row in for one out, as a row is tested, in one pass).
+    for (; spike_begin_ < lo && spike_end_ <= hi && spike_end_ > spike_begin_; ++spike_begin_, ++spike_end_) {
+      const double* entering = ring_->at(spike_end_);
+      for (std::size_t k = 0; k < cols_.spike.size(); ++k) spike_windows_[k].slide(entering[cols_.spike[k]]);
+    }
     for (; spike_begin_ < lo; ++spike_begin_)
       for (auto& window : spike_windows_) window.pop_front();
     for (; spike_end_ <= hi; ++spike_end_) {
@@ -385,6 +395,7 @@ class Cleaner {
     const bool as_text = verbatim_ && !flip;
     std::size_t k = 0;
     if (!as_text) {
+      if (!used_.empty()) io::fill_unused_numbers(ring_->text(seq), used_, ring_->at(seq));
       for (int c : passthrough_) {
         const bool q = flip && (c == cols_.quat[0] || c == cols_.quat[1] || c == cols_.quat[2] || c == cols_.quat[3]);
         out_row_[k++] = q ? -row[c] : row[c];
@@ -430,6 +441,7 @@ class Cleaner {
   int disp_[3] = {-1, -1, -1};  // disp_up, disp_north, disp_east
   std::size_t width_ = 0;
   bool verbatim_ = false;  // rows carry their source text, written unchanged
+  std::vector<unsigned char> used_;  // per input column, whether its values are read (empty: all are)
   std::unique_ptr<RowRing> ring_;
   std::unique_ptr<io::CsvWriter> writer_;
   std::vector<double> out_row_;
@@ -472,13 +484,15 @@ class Cleaner {
 }  // namespace
 
 CleanResult clean_log(const std::string& input, const std::string& format_path, const std::string& output,
-                      const CleanConfig& config, const io::FormatOverrides& format_overrides) {
-  auto reader = io::open_log(input, format_path, format_overrides);
+                      const CleanConfig& config, const io::FormatOverrides& format_overrides, std::string* input_sha256) {
+  auto reader = io::open_log(input, format_path, format_overrides, input_sha256 != nullptr);
   std::optional<DeployedSpan> span;
   if (config.deployment.on() && is_displacement_record(reader->columns()))
     span = find_deployed_span_of(input, format_path, format_overrides, config, reader->path());
   Cleaner cleaner(*reader, output, config, span);
-  return cleaner.run();
+  CleanResult result = cleaner.run();
+  if (input_sha256) *input_sha256 = reader->sha256_hex();
+  return result;
 }
 
 }  // namespace wavedir::data

@@ -19,15 +19,21 @@
 
 #include "wavedir/core/error.hpp"
 #include "wavedir/core/interrupt.hpp"
+#include "wavedir/core/sha256.hpp"
 #include "wavedir/core/suggest.hpp"
+#include "wavedir/io/plain_number.hpp"
 
 namespace wavedir::io {
 namespace {
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "CsvReader's split finds separators in little-endian words");
 
-constexpr std::size_t kChunkBytes = 1 << 20;  // one read() call per MiB of input
-constexpr std::size_t kWriteFlushBytes = 1 << 20;
+constexpr std::size_t kChunkBytes = 1 << 20;  // a stream's read buffer; the bytes checked for NUL
+// A regular file is read, and rows are written, 256 KiB at a time: pieces that stay in the
+// core's cache between the kernel's copy and the parse or format (3 to 8 % faster than 1 MiB
+// on the simulator's sea logs).
+constexpr std::size_t kReadBytes = 1 << 18;
+constexpr std::size_t kWriteBufferBytes = 1 << 18;
 
 std::string_view trim_spaces(std::string_view text) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
@@ -64,6 +70,8 @@ struct CsvReader::Impl {
   std::vector<std::string> header;
   std::vector<std::string_view> fields;  // views into `buffer`, valid until the next refill
   std::string_view current_line;         // the row handed out by next(), also a view
+  std::unique_ptr<Sha256> sha;           // fed every byte read (CsvOptions::sha256)
+  std::string digest;                    // sha256_hex() once computed
 
   double parse(std::string_view cell, int column) const;
 
@@ -86,6 +94,7 @@ struct CsvReader::Impl {
     const ssize_t got = read_interruptible(fd, buffer.data() + end, buffer.size() - end);
     if (got < 0) throw DataError(located(path, line_number + 1, 0, std::string("read error: ") + std::strerror(errno)));
     if (got == 0) at_eof = true;
+    if (sha) sha->update(buffer.data() + end, static_cast<std::size_t>(got));
     end += static_cast<std::size_t>(got);
     if (!checked_text) check_text();
   }
@@ -94,8 +103,21 @@ struct CsvReader::Impl {
   // in its first bytes. Refused at once, before it is split into "lines" of random length.
   void check_text() {
     checked_text = true;
-    if (end > 0 && std::memchr(buffer.data(), '\0', end) != nullptr)
-      throw DataError(located(path, 0, 0, "not a text file; use --format with a binary format (docs/formats.md)"));
+    if (end > 0 && std::memchr(buffer.data(), '\0', end) != nullptr) refuse_binary();
+  }
+  void refuse_binary() const {
+    throw DataError(located(path, 0, 0, "not a text file; use --format with a binary format (docs/formats.md)"));
+  }
+  // The check of a regular file read in smaller pieces: over its first kChunkBytes, as when the
+  // first read was that large.
+  void check_text_ahead() {
+    std::vector<char> head(kChunkBytes);
+    ssize_t got;
+    while ((got = ::pread(fd, head.data(), head.size(), 0)) < 0 && errno == EINTR) {
+    }
+    if (got < 0) throw DataError(located(path, 1, 0, std::string("read error: ") + std::strerror(errno)));
+    if (std::memchr(head.data(), '\0', static_cast<std::size_t>(got)) != nullptr) refuse_binary();
+    checked_text = true;
   }
 
   // The next physical line without its "\n" or "\r\n"; false at the end of the file.
@@ -221,8 +243,11 @@ CsvReader::CsvReader(const std::string& path, CsvOptions options) : impl_(std::m
   // A small regular file gets a buffer of its size (plus one byte, so that the read that
   // finds the end does not grow it), not a whole chunk; refill() grows it for longer lines.
   struct stat info {};
-  const bool small = fstat(impl_->fd, &info) == 0 && S_ISREG(info.st_mode) && static_cast<std::uint64_t>(info.st_size) < kChunkBytes;
-  impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : kChunkBytes);
+  const bool regular = fstat(impl_->fd, &info) == 0 && S_ISREG(info.st_mode);
+  const bool small = regular && static_cast<std::uint64_t>(info.st_size) < kChunkBytes;
+  impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : regular ? kReadBytes : kChunkBytes);
+  if (regular && !small) impl_->check_text_ahead();
+  if (options.sha256 && regular) impl_->sha = std::make_unique<Sha256>();
   impl_->fields.reserve(64);
   impl_->read_header();
 }
@@ -265,6 +290,21 @@ bool CsvReader::next() {
   return true;
 }
 
+std::string CsvReader::sha256_hex() {
+  Impl& in = *impl_;
+  if (!in.sha || !in.digest.empty()) return in.digest;
+  // Every byte read so far was hashed as it arrived: the rest is read, hashed and dropped.
+  in.begin = in.end = 0;
+  in.fields.clear();
+  while (!in.at_eof) {
+    throw_if_interrupted();
+    in.refill();
+    in.begin = in.end = 0;
+  }
+  in.digest = in.sha->finish_hex();
+  return in.digest;
+}
+
 std::int64_t CsvReader::line() const { return impl_->line_number; }
 std::string_view CsvReader::line_text() const { return impl_->current_line; }
 std::size_t CsvReader::field_count() const { return impl_->fields.size(); }
@@ -279,21 +319,30 @@ namespace {
 
 std::string_view cell_text(std::string_view field) { return unquote(trim_spaces(field)); }
 
-}  // namespace
-
-// The cell as a number, or the error for it (number()'s rules).
-double CsvReader::Impl::parse(std::string_view cell, int column) const {
-  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
+// The cell as a number (number()'s rules); false when it is not one.
+bool to_number(std::string_view cell, double& value) {
+  if (cell.empty()) {
+    value = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
   const char* first = cell.data();
   const char* const last = first + cell.size();
   if (*first == '+' && cell.size() > 1) ++first;  // from_chars rejects an explicit plus sign
-  double value = 0.0;
   const auto [stop, error] = std::from_chars(first, last, value);  // also reads nan, NaN, inf, -inf
-  if (stop == last) {
-    if (error == std::errc()) return value;
-    // Out of range: from_chars leaves `value` alone; strtod gives +-inf or the denormal/zero.
-    if (error == std::errc::result_out_of_range) return std::strtod(std::string(cell).c_str(), nullptr);
-  }
+  if (stop != last) return false;
+  if (error == std::errc()) return true;
+  // Out of range: from_chars leaves `value` alone; strtod gives +-inf or the denormal/zero.
+  if (error != std::errc::result_out_of_range) return false;
+  value = std::strtod(std::string(cell).c_str(), nullptr);
+  return true;
+}
+
+}  // namespace
+
+// The cell as a number, or the error for it.
+double CsvReader::Impl::parse(std::string_view cell, int column) const {
+  double value = 0.0;
+  if (to_number(cell, value)) return value;
   throw DataError(located(path, line_number, column + 1,
                           "non-numeric value '" + shortened(cell) + "' in column '" + header[static_cast<std::size_t>(column)] + "'"));
 }
@@ -304,6 +353,32 @@ void CsvReader::numbers(double* out, std::size_t count) const {
   if (count > impl_->fields.size())
     throw std::out_of_range("CsvReader::numbers: " + std::to_string(count) + " of " + std::to_string(impl_->fields.size()) + " fields");
   for (std::size_t i = 0; i < count; ++i) out[i] = impl_->parse(cell_text(impl_->fields[i]), static_cast<int>(i));
+}
+
+void CsvReader::numbers(double* out, std::size_t count, const std::vector<unsigned char>& used) const {
+  if (count > impl_->fields.size() || used.size() != count)
+    throw std::out_of_range("CsvReader::numbers: " + std::to_string(count) + " of " + std::to_string(impl_->fields.size()) +
+                            " fields, " + std::to_string(used.size()) + " flags");
+  const char* const readable_end = impl_->buffer.data() + impl_->buffer.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string_view field = impl_->fields[i];
+    // A plain cell has no spaces or quotes: the field is the cell.
+    if (!used[i] && is_plain_finite_number(field, readable_end)) {
+      out[i] = 0.0;
+      continue;
+    }
+    out[i] = impl_->parse(cell_text(field), static_cast<int>(i));
+  }
+}
+
+void fill_unused_numbers(std::string_view line, const std::vector<unsigned char>& used, double* out) {
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    const std::size_t comma = std::min(line.find(',', start), line.size());
+    if (!used[i] && !to_number(cell_text(line.substr(start, comma - start)), out[i]))
+      throw std::logic_error("fill_unused_numbers: field " + std::to_string(i + 1) + " is not a number");
+    start = comma + 1;
+  }
 }
 
 namespace {
@@ -325,41 +400,52 @@ void append_number(std::string& out, double value) {
 }
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& header, char separator)
-    : file_(path), columns_(header.size()), separator_(separator) {
+    : file_(path), columns_(header.size()), separator_(separator), buffer_(new char[kWriteBufferBytes]),
+      capacity_(kWriteBufferBytes) {
   if (header.empty()) throw std::invalid_argument("CsvWriter: empty header for " + path);
-  buffer_.reserve(kWriteFlushBytes + 4096);
+  std::string line;
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (header[i].find(separator) != std::string::npos || header[i].find('\n') != std::string::npos)
       throw std::invalid_argument("CsvWriter: column name '" + header[i] + "' contains the separator or a newline");
-    if (i > 0) buffer_ += separator_;
-    buffer_ += header[i];
+    if (i > 0) line += separator_;
+    line += header[i];
   }
-  buffer_ += '\n';
+  line += '\n';
+  std::memcpy(room(line.size()), line.data(), line.size());
+  used_ += line.size();
+}
+
+// The buffer is not initialized (its pages are touched only as rows fill them) and keeps a
+// count of the bytes in use, so that a row is formatted in place without the zero fill a
+// resize would do for every row.
+char* CsvWriter::room(std::size_t bytes) {
+  if (used_ + bytes > capacity_) {
+    file_.write(buffer_.get(), used_);
+    used_ = 0;
+    if (bytes > capacity_) {
+      buffer_.reset(new char[bytes]);
+      capacity_ = bytes;
+    }
+  }
+  return buffer_.get() + used_;
 }
 
 void CsvWriter::row(const double* values, std::size_t count) {
   if (count != columns_)
     throw std::invalid_argument("CsvWriter: row of " + std::to_string(count) + " values for " + std::to_string(columns_) + " columns in " + file_.path());
-  // Format straight into the buffer: one resize per row instead of a growth check per character.
-  const std::size_t start = buffer_.size();
-  buffer_.resize(start + count * (kMaxNumberChars + 1) + 1);
-  char* out = buffer_.data() + start;
+  char* const start = room(count * (kMaxNumberChars + 1) + 1);
+  char* out = start;
   for (std::size_t i = 0; i < count; ++i) {
     if (i > 0) *out++ = separator_;
     out = write_number(out, values[i]);
   }
   *out++ = '\n';
-  buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
-  if (buffer_.size() >= kWriteFlushBytes) {
-    file_.write(buffer_);
-    buffer_.clear();
-  }
+  used_ += static_cast<std::size_t>(out - start);
 }
 
 void CsvWriter::row_after_text(std::string_view fields_text, const double* values, std::size_t count) {
-  const std::size_t start = buffer_.size();
-  buffer_.resize(start + fields_text.size() + count * (kMaxNumberChars + 1) + 1);
-  char* out = buffer_.data() + start;
+  char* const start = room(fields_text.size() + count * (kMaxNumberChars + 1) + 1);
+  char* out = start;
   std::memcpy(out, fields_text.data(), fields_text.size());
   out += fields_text.size();
   for (std::size_t i = 0; i < count; ++i) {
@@ -367,16 +453,12 @@ void CsvWriter::row_after_text(std::string_view fields_text, const double* value
     out = write_number(out, values[i]);
   }
   *out++ = '\n';
-  buffer_.resize(static_cast<std::size_t>(out - buffer_.data()));
-  if (buffer_.size() >= kWriteFlushBytes) {
-    file_.write(buffer_);
-    buffer_.clear();
-  }
+  used_ += static_cast<std::size_t>(out - start);
 }
 
 void CsvWriter::commit() {
-  file_.write(buffer_);
-  buffer_.clear();
+  file_.write(buffer_.get(), used_);
+  used_ = 0;
   file_.commit();
 }
 

@@ -28,6 +28,9 @@ struct CsvOptions {
   std::vector<std::string> column_names;
   // A row may carry up to this many unnamed fields after the named ones (ignored).
   int extra_fields = 0;
+  // A regular file's bytes are hashed as they are read (CsvReader::sha256_hex), so that a
+  // command's report need not read the file again.
+  bool sha256 = false;
 };
 
 class CsvReader {
@@ -57,13 +60,27 @@ class CsvReader {
   // number() of the first `count` fields (count <= field_count()) into out[0..count), in order:
   // one call per row for a reader that wants every cell.
   void numbers(double* out, std::size_t count) const;
+  // numbers() for a reader that uses only some of the values: a cell whose column has
+  // `used[column]` 0 is still checked, with the same error for a bad cell, but when it is
+  // plainly a finite number (io/plain_number.hpp) it is not converted: out[column] is 0.0.
+  // A non-finite or unusual cell is converted as number() does. `used` has count entries.
+  void numbers(double* out, std::size_t count, const std::vector<unsigned char>& used) const;
   // The current row's text as it is in the file (without the line break), valid until next().
   std::string_view line_text() const;
+  // With CsvOptions::sha256: reads what is left of the file unparsed and returns the SHA-256 of
+  // all its bytes (64 hex characters); next() is false from then on. Empty for a FIFO or pipe,
+  // or without the option.
+  std::string sha256_hex();
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The values numbers(out, count, used) left as 0.0, from the row's text (line_text() of a
+// reader with the default options): the fields of `line` whose `used` flag is 0 are converted
+// into out[field] as number() does. The line's cells were checked when it was read.
+void fill_unused_numbers(std::string_view line, const std::vector<unsigned char>& used, double* out);
 
 // Shortest text that parses back to the same double ("nan", "inf", "-inf" for non-finite).
 // Appends to `out`.
@@ -83,10 +100,12 @@ class CsvWriter {
   const std::string& path() const;
 
  private:
+  char* room(std::size_t bytes);  // where `bytes` more fit in buffer_, flushing it first if need be
   AtomicFile file_;
   std::size_t columns_;
   char separator_;
-  std::string buffer_;
+  std::unique_ptr<char[]> buffer_;
+  std::size_t capacity_ = 0, used_ = 0;  // bytes of buffer_, of them not yet written
 };
 
 }  // namespace wavedir::io
