@@ -9,7 +9,10 @@
 # VON_MISES=1 adds the same LSTM trained with train.loss von_mises (seed 0) and its interval
 # coverage on the unseen seas, once as trained and once calibrated on held-out training logs
 # (train.kappa_calibration); LONG_WINDOWS (e.g. "30 60") adds the seed-0 LSTM on windows of that
-# many seconds; CAL_HIDDEN (e.g. "40") the calibrated model with that hidden size. The randomized model is also scored on the pool
+# many seconds; CAL_HIDDEN (e.g. "40") the calibrated model with that hidden size; SPECTRAL_WINDOWS
+# (e.g. "30 60") the MLP on spectral features of such windows; OTHER_MODELS (e.g. "cnn
+# transformer") those baselines on the 10 s windows; CAL_SEEDS (e.g. "1 2") the calibrated model
+# with more seeds and their ensemble; FUSE=1 eval.fuse's rows. The randomized model is also scored on the pool
 # (configs/sim/pool.json, the paper's setting). Prints Markdown tables; files go to OUT (5.9 GB
 # by du -sh after a run: the logs, their cleaned and segmented copies, the windows).
 #   nice -n 10 bash scripts/sea_generalization.sh [OUT]     (default out/sea_generalization)
@@ -62,6 +65,9 @@ window_keys=(--config configs/window/body-trajectory.json --set window.duration_
 # clean, segment and window settings (its training statistics standardize them), one log at a
 # time: a log where no 10 s window survives (too short, never steady) is refused by eval, and
 # skipped here (counted in the table).
+# A tag's checkpoints as eval's arguments: its own, or an ensemble's members (models_of[TAG]).
+declare -A models_of
+model_args() { echo "${models_of[$1]:---model $out/$1.safetensors}"; }
 model() {  # model TAG WINDOWS_DIR TRAIN_ARGS...
   local tag=$1 windows=$2
   shift 2
@@ -93,6 +99,29 @@ if [ "${VON_MISES:-0}" = 1 ]; then
   model "$cal_tag" "$out/train-windows" --set train.loss=von_mises --set train.val_fraction=0.2 \
     --set train.val_split=trajectories --set train.kappa_calibration=validation
 fi
+# CAL_SEEDS (e.g. "1 2"): the calibrated von Mises LSTM again with those seeds, and the ensemble of
+# it and them (eval and predict take --model repeated: docs/metrics.md "Ensembles"), scored per
+# test log as the others, on sea.json and on the pool.
+cal_seed_tags=() ens_tag=""
+if [ -n "$cal_tag" ] && [ -n "${CAL_SEEDS:-}" ]; then
+  members="--model $out/$cal_tag.safetensors"
+  for s in $CAL_SEEDS; do
+    model "$cal_tag-seed$s" "$out/train-windows" --set train.loss=von_mises --set train.val_fraction=0.2 \
+      --set train.val_split=trajectories --set train.kappa_calibration=validation --set train.seed="$s"
+    cal_seed_tags+=("$cal_tag-seed$s")
+    members+=" --model $out/$cal_tag-seed$s.safetensors"
+  done
+  ens_tag=$cal_tag-ensemble
+  models_of[$ens_tag]=$members
+  for f in "${test_files[@]}"; do
+    base=$(basename "$f" .seg.csv)
+    # shellcheck disable=SC2046  # the members' flags, split on purpose
+    [ -f "$out/test/$base.$ens_tag.eval.json" ] ||
+      $W eval --set eval.smooth_s=16 $(model_args "$ens_tag") --data "$out/test/sim/$base.csv" \
+        --report "$out/test/$base.$ens_tag.eval.json" --predictions "$out/test/$base.$ens_tag.pred.csv" >/dev/null 2>&1 ||
+      echo "eval: no window in test/$base ($ens_tag)" >&2
+  done
+fi
 # CAL_HIDDEN (e.g. "40"): the calibrated von Mises LSTM again with that hidden size.
 cal_wide_tags=()
 for h in ${CAL_HIDDEN:-}; do
@@ -111,6 +140,31 @@ for s in ${LONG_WINDOWS:-}; do
   long_tags+=("lstm-${s}s:$s")
 done
 
+# OTHER_MODELS (e.g. "cnn transformer"): the paper's baselines at their defaults on the same 10 s
+# body-feature windows, trained as the seed-0 LSTM is (mse, 50 epochs).
+other_tags=()
+for type in ${OTHER_MODELS:-}; do
+  model "$type" "$out/train-windows" --set train.model.type="$type"
+  other_tags+=("$type")
+done
+# SPECTRAL_WINDOWS (e.g. "30 60"): the MLP on the spectral features of windows of that many
+# seconds (train.model.input "spectral", docs/spectral.md "Spectral features"), von Mises and
+# calibrated as above, 20 epochs with weight decay 1e-3 (without, it learns the 176 training seas
+# by heart within a few epochs: its validation loss rises from the first). 30 s windows resolve
+# bins 1/30 Hz apart, so their lowest band starts at 0.1 Hz.
+spectral_tags=()
+for s in ${SPECTRAL_WINDOWS:-}; do
+  [ -f "$out/train-windows-${s}s/train.safetensors" ] ||
+    $W window "${window_keys[@]}" --set window.duration_s="$s" --set window.layout=index "${train_inputs[@]}" \
+      --out "$out/train-windows-${s}s" >/dev/null
+  bands="[0.07,0.1,0.13,0.16,0.2,0.25,0.3,0.36,0.44,0.55,0.7]"
+  [ "$s" -ge 60 ] || bands="[0.1,0.13,0.16,0.2,0.25,0.3,0.36,0.44,0.55,0.7]"
+  model "mlp-spectral-${s}s" "$out/train-windows-${s}s" --set train.model.type=mlp --set train.model.input=spectral \
+    --set "train.model.bands_hz=$bands" --set train.epochs=20 --set train.weight_decay=0.001 --set train.loss=von_mises \
+    --set train.val_fraction=0.2 --set train.val_split=trajectories --set train.kappa_calibration=validation
+  spectral_tags+=("mlp-spectral-${s}s:$s")
+done
+
 for f in "${test_files[@]}"; do
   base=$(basename "$f" .seg.csv)
   [ -f "$out/test/$base.spectral.csv" ] ||
@@ -127,10 +181,10 @@ fi
 sea_raw=()
 for log in "$out"/sea/sim/traj_*.csv; do sea_raw+=(--data "$log"); done
 # The seed-0 LSTM and, with VON_MISES=1, the calibrated one (the shipped model).
-paper_tags=(lstm ${cal_tag:+"$cal_tag"})
+paper_tags=(lstm ${cal_tag:+"$cal_tag"} ${ens_tag:+"$ens_tag"})
 for tag in "${paper_tags[@]}"; do
   [ -f "$out/sea.$tag.eval.json" ] ||
-    $W eval --config configs/eval/sea.json --model "$out/$tag.safetensors" "${sea_raw[@]}" --report "$out/sea.$tag.eval.json" >/dev/null
+    $W eval --config configs/eval/sea.json $(model_args "$tag") "${sea_raw[@]}" --report "$out/sea.$tag.eval.json" >/dev/null
 done
 # And on the pool (the paper's setting: regular waves from 290 deg, the heading-free features):
 # how a model of the randomized seas does where the paper's LSTM was trained.
@@ -144,16 +198,39 @@ for tag in "${paper_tags[@]}"; do
   for log in "$out"/pool/sim/traj_*.csv; do
     base=$(basename "$log" .csv)
     [ -f "$out/pool/$base.$tag.eval.json" ] ||
-      $W eval --model "$out/$tag.safetensors" --data "$log" --report "$out/pool/$base.$tag.eval.json" \
+      $W eval $(model_args "$tag") --data "$log" --report "$out/pool/$base.$tag.eval.json" \
         --predictions "$out/pool/$base.$tag.pred.csv" >/dev/null 2>&1 || echo "eval: no window in pool/$base ($tag)" >&2
   done
 done
 
-PAPER_TAGS="${paper_tags[*]}" CAL_TAG="$cal_tag" LONG_TAGS="${long_tags[*]}" CAL_WIDE_TAGS="${cal_wide_tags[*]}" /usr/bin/python3 - "$out" "$vm_tag" "${tags[@]}" <<'PY'
+# FUSE=1: eval.fuse (docs/metrics.md "Fused estimate") with the calibrated model, with CAL_SEEDS
+# the ensemble, with SPECTRAL_WINDOWS the spectral MLPs: every test log that gives windows in one eval, whose results.fused
+# holds the learned, spectral and fused rows on the windows where both answer.
+fuse_tags=()
+if [ "${FUSE:-0}" = 1 ] && [ -n "$cal_tag" ]; then
+  for tag in "$cal_tag" ${ens_tag:+"$ens_tag"} $(for t in "${spectral_tags[@]}"; do echo "${t%%:*}"; done); do
+    logs=()
+    for f in "${test_files[@]}"; do
+      base=$(basename "$f" .seg.csv)
+      [ -f "$out/test/$base.$tag.eval.json" ] && logs+=(--data "$out/test/sim/$base.csv")
+    done
+    [ -f "$out/test.$tag.fused.csv" ] ||
+      $W eval --set eval.fuse.window_s=60 $(model_args "$tag") "${logs[@]}" --report "$out/test.$tag.fused.json" \
+        --predictions "$out/test.$tag.fused.csv" >/dev/null
+    fuse_tags+=("$tag")
+  done
+fi
+
+PAPER_TAGS="${paper_tags[*]}" CAL_TAG="$cal_tag" LONG_TAGS="${long_tags[*]}" SPECTRAL_TAGS="${spectral_tags[*]}" CAL_SEED_TAGS="${cal_seed_tags[*]}" ENS_TAG="$ens_tag" FUSE_TAGS="${fuse_tags[*]}" OTHER_TAGS="${other_tags[*]}" CAL_WIDE_TAGS="${cal_wide_tags[*]}" /usr/bin/python3 - "$out" "$vm_tag" "${tags[@]}" <<'PY'
 import bisect, csv, glob, json, math, os, sys
 out, vm_tag, tags = sys.argv[1], sys.argv[2], sys.argv[3:]
 cal_tag = os.environ.get("CAL_TAG", "")
 long_tags = [(t.split(":")[0], float(t.split(":")[1])) for t in os.environ.get("LONG_TAGS", "").split()]
+spectral_tags = [(t.split(":")[0], float(t.split(":")[1])) for t in os.environ.get("SPECTRAL_TAGS", "").split()]
+other_tags = os.environ.get("OTHER_TAGS", "").split()
+cal_seed_tags = os.environ.get("CAL_SEED_TAGS", "").split()
+ens_tag = os.environ.get("ENS_TAG", "")
+fuse_tags = os.environ.get("FUSE_TAGS", "").split()
 cal_wide_tags = [(t.split(":")[0], t.split(":")[1]) for t in os.environ.get("CAL_WIDE_TAGS", "").split()]
 def wrap(d): return (d + 180.0) % 360.0 - 180.0
 def pct(v, q):
@@ -175,7 +252,8 @@ print("|---|---:|---:|---:|---|")
 # The LSTMs: eval's predictions (absolute error = relative error: the yaw is known).
 def lstm_errors(tag):
     errs, rels, constant, shortcut, logs = [], [], [], [], 0
-    train = json.load(open(f"{out}/{tag}.train.json"))["results"]
+    # An ensemble has no training report of its own: its members share the training windows.
+    train = json.load(open(f"{out}/{cal_tag if tag == ens_tag else tag}.train.json"))["results"]
     mean_rel, mean_dir = train["training_mean_rel_deg"], train["training_mean_wave_dir_deg"]
     for path in sorted(glob.glob(f"{out}/test/traj_*.{tag}.pred.csv")):
         logs += 1
@@ -204,7 +282,7 @@ def von_mises_row(tag, label):
         m = json.load(open(path))["metrics"]
         cover[0] += m["coverage_68_pct"] * m["samples"]; cover[1] += m["coverage_95_pct"] * m["samples"]; n += m["samples"]
     extra = ""
-    k = json.load(open(f"{out}/{tag}.train.json"))["results"].get("kappa_calibration")
+    k = None if tag == ens_tag else json.load(open(f"{out}/{tag}.train.json"))["results"].get("kappa_calibration")
     if k:
         extra = (f"; scale {k['scale']:.3f} and outlier share {k['outlier']:.3f} fitted on {k['validation_windows']} windows of held-out training logs "
                  f"(their coverage {k['validation_coverage_68_pct']['before']:.1f} -> {k['validation_coverage_68_pct']['after']:.1f} %, "
@@ -215,8 +293,23 @@ if vm_tag:
     von_mises_row(vm_tag, "LSTM, von Mises loss, seed 0")
 if cal_tag:
     von_mises_row(cal_tag, "LSTM, von Mises loss, calibrated (kappa_calibration on 20 % of the trajectories), seed 0")
+cal_medians = []
+for tag in ([cal_tag] if cal_tag else []) + cal_seed_tags:
+    errs, *_ = lstm_errors(tag)
+    cal_medians.append(pct([abs(e) for e in errs], 0.5))
+    if tag != cal_tag:
+        seed = json.load(open(f"{out}/{tag}.train.json"))["seed"]
+        von_mises_row(tag, f"LSTM, von Mises loss, calibrated, seed {seed}")
+if ens_tag:
+    von_mises_row(ens_tag, f"ensemble of the {1 + len(cal_seed_tags)} calibrated LSTMs (seeds 0 and {', '.join(t.split('seed')[-1] for t in cal_seed_tags)})")
 for tag, hidden in cal_wide_tags:
     von_mises_row(tag, f"LSTM hidden {hidden}, von Mises loss, calibrated, seed 0")
+for tag in other_tags:
+    errs, rels, *_ , logs, _, _ = lstm_errors(tag)
+    row(f"{tag}, body features, 10 s at 5 Hz, trained on sea-random, seed 0 ({logs} test logs)", errs, rels,
+        f" angular score {angular(errs):.2f} deg")
+for tag, length in spectral_tags:
+    von_mises_row(tag, f"MLP on spectral features, {length:.0f} s at 5 Hz, von Mises loss, calibrated, seed 0")
 for tag, length in long_tags:
     errs, rels, *_ , logs, _, _ = lstm_errors(tag)
     row(f"LSTM, body features, {length:.0f} s at 5 Hz (index layout), seed 0 ({logs} test logs)", errs, rels,
@@ -261,16 +354,11 @@ def like_for_like(label, tag, length=10.0):
     row(label, [wrap(m - w[2]) for m, w in kept], [w[3] for m, w in kept],
         f" {len(kept)} of the {len(spectral_windows)} spectral windows hold a prediction")
     return means
-like_for_like("LSTM seed 0, its predictions over each unflagged spectral window (60 s)", "lstm")
-for tag, length in long_tags:
-    like_for_like(f"LSTM {length:.0f} s, its predictions inside each unflagged spectral window", tag, length)
-if vm_tag:
-    vm_means = like_for_like(f"LSTM von Mises{' calibrated' if cal_tag else ''}, its predictions over each unflagged spectral window (60 s)",
-                             cal_tag or vm_tag)
-    # The fused estimate: the spectral and the learned 60 s estimate, each weighted by the inverse
-    # of its mean squared error (radians) on the other test logs' windows (cross-fitted by log, so
-    # no log's own errors set its weights): arg(w_s e^{i theta_s} + w_l e^{i theta_l}).
-    pairs = [(w, m) for w, m in zip(spectral_windows, vm_means) if m is not None]
+# The fused estimate: the spectral and a learned 60 s estimate, each weighted by the inverse of
+# its mean squared error (radians) on the other test logs' windows (cross-fitted by log, so no
+# log's own errors set its weights): arg(w_s e^{i theta_s} + w_l e^{i theta_l}).
+def fused_row(label, means):
+    pairs = [(w, m) for w, m in zip(spectral_windows, means) if m is not None]
     fused, frels, weights = [], [], []
     for w, m in pairs:
         others = [(o, om) for o, om in pairs if o[0] != w[0]]
@@ -282,12 +370,46 @@ if vm_tag:
         s = ws * math.sin(math.radians(w[4])) + wl * math.sin(math.radians(m))
         fused.append(wrap(math.degrees(math.atan2(s, c)) - w[2])); frels.append(w[3]); weights.append(ws / (ws + wl))
     if fused:
-        row("fused: spectral and the von Mises LSTM's 60 s estimate, weights cross-fitted by log", fused, frels,
-            f" spectral weight {sum(weights) / len(weights):.2f} on average")
+        row(label, fused, frels, f" spectral weight {sum(weights) / len(weights):.2f} on average")
+like_for_like("LSTM seed 0, its predictions over each unflagged spectral window (60 s)", "lstm")
+for tag, length in long_tags:
+    like_for_like(f"LSTM {length:.0f} s, its predictions inside each unflagged spectral window", tag, length)
+if vm_tag:
+    vm_means = like_for_like(f"LSTM von Mises{' calibrated' if cal_tag else ''}, its predictions over each unflagged spectral window (60 s)",
+                             cal_tag or vm_tag)
+    fused_row("fused: spectral and the von Mises LSTM's 60 s estimate, weights cross-fitted by log", vm_means)
+if ens_tag:
+    means = like_for_like("ensemble of the calibrated LSTMs, its predictions over each unflagged spectral window (60 s)", ens_tag)
+    fused_row("fused: spectral and the ensemble's 60 s estimate, weights cross-fitted by log", means)
+for tag, length in spectral_tags:
+    means = like_for_like(f"MLP spectral {length:.0f} s, its predictions inside each unflagged spectral window", tag, length)
+    fused_row(f"fused: spectral and the spectral MLP {length:.0f} s, weights cross-fitted by log", means)
 row(f"constant predictor (yaw - {lstm_mean_rel:.1f} deg), the LSTM's windows", lstm_constant, lstm_rels)
 row(f"heading shortcut ({lstm_mean_dir:.1f} deg), the LSTM's windows", lstm_shortcut, lstm_rels)
+mean = lambda v: sum(v) / len(v)
+if len(cal_medians) > 1:
+    sd_cal = math.sqrt(sum((x - mean(cal_medians)) ** 2 for x in cal_medians) / (len(cal_medians) - 1))
+    print(f"\nOver {len(cal_medians)} seeds of the calibrated von Mises LSTM: median abs error {mean(cal_medians):.2f} +- {sd_cal:.2f} deg")
+for tag in fuse_tags:
+    f = json.load(open(f"{out}/test.{tag}.fused.json"))["results"]["fused"]
+    print(f"\neval.fuse with {tag} (window_s {f['window_s']:.0f}, spectral kappa {f['kappa']}, outlier {f['outlier']}): "
+          f"{f['windows']} windows of the test logs with a spectral partner (the latest unflagged 60 s window ending at most 5 s before):\n")
+    print("| estimate | windows | median abs error (deg) | 90th pct (deg) | mean signed error by relative sector: head / bow / beam / quarter / following (deg, windows) |")
+    print("|---|---:|---:|---:|---|")
+    errs = {"learned": [], "spectral": [], "fused": []}
+    rels = []
+    with open(f"{out}/test.{tag}.fused.csv") as fc:
+        for r in csv.DictReader(fc):
+            if r["wave_dir_fused_deg"] == "nan":
+                continue
+            truth = float(r["yaw_deg"]) - float(r["rel_true_deg"])
+            errs["learned"].append(wrap(float(r["wave_dir_pred_deg"]) - truth))
+            errs["spectral"].append(wrap(float(r["wave_dir_spectral_deg"]) - truth))
+            errs["fused"].append(wrap(float(r["wave_dir_fused_deg"]) - truth))
+            rels.append(float(r["rel_true_deg"]))
+    for name in ("learned", "spectral", "fused"):
+        row(f"{name} ({tag})", errs[name], rels, f" angular score {f[name]['angular_score_deg']:.2f} deg")
 if len(tags) > 1:
-    mean = lambda v: sum(v) / len(v)
     sd = lambda v: math.sqrt(sum((x - mean(v)) ** 2 for x in v) / (len(v) - 1))
     print(f"\nOver {len(tags)} seeds of the LSTM: median abs error {mean(medians):.2f} +- {sd(medians):.2f} deg, "
           f"angular score {mean(scores):.2f} +- {sd(scores):.2f} deg (mean +- sample std)")

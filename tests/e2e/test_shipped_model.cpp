@@ -23,6 +23,9 @@ using wavedir::test::TempDir;
 namespace {
 
 const std::string kModel = "datasets/models/lstm-vm-body-10s-sea-random.safetensors";
+const std::string kSeed1 = "datasets/models/lstm-vm-body-10s-sea-random-seed1.safetensors";
+const std::string kSeed2 = "datasets/models/lstm-vm-body-10s-sea-random-seed2.safetensors";
+const std::string kSpectral60 = "datasets/models/mlp-spectral-body-60s-sea-random.safetensors";
 
 // The CSV without one column, and only its first `rows` data rows.
 std::string without_column(const std::string& csv, const std::string& column, std::size_t rows) {
@@ -95,6 +98,23 @@ TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks
     REQUIRE(index < values.size());
     CHECK(std::stod(values[index]) > 0.0);
   }
+
+  // The ensemble of the three calibrated seeds and the MLP on 60 s spectral features (the card's
+  // other rows; docs/generalization.md: on this log 1,149 windows at 17.07 deg and 568 at 9.03).
+  const std::string seeds = " --model " + source_path(kModel) + " --model " + source_path(kSeed1) + " --model " + source_path(kSeed2);
+  r = run_wavedir("eval" + seeds + " --data " + log + " --report " + dir.file("ens.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto ens = nlohmann::json::parse(read_text(dir.file("ens.json")));
+  CHECK(ens["results"]["windows"].get<int>() > 1000);
+  CHECK(ens["metrics"]["angular_score_deg"].get<double>() < 23.0);
+  CHECK(ens["results"]["ensemble"]["members"].size() == 3);
+  r = run_wavedir("eval --model " + source_path(kSpectral60) + " --data " + log + " --report " + dir.file("spec.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto spec = nlohmann::json::parse(read_text(dir.file("spec.json")));
+  CHECK(spec["results"]["windows"].get<int>() > 400);
+  CHECK(spec["metrics"]["angular_score_deg"].get<double>() < 15.0);
 
   // A log without heave_accel (one of the 16 body features): refused naming it, nothing written.
   const auto lacking = dir.write("lacking.csv", without_column(read_text(log), "heave_accel", 3000));
