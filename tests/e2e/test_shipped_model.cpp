@@ -99,8 +99,24 @@ TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks
     CHECK(std::stod(values[index]) > 0.0);
   }
 
-  // The ensemble of the three calibrated seeds and the MLP on 60 s spectral features (the card's
-  // other rows; docs/generalization.md: on this log 1,149 windows at 17.07 deg and 568 at 9.03).
+  // A log without heave_accel (one of the 16 body features): refused naming it, nothing written.
+  const auto lacking = dir.write("lacking.csv", without_column(read_text(log), "heave_accel", 3000));
+  r = run_wavedir("predict --model " + source_path(kModel) + " --input " + lacking + " --out " + dir.file("p2.csv"));
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("the input has no column 'heave_accel', which the model needs"));
+  CHECK_FALSE(wavedir::test::file_exists(dir.file("p2.csv")));
+}
+
+// The card's other rows: the ensemble of the three calibrated seeds and the MLP on 60 s spectral
+// features, on the same log (docs/generalization.md: 1,149 windows at 17.07 deg and 568 at 9.03).
+// Label slow: under the sanitizers the simulation and three models take minutes.
+TEST_CASE("the shipped ensemble and spectral MLP score the unseen sea", "[e2e][model][slow]") {
+  TempDir dir;
+  auto r = run_wavedir("simulate --config " + source_path("configs/sim/sea-test.json") +
+                       " --set simulate.randomize.trajectories=1 --out " + dir.file("sim"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string log = dir.file("sim/traj_00.csv");
   const std::string seeds = " --model " + source_path(kModel) + " --model " + source_path(kSeed1) + " --model " + source_path(kSeed2);
   r = run_wavedir("eval" + seeds + " --data " + log + " --report " + dir.file("ens.json"));
   INFO(r.err);
@@ -115,20 +131,14 @@ TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks
   const auto spec = nlohmann::json::parse(read_text(dir.file("spec.json")));
   CHECK(spec["results"]["windows"].get<int>() > 400);
   CHECK(spec["metrics"]["angular_score_deg"].get<double>() < 15.0);
-
-  // A log without heave_accel (one of the 16 body features): refused naming it, nothing written.
-  const auto lacking = dir.write("lacking.csv", without_column(read_text(log), "heave_accel", 3000));
-  r = run_wavedir("predict --model " + source_path(kModel) + " --input " + lacking + " --out " + dir.file("p2.csv"));
-  CHECK(r.exit_code == 1);
-  CHECK_THAT(r.err, Catch::Contains("the input has no column 'heave_accel', which the model needs"));
-  CHECK_FALSE(wavedir::test::file_exists(dir.file("p2.csv")));
 }
 
 // eval.fuse (docs/metrics.md "Fused estimate") on the same log: the report's results.fused holds
 // the learned, spectral and fused rows on the windows where both answer; a spectral estimate of
 // negligible concentration leaves the learned row, one of overwhelming concentration the
 // spectral row (no outliers in either case); --causal and a window file are refused by name.
-TEST_CASE("eval.fuse: the fused row beside the learned and spectral ones on the same windows", "[e2e][model][fused]") {
+// Label slow: under the sanitizers six simulated trajectories and five evals take minutes.
+TEST_CASE("eval.fuse: the fused row beside the learned and spectral ones on the same windows", "[e2e][model][fused][slow]") {
   TempDir dir;
   auto r = run_wavedir("simulate --config " + source_path("configs/sim/sea-test.json") +
                        " --set simulate.randomize.trajectories=6 --out " + dir.file("sim"));
