@@ -12,7 +12,8 @@
 # many seconds; CAL_HIDDEN (e.g. "40") the calibrated model with that hidden size; SPECTRAL_WINDOWS
 # (e.g. "30 60") the MLP on spectral features of such windows; OTHER_MODELS (e.g. "cnn
 # transformer") those baselines on the 10 s windows; CAL_SEEDS (e.g. "1 2") the calibrated model
-# with more seeds and their ensemble; FUSE=1 eval.fuse's rows. The randomized model is also scored on the pool
+# with more seeds and their ensemble; SPECTRAL_SEEDS (e.g. "1 2") the spectral MLPs with more
+# seeds; FUSE=1 eval.fuse's rows. The randomized model is also scored on the pool
 # (configs/sim/pool.json, the paper's setting). Prints Markdown tables; files go to OUT (5.9 GB
 # by du -sh after a run: the logs, their cleaned and segmented copies, the windows).
 #   nice -n 10 bash scripts/sea_generalization.sh [OUT]     (default out/sea_generalization)
@@ -159,10 +160,16 @@ for s in ${SPECTRAL_WINDOWS:-}; do
       --out "$out/train-windows-${s}s" >/dev/null
   bands="[0.07,0.1,0.13,0.16,0.2,0.25,0.3,0.36,0.44,0.55,0.7]"
   [ "$s" -ge 60 ] || bands="[0.1,0.13,0.16,0.2,0.25,0.3,0.36,0.44,0.55,0.7]"
-  model "mlp-spectral-${s}s" "$out/train-windows-${s}s" --set train.model.type=mlp --set train.model.input=spectral \
-    --set "train.model.bands_hz=$bands" --set train.epochs=20 --set train.weight_decay=0.001 --set train.loss=von_mises \
-    --set train.val_fraction=0.2 --set train.val_split=trajectories --set train.kappa_calibration=validation
-  spectral_tags+=("mlp-spectral-${s}s:$s")
+  # SPECTRAL_SEEDS (e.g. "1 2"): the same again with those seeds.
+  for seed in 0 ${SPECTRAL_SEEDS:-}; do
+    tag=mlp-spectral-${s}s
+    [ "$seed" = 0 ] || tag=$tag-seed$seed
+    model "$tag" "$out/train-windows-${s}s" --set train.model.type=mlp --set train.model.input=spectral \
+      --set "train.model.bands_hz=$bands" --set train.epochs=20 --set train.weight_decay=0.001 --set train.loss=von_mises \
+      --set train.val_fraction=0.2 --set train.val_split=trajectories --set train.kappa_calibration=validation \
+      --set train.seed="$seed"
+    spectral_tags+=("$tag:$s:$seed")
+  done
 done
 
 for f in "${test_files[@]}"; do
@@ -226,7 +233,7 @@ import bisect, csv, glob, json, math, os, sys
 out, vm_tag, tags = sys.argv[1], sys.argv[2], sys.argv[3:]
 cal_tag = os.environ.get("CAL_TAG", "")
 long_tags = [(t.split(":")[0], float(t.split(":")[1])) for t in os.environ.get("LONG_TAGS", "").split()]
-spectral_tags = [(t.split(":")[0], float(t.split(":")[1])) for t in os.environ.get("SPECTRAL_TAGS", "").split()]
+spectral_tags = [(t.split(":")[0], float(t.split(":")[1]), int(t.split(":")[2])) for t in os.environ.get("SPECTRAL_TAGS", "").split()]
 other_tags = os.environ.get("OTHER_TAGS", "").split()
 cal_seed_tags = os.environ.get("CAL_SEED_TAGS", "").split()
 ens_tag = os.environ.get("ENS_TAG", "")
@@ -308,8 +315,11 @@ for tag in other_tags:
     errs, rels, *_ , logs, _, _ = lstm_errors(tag)
     row(f"{tag}, body features, 10 s at 5 Hz, trained on sea-random, seed 0 ({logs} test logs)", errs, rels,
         f" angular score {angular(errs):.2f} deg")
-for tag, length in spectral_tags:
-    von_mises_row(tag, f"MLP on spectral features, {length:.0f} s at 5 Hz, von Mises loss, calibrated, seed 0")
+spectral_medians = {}
+for tag, length, seed in spectral_tags:
+    von_mises_row(tag, f"MLP on spectral features, {length:.0f} s at 5 Hz, von Mises loss, calibrated, seed {seed}")
+    errs, *_ = lstm_errors(tag)
+    spectral_medians.setdefault(length, []).append(pct([abs(e) for e in errs], 0.5))
 for tag, length in long_tags:
     errs, rels, *_ , logs, _, _ = lstm_errors(tag)
     row(f"LSTM, body features, {length:.0f} s at 5 Hz (index layout), seed 0 ({logs} test logs)", errs, rels,
@@ -381,12 +391,16 @@ if vm_tag:
 if ens_tag:
     means = like_for_like("ensemble of the calibrated LSTMs, its predictions over each unflagged spectral window (60 s)", ens_tag)
     fused_row("fused: spectral and the ensemble's 60 s estimate, weights cross-fitted by log", means)
-for tag, length in spectral_tags:
-    means = like_for_like(f"MLP spectral {length:.0f} s, its predictions inside each unflagged spectral window", tag, length)
-    fused_row(f"fused: spectral and the spectral MLP {length:.0f} s, weights cross-fitted by log", means)
+for tag, length, seed in spectral_tags:
+    means = like_for_like(f"MLP spectral {length:.0f} s seed {seed}, its predictions inside each unflagged spectral window", tag, length)
+    fused_row(f"fused: spectral and the spectral MLP {length:.0f} s seed {seed}, weights cross-fitted by log", means)
 row(f"constant predictor (yaw - {lstm_mean_rel:.1f} deg), the LSTM's windows", lstm_constant, lstm_rels)
 row(f"heading shortcut ({lstm_mean_dir:.1f} deg), the LSTM's windows", lstm_shortcut, lstm_rels)
 mean = lambda v: sum(v) / len(v)
+for length, values in spectral_medians.items():
+    if len(values) > 1:
+        sd_s = math.sqrt(sum((x - mean(values)) ** 2 for x in values) / (len(values) - 1))
+        print(f"\nOver {len(values)} seeds of the {length:.0f} s spectral MLP: median abs error {mean(values):.2f} +- {sd_s:.2f} deg")
 if len(cal_medians) > 1:
     sd_cal = math.sqrt(sum((x - mean(cal_medians)) ** 2 for x in cal_medians) / (len(cal_medians) - 1))
     print(f"\nOver {len(cal_medians)} seeds of the calibrated von Mises LSTM: median abs error {mean(cal_medians):.2f} +- {sd_cal:.2f} deg")
