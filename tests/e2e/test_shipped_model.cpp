@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,15 +50,24 @@ std::string without_column(const std::string& csv, const std::string& column, st
   return out;
 }
 
+// Trajectory k of configs/sim/sea-test.json (the same log as in the study's 40), simulated with
+// the ones before it into dir/sim.
+std::string sea_test_log(const TempDir& dir, int k) {
+  const auto r = run_wavedir("simulate --config " + source_path("configs/sim/sea-test.json") +
+                             " --set simulate.randomize.trajectories=" + std::to_string(k + 1) + " --out " + dir.file("sim"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  char name[32];
+  std::snprintf(name, sizeof name, "sim/traj_%02d.csv", k);
+  return dir.file(name);
+}
+
 }  // namespace
 
 TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks", "[e2e][model]") {
   TempDir dir;
-  auto r = run_wavedir("simulate --config " + source_path("configs/sim/sea-test.json") +
-                       " --set simulate.randomize.trajectories=1 --out " + dir.file("sim"));
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  const std::string log = dir.file("sim/traj_00.csv");
+  const std::string log = sea_test_log(dir, 0);
+  wavedir::test::CommandResult r;
 
   r = run_wavedir("eval --model " + source_path(kModel) + " --data " + log + " --report " + dir.file("e.json"));
   INFO(r.err);
@@ -112,11 +122,8 @@ TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks
 // Label slow: under the sanitizers the simulation and three models take minutes.
 TEST_CASE("the shipped ensemble and spectral MLP score the unseen sea", "[e2e][model][slow]") {
   TempDir dir;
-  auto r = run_wavedir("simulate --config " + source_path("configs/sim/sea-test.json") +
-                       " --set simulate.randomize.trajectories=1 --out " + dir.file("sim"));
-  INFO(r.err);
-  REQUIRE(r.exit_code == 0);
-  const std::string log = dir.file("sim/traj_00.csv");
+  const std::string log = sea_test_log(dir, 0);
+  wavedir::test::CommandResult r;
   const std::string seeds = " --model " + source_path(kModel) + " --model " + source_path(kSeed1) + " --model " + source_path(kSeed2);
   r = run_wavedir("eval" + seeds + " --data " + log + " --report " + dir.file("ens.json"));
   INFO(r.err);
@@ -140,11 +147,9 @@ TEST_CASE("the shipped ensemble and spectral MLP score the unseen sea", "[e2e][m
 // Label slow: under the sanitizers six simulated trajectories and five evals take minutes.
 TEST_CASE("eval.fuse: the fused row beside the learned and spectral ones on the same windows", "[e2e][model][fused][slow]") {
   TempDir dir;
-  auto r = run_wavedir("simulate --config " + source_path("configs/sim/sea-test.json") +
-                       " --set simulate.randomize.trajectories=6 --out " + dir.file("sim"));
-  REQUIRE(r.exit_code == 0);
+  wavedir::test::CommandResult r;
   // traj_05: the first of sea-test's logs whose spectral windows are not all flagged.
-  const std::string base = "eval --model " + source_path(kModel) + " --data " + dir.file("sim/traj_05.csv") +
+  const std::string base = "eval --model " + source_path(kModel) + " --data " + sea_test_log(dir, 5) +
                            " --set eval.fuse.window_s=60 --set eval.fuse.outlier=0";
   const auto fused_block = [&](const std::string& kappa, const std::string& name) {
     const auto e = run_wavedir(base + " --set eval.fuse.kappa=" + kappa + " --report " + dir.file(name));

@@ -71,11 +71,7 @@ struct ScratchDir {
   }
 };
 
-nlohmann::json summary(const metrics::Evaluation& e) {
-  nlohmann::json j;
-  for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) j[m.key] = e.metrics.value(m.key, nlohmann::json());
-  return j;
-}
+nlohmann::json summary(const metrics::Evaluation& e) { return metrics::summary_metrics(e.metrics); }
 
 }  // namespace
 

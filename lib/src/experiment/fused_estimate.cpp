@@ -134,12 +134,7 @@ std::vector<metrics::ExtraColumn> fused_columns(const FusedRows& rows, std::size
 }
 
 nlohmann::json fused_results(const FusedRows& rows, const metrics::FuseConfig& config, const metrics::EvalConfig& eval) {
-  auto summary = [&](const metrics::EvalSamples& s) {
-    const auto e = metrics::evaluate(s, eval);
-    nlohmann::json j;
-    for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) j[m.key] = e.metrics.value(m.key, nlohmann::json());
-    return j;
-  };
+  auto summary = [&](const metrics::EvalSamples& s) { return metrics::summary_metrics(metrics::evaluate(s, eval).metrics); };
   nlohmann::json out = {{"window_s", *config.window_s},
                         {"kappa", config.kappa.value_or(kSpectralKappa)},
                         {"outlier", config.outlier.value_or(kSpectralOutlier)},

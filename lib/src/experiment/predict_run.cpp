@@ -317,11 +317,7 @@ EvalResult run_eval_causal(const std::vector<std::string>& model_paths, const st
   training.mean_rel = deg_to_rad(*meta.training_mean_rel_deg);
   training.mean_wave_dir = deg_to_rad(*meta.training_mean_wave_dir_deg);
   const auto baselines = evaluate_baselines(s, training, ec);
-  auto summary = [](const metrics::Evaluation& e) {
-    nlohmann::json j;
-    for (const auto& m : metrics::metrics_at(metrics::MetricLevel::Summary)) j[m.key] = e.metrics.value(m.key, nlohmann::json());
-    return j;
-  };
+  auto summary = [](const metrics::Evaluation& e) { return metrics::summary_metrics(e.metrics); };
   run.results = {{"metrics", run.evaluation.metrics},
                  {"baselines", {{"constant", summary(baselines.constant)}, {"heading_shortcut", summary(baselines.heading_shortcut)}}},
                  {"windows", static_cast<std::int64_t>(s.size())},

@@ -108,4 +108,10 @@ std::string metric_table_markdown() {
   return out;
 }
 
+nlohmann::json summary_metrics(const nlohmann::json& metrics) {
+  nlohmann::json j;
+  for (const auto& m : metrics_at(MetricLevel::Summary)) j[m.key] = metrics.value(m.key, nlohmann::json());
+  return j;
+}
+
 }  // namespace wavedir::metrics

@@ -58,7 +58,7 @@ FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<st
 nlohmann::json fused_results(const FusedRows& rows, const metrics::FuseConfig& config, const metrics::EvalConfig& eval);
 
 // eval.fuse.kappa and .outlier when unset: spectral vessel's 60 s windows measured against the
-// truth of 62 training logs of configs/sim/sea-random.json (docs/metrics.md "Fused estimate").
+// truth of 62 training logs of configs/sim/sea-random.json (scripts/spectral_fuse_kappa.sh).
 constexpr double kSpectralKappa = 70.2;
 constexpr double kSpectralOutlier = 0.152;
 

@@ -37,6 +37,9 @@ struct MetricInfo {
 const std::vector<MetricInfo>& metric_table();
 // The metrics shown at `level` (that level and the wider ones before it), in table order.
 std::vector<MetricInfo> metrics_at(MetricLevel level);
+// The summary-level keys of an evaluation's `metrics` (null where absent): the rows of the
+// training-free baselines, an ensemble's members and the fused estimate.
+nlohmann::json summary_metrics(const nlohmann::json& metrics);
 // The entry of `key`; ConfigError naming the key (with "did you mean") when there is none.
 const MetricInfo& metric_info(const std::string& key);
 
