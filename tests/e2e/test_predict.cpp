@@ -307,3 +307,17 @@ TEST_CASE("predict: usage and data errors", "[e2e][predict]") {
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("smooth_s"));
 }
+
+TEST_CASE("predict: eval.fuse refuses a model without concentrations by name, nothing written", "[e2e][predict]") {
+  TempDir dir;
+  const auto model = model_file(dir);  // train.loss "mse"
+  const auto log = dir.write("legs.csv", legs_log());
+  for (const std::string command : {"predict --input " + log + " --out " + dir.file("p.csv"),
+                                    "eval --causal --data " + log + " --predictions " + dir.file("p.csv") + " --report " + dir.file("r.json")}) {
+    const auto r = run_wavedir(command + " --model " + model + " --set eval.fuse.window_s=60");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("/eval/fuse/window_s") && Catch::Contains("von_mises"));
+    CHECK_FALSE(test::file_exists(dir.file("p.csv")));
+    CHECK_FALSE(test::file_exists(dir.file("r.json")));
+  }
+}

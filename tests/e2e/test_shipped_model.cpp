@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -143,7 +144,7 @@ TEST_CASE("the shipped ensemble and spectral MLP score the unseen sea", "[e2e][m
 // eval.fuse (docs/metrics.md "Fused estimate") on the same log: the report's results.fused holds
 // the learned, spectral and fused rows on the windows where both answer; a spectral estimate of
 // negligible concentration leaves the learned row, one of overwhelming concentration the
-// spectral row (no outliers in either case); --causal and a window file are refused by name.
+// spectral row (no outliers in either case).
 // Label slow: under the sanitizers six simulated trajectories and five evals take minutes.
 TEST_CASE("eval.fuse: the fused row beside the learned and spectral ones on the same windows", "[e2e][model][fused][slow]") {
   TempDir dir;
@@ -179,9 +180,85 @@ TEST_CASE("eval.fuse: the fused row beside the learned and spectral ones on the 
   }
   CHECK(median(strong["fused"]) == Approx(median(strong["spectral"])).margin(0.3));
   CHECK(median(strong["learned"]) == median(weak["learned"]));
+}
 
-  r = run_wavedir(base + " --causal --report " + dir.file("c.json"));
-  CHECK(r.exit_code == 2);
-  CHECK_THAT(r.err, Catch::Contains("/eval/fuse/window_s") && Catch::Contains("--causal"));
-  CHECK_FALSE(wavedir::test::file_exists(dir.file("c.json")));
+namespace {
+
+// The cells of a CSV by column name, one map per data row.
+std::vector<std::map<std::string, std::string>> csv_rows(const std::string& text) {
+  std::stringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) names.push_back(cell);
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::size_t start = 0;
+    for (const auto& name : names) {
+      const auto end = line.find(',', start);
+      row[name] = line.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      start = end == std::string::npos ? line.size() : end + 1;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+// The fused estimate in a stream (docs/metrics.md "Fused estimate"): predict fuses each steady
+// estimate with the trailing spectral window of the stream's steady rows, and eval --causal
+// scores the same pairs: its fused directions are predict's, row by row.
+TEST_CASE("eval.fuse in a stream: predict and eval --causal fuse the same windows", "[e2e][model][fused][slow]") {
+  TempDir dir;
+  const std::string log = sea_test_log(dir, 5);
+  const std::string fuse = " --model " + source_path(kModel) + " --set eval.fuse.window_s=60";
+  auto r = run_wavedir("predict" + fuse + " --input " + log + " --out " + dir.file("p.csv") + " --report " + dir.file("p.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto predict = nlohmann::json::parse(read_text(dir.file("p.json")));
+  CHECK(wavedir::test::validate_report(predict).empty());
+  const auto& block = predict["results"]["fuse"];
+  CHECK(block["window_s"].get<double>() == 60.0);
+  CHECK(block["windows"].get<int>() > 10);
+  const int fused = block["fused"].get<int>();
+  CHECK(fused > 100);  // 587 on this log with this build (batch eval pairs 848)
+  const auto streamed = csv_rows(read_text(dir.file("p.csv")));
+  std::map<std::string, std::pair<std::string, std::string>> by_time;
+  int filled = 0;
+  for (const auto& row : streamed) {
+    const auto& f = row.at("wave_dir_fused_deg");
+    filled += !f.empty();
+    if (!f.empty()) CHECK(row.at("steady") == "1");  // only steady estimates fuse
+    by_time[row.at("time")] = {row.at("wave_dir_spectral_deg"), f};
+  }
+  CHECK(filled == fused);
+
+  r = run_wavedir("eval --causal" + fuse + " --data " + log + " --predictions " + dir.file("c.csv") + " --report " + dir.file("c.json"));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto eval = nlohmann::json::parse(read_text(dir.file("c.json")));
+  CHECK(wavedir::test::validate_report(eval).empty());
+  const auto& rows = eval["results"]["fused"];
+  CHECK(rows["windows"].get<int>() == fused);
+  for (const std::string name : {"learned", "spectral", "fused"}) CHECK(rows[name]["median_abs_err_deg"].is_number());
+  int compared = 0;
+  for (const auto& row : csv_rows(read_text(dir.file("c.csv")))) {
+    const auto found = by_time.find(row.at("time"));
+    REQUIRE(found != by_time.end());
+    const auto& [spectral, fused_dir] = found->second;
+    if (row.at("wave_dir_fused_deg") == "nan") {
+      CHECK(fused_dir.empty());
+      continue;
+    }
+    REQUIRE_FALSE(fused_dir.empty());
+    CHECK(std::stod(row.at("wave_dir_fused_deg")) == Approx(std::stod(fused_dir)).margin(1e-9));
+    CHECK(std::stod(row.at("wave_dir_spectral_deg")) == Approx(std::stod(spectral)).margin(1e-9));
+    ++compared;
+  }
+  CHECK(compared == fused);
 }

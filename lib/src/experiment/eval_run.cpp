@@ -170,7 +170,7 @@ data::WindowSet windows_for_logs(const std::vector<std::string>& logs, const std
     io::CsvReader header(seg);
     all_have_truth = all_have_truth && header.column_index("wave_dir_deg") >= 0;
     segmented.push_back(seg);
-    if (fuse && spectral) spectral->push_back(spectral_directions(seg, *fuse->window_s, fused_step_s(*fuse)));
+    if (fuse && spectral) spectral->push_back(spectral_directions(seg, *fuse));
   }
   if (all_have_truth) {
     win.wave_dir_deg = "column";
@@ -214,9 +214,7 @@ EvalResult run_eval(const std::vector<std::string>& model_paths, const std::vect
   // and the model's calibrated concentrations: refused before any work.
   if (config.fuse.window_s && window_file)
     throw ConfigError("/eval/fuse/window_s: the fused estimate runs the spectral estimate on logs: give logs with --data, not a window file");
-  if (config.fuse.window_s && ckpt.model->loss() != nn::Loss::VonMises)
-    throw ConfigError("/eval/fuse/window_s: fuses by the model's concentrations; this model was trained with train.loss \"" +
-                      nn::loss_name(ckpt.model->loss()) + "\": use a von_mises model (calibrated: train.kappa_calibration)");
+  if (config.fuse.window_s) require_fusable(ckpt.model->loss());
   std::vector<std::vector<SpectralDirection>> spectral;
   const auto spec = data::read_pipeline_spec(meta, window_file ? data::PipelineUse::Windows : data::PipelineUse::Logs, model_path);
   const auto& features = spec.features;
@@ -292,9 +290,6 @@ EvalRun run_eval_command(const std::vector<std::string>& model_paths, const std:
   const auto eval_config = metrics::eval_binder().read_checked(config.at("eval"), "eval config");
   if (causal && data.size() == 1 && fs::path(data[0]).extension() == ".safetensors")
     throw ConfigError("--causal scores raw logs as predict streams them, not a window file: give logs with --data");
-  if (causal && eval_config.fuse.window_s)
-    throw ConfigError("/eval/fuse/window_s: the fused estimate is batch eval's (its spectral windows are computed over whole logs); "
-                      "--causal and predict do not fuse yet");
   const auto overrides = io::format_overrides_from_config(config);
   const auto run = causal ? run_eval_causal(model_paths, data, format_path, eval_config, overrides)
                           : run_eval(model_paths, data, format_path, eval_config, overrides);

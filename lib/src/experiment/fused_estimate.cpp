@@ -15,14 +15,29 @@
 
 namespace wavedir::experiment {
 
-std::vector<SpectralDirection> spectral_directions(const std::string& segmented_csv, double window_s, double step_s) {
-  spectral::SpectralConfig config;
+void require_fusable(nn::Loss loss) {
+  if (loss != nn::Loss::VonMises)
+    throw ConfigError("/eval/fuse/window_s: fuses by the model's concentrations; this model was trained with train.loss \"" +
+                      nn::loss_name(loss) + "\": use a von_mises model (calibrated: train.kappa_calibration)");
+}
+
+std::optional<SpectralDirection> spectral_direction(const spectral::WindowEstimate& window, double window_s) {
+  if (!window.estimate.flags.empty()) return std::nullopt;
+  return SpectralDirection{window.start_s + window_s, deg_to_rad(window.estimate.band.dir_from_deg)};
+}
+
+spectral::SpectralConfig fuse_spectral_config(const metrics::FuseConfig& fuse) {
   try {
-    config = spectral::spectral_binder().read_checked(
-        nlohmann::json{{"mode", "vessel"}, {"window_s", window_s}, {"step_s", step_s}}, "eval.fuse");
+    return spectral::spectral_binder().read_checked(
+        nlohmann::json{{"mode", "vessel"}, {"window_s", *fuse.window_s}, {"step_s", fused_step_s(fuse)}}, "eval.fuse");
   } catch (const ConfigError& e) {
     throw ConfigError(std::string("eval.fuse.window_s: the spectral estimate cannot use it (") + e.what() + ")");
   }
+}
+
+std::vector<SpectralDirection> spectral_directions(const std::string& segmented_csv, const metrics::FuseConfig& fuse) {
+  const auto config = fuse_spectral_config(fuse);
+  const double window_s = config.window_s;
   std::vector<SpectralDirection> out;
   spectral::Analysis analysis;
   try {
@@ -32,10 +47,8 @@ std::vector<SpectralDirection> spectral_directions(const std::string& segmented_
     spdlog::warn("eval.fuse: no spectral estimate on a log ({})", e.what());
     return out;
   }
-  for (const auto& w : analysis.windows) {
-    if (!w.estimate.flags.empty()) continue;
-    out.push_back({w.start_s + window_s, deg_to_rad(w.estimate.band.dir_from_deg)});
-  }
+  for (const auto& w : analysis.windows)
+    if (const auto d = spectral_direction(w, window_s)) out.push_back(*d);
   std::sort(out.begin(), out.end(), [](const SpectralDirection& a, const SpectralDirection& b) { return a.end_s < b.end_s; });
   return out;
 }
@@ -48,6 +61,14 @@ double log_mixture(double theta, double mu, double kappa, double outlier) {
 }
 
 }  // namespace
+
+double fuse_window(double yaw, double cos_pred, double sin_pred, double kappa, double outlier, double spectral_dir,
+                   const metrics::FuseConfig& config) {
+  // rel = yaw - dir (docs/design.md §3): the learned absolute direction is yaw - rel_pred.
+  const double learned_dir = yaw - std::atan2(sin_pred, cos_pred);
+  return fuse_directions(learned_dir, kappa, outlier, spectral_dir, config.kappa.value_or(kSpectralKappa),
+                         config.outlier.value_or(kSpectralOutlier));
+}
 
 double fuse_directions(double a, double kappa_a, double w_a, double b, double kappa_b, double w_b) {
   const double product_mode = std::atan2(kappa_a * std::sin(a) + kappa_b * std::sin(b), kappa_a * std::cos(a) + kappa_b * std::cos(b));
@@ -66,21 +87,16 @@ double fuse_directions(double a, double kappa_a, double w_a, double b, double ka
 
 FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<std::vector<SpectralDirection>>& spectral,
                        double max_age_s, const metrics::FuseConfig& config) {
-  const double kappa_s = config.kappa.value_or(kSpectralKappa), outlier_s = config.outlier.value_or(kSpectralOutlier);
   std::vector<std::size_t> kept;
   std::vector<double> spectral_dir;
   for (std::size_t i = 0; i < learned.size(); ++i) {
     const auto k = static_cast<std::size_t>(learned.trajectory_of(i));
     if (k >= spectral.size()) continue;
-    const auto& windows = spectral[k];
     // The latest window that ends at or before the target row: nothing after it is used.
-    const auto after = std::upper_bound(windows.begin(), windows.end(), learned.time[i] + 1e-9,
-                                        [](double t, const SpectralDirection& w) { return t < w.end_s; });
-    if (after == windows.begin()) continue;
-    const auto& w = *(after - 1);
-    if (learned.time[i] - w.end_s >= max_age_s) continue;
+    const auto* w = latest_window(spectral[k], learned.time[i]);
+    if (!w || !spectral_pairs(w->end_s, learned.time[i], max_age_s)) continue;
     kept.push_back(i);
-    spectral_dir.push_back(w.dir_from_rad);
+    spectral_dir.push_back(w->dir_from_rad);
   }
   auto subset = [&](const metrics::EvalSamples& s) {
     metrics::EvalSamples out;
@@ -111,9 +127,8 @@ FusedRows fuse_samples(const metrics::EvalSamples& learned, const std::vector<st
   rows.fused.kappa.clear();
   for (std::size_t j = 0; j < kept.size(); ++j) {
     const double yaw = rows.learned.yaw[j];
-    // rel = yaw - dir (docs/design.md §3): the learned absolute direction is yaw - rel_pred.
-    const double learned_dir = yaw - std::atan2(rows.learned.sin_pred[j], rows.learned.cos_pred[j]);
-    const double fused_dir = fuse_directions(learned_dir, rows.learned.kappa[j], rows.learned.outlier, spectral_dir[j], kappa_s, outlier_s);
+    const double fused_dir = fuse_window(yaw, rows.learned.cos_pred[j], rows.learned.sin_pred[j], rows.learned.kappa[j],
+                                         rows.learned.outlier, spectral_dir[j], config);
     rows.spectral.cos_pred[j] = std::cos(yaw - spectral_dir[j]);
     rows.spectral.sin_pred[j] = std::sin(yaw - spectral_dir[j]);
     rows.fused.cos_pred[j] = std::cos(yaw - fused_dir);

@@ -27,7 +27,10 @@
 namespace wavedir::experiment {
 
 nlohmann::json StreamStats::to_json() const {
-  return {{"lines", lines}, {"estimates", estimates}, {"steady", steady}, {"resets", resets}, {"rows_dropped", dropped}};
+  nlohmann::json out = {{"lines", lines}, {"estimates", estimates}, {"steady", steady}, {"resets", resets}, {"rows_dropped", dropped}};
+  if (spectral_windows >= 0)
+    out["fuse"] = {{"windows", spectral_windows}, {"windows_skipped", spectral_windows_skipped}, {"fused", fused}};
+  return out;
 }
 
 namespace {
@@ -53,17 +56,32 @@ class EnsembleStream {
     answers_.resize(members_.size());
   }
   train::Predictor& first() { return members_.front(); }
+  // One row in; estimates() are the ensemble's of it, dropped() whether the lead dropped it.
   void push(const double* row) {
+    const std::int64_t before = rows_dropped();
     for (auto& m : members_) m.push(row);
+    dropped_ = rows_dropped() != before;
+    combine();
   }
   void push_unreadable(const std::string& why) {
     for (auto& m : members_) m.push_unreadable(why);
+    estimates_.clear();
+    dropped_ = true;
   }
-  template <typename Emit>
-  void emit(const Emit& emit_one) {
+  const std::vector<train::Estimate>& estimates() const { return estimates_; }
+  bool dropped() const { return dropped_; }
+
+ private:
+  std::int64_t rows_dropped() const {
+    std::int64_t n = 0;
+    for (const auto& [reason, count] : members_.front().dropped()) n += count;
+    return n;
+  }
+  void combine() {
     const auto& lead = members_.front();
+    estimates_.clear();
     if (members_.size() == 1) {
-      for (std::size_t i = 0; i < lead.estimates(); ++i) emit_one(lead.estimate(i));
+      for (std::size_t i = 0; i < lead.estimates(); ++i) estimates_.push_back(lead.estimate(i));
       return;
     }
     for (std::size_t i = 0; i < lead.estimates(); ++i) {
@@ -88,12 +106,13 @@ class EnsembleStream {
         run_ = e.run;
         if (smooth_s_ > 0.0) e.wave_dir_smooth_deg = smoother_.add(e.time, e.wave_dir_pred_deg);
       }
-      emit_one(e);
+      estimates_.push_back(e);
     }
   }
 
- private:
   std::vector<train::Predictor> members_;
+  std::vector<train::Estimate> estimates_;
+  bool dropped_ = false;
   std::vector<MemberAnswer> answers_;
   double smooth_s_;
   TrailingCircularMean smoother_;
@@ -104,29 +123,53 @@ class EnsembleStream {
 
 StreamStats stream_predictions(const std::vector<std::string>& model_paths, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
-                               const ColumnsSink& start, const io::FormatOverrides& format_overrides) {
+                               const ColumnsSink& start, const io::FormatOverrides& format_overrides,
+                               const metrics::FuseConfig* fuse, bool keep_spectral) {
   io::require_format_file(format_overrides, input, format_path);
   if (model_paths.empty()) throw ConfigError("predict: a --model is required");
+  if (fuse && !fuse->window_s) fuse = nullptr;
   StreamStats stats;
   const std::string name = input == "-" ? "<stdin>" : input;
   train::PredictorConfig named = config;
   named.input_name = name;
   auto warn = [&name](const train::ResetEvent& e) { spdlog::warn("{}: {}", name, e.message); };
   std::vector<double> row;
-  auto emit_one = [&](const train::Estimate& e) {
-    ++stats.estimates;
-    stats.steady += e.steady ? 1 : 0;
-    sink(e);
+  std::unique_ptr<FusedStream> fusion;
+  const FusedDirections none;
+  // The members reset on the same rows: the lead's warnings are the one report.
+  auto begin = [&](EnsembleStream& stream, const std::vector<std::string>& columns) {
+    stream.first().set_reset_handler(warn);
+    if (fuse) {
+      require_fusable(stream.first().model().loss());
+      fusion = std::make_unique<FusedStream>(columns, *fuse, stream.first().rate_hz(),
+                                             (stream.first().n() - 1) / stream.first().rate_hz(), name, keep_spectral);
+    }
+    if (start) start(stream.first().position_columns());
   };
-  auto finish = [&](train::Predictor& p) {
-    stats.resets = p.resets();
-    stats.dropped = p.dropped();
+  auto take = [&](EnsembleStream& stream, const double* values) {
+    stream.push(values);
+    const auto& estimates = stream.estimates();
+    if (fusion) fusion->push(values, stream.dropped(), estimates);
+    for (std::size_t i = 0; i < estimates.size(); ++i) {
+      ++stats.estimates;
+      stats.steady += estimates[i].steady ? 1 : 0;
+      sink(estimates[i], fusion ? fusion->fused(i) : none);
+    }
+  };
+  auto finish = [&](EnsembleStream& stream) {
+    stats.resets = stream.first().resets();
+    stats.dropped = stream.first().dropped();
+    if (fusion) {
+      stats.spectral_windows = fusion->windows();
+      stats.spectral_windows_skipped = fusion->windows_skipped();
+      stats.fused = fusion->paired();
+      stats.spectral = fusion->directions();
+    }
   };
   if (format_path.empty()) {
     io::StreamCsvReader reader(input);
     EnsembleStream stream(model_paths, reader.header(), named);
-    stream.first().set_reset_handler(warn);  // the members reset on the same rows: one report
-    if (start) start(stream.first().position_columns());
+    begin(stream, reader.header());
     for (;;) {
       const auto status = reader.next(row);
       if (status == io::StreamCsvReader::Status::End) break;
@@ -135,33 +178,34 @@ StreamStats stream_predictions(const std::vector<std::string>& model_paths, cons
         stream.push_unreadable(reader.error());
         continue;
       }
-      stream.push(row.data());
-      stream.emit(emit_one);
+      take(stream, row.data());
     }
-    finish(stream.first());
+    finish(stream);
   } else {
     auto reader = io::open_log(input, format_path, format_overrides);
     EnsembleStream stream(model_paths, reader->columns(), named);
-    stream.first().set_reset_handler(warn);
-    if (start) start(stream.first().position_columns());
+    begin(stream, reader->columns());
     while (reader->next(row)) {
       if ((++stats.lines & 0xfff) == 0) throw_if_interrupted();
-      stream.push(row.data());
-      stream.emit(emit_one);
+      take(stream, row.data());
     }
-    finish(stream.first());
+    finish(stream);
   }
   return stats;
 }
 
-std::vector<std::string> stream_prediction_columns(const std::vector<std::string>& position_columns) {
+std::vector<std::string> stream_prediction_columns(const std::vector<std::string>& position_columns, bool fused) {
   auto columns = metrics::prediction_columns();
   columns.insert(columns.end(), position_columns.begin(), position_columns.end());
   columns.push_back("steady");
+  if (fused) {
+    columns.push_back("wave_dir_spectral_deg");
+    columns.push_back("wave_dir_fused_deg");
+  }
   return columns;
 }
 
-PredictionLine::PredictionLine(const std::vector<std::string>& position_columns) {
+PredictionLine::PredictionLine(const std::vector<std::string>& position_columns, bool fused) : fused_(fused) {
   fix_ = position_columns == std::vector<std::string>{"lat", "lon"};
   if (!fix_ && position_columns != std::vector<std::string>{"north_m", "east_m"})
     throw ConfigError("predictions: position columns are lat, lon or north_m, east_m");
@@ -178,7 +222,7 @@ PredictionLine::PredictionLine(const std::vector<std::string>& position_columns)
   evaluation_.wave_dir_smooth_deg.resize(1);
 }
 
-const std::string& PredictionLine::format(const train::Estimate& e) {
+const std::string& PredictionLine::format(const train::Estimate& e, const FusedDirections& directions) {
   samples_.cos_pred[0] = e.cos_pred;
   samples_.sin_pred[0] = e.sin_pred;
   // A concentration (a von_mises model) sets confidence to A(kappa) and fills interval_68_deg.
@@ -204,7 +248,14 @@ const std::string& PredictionLine::format(const train::Estimate& e) {
     if (!std::isnan(v)) io::append_number(text_, v);  // a value that does not exist is an empty cell
     text_ += ',';
   }
-  text_ += e.steady ? "1\n" : "0\n";
+  text_ += e.steady ? "1" : "0";
+  if (fused_) {
+    for (const double v : {directions.spectral_deg, directions.fused_deg}) {
+      text_ += ',';
+      if (!std::isnan(v)) io::append_number(text_, v);
+    }
+  }
+  text_ += '\n';
   return text_;
 }
 
@@ -212,7 +263,9 @@ PredictRun run_predict_command(const std::vector<std::string>& model_paths, cons
                                          const std::string& format_path, const nlohmann::json& config,
                                          const PredictOutputs& outputs) {
   train::PredictorConfig predictor_config;
-  predictor_config.smooth_s = metrics::eval_binder().read_checked(config.at("eval"), "eval config").smooth_s;
+  const auto eval_config = metrics::eval_binder().read_checked(config.at("eval"), "eval config");
+  predictor_config.smooth_s = eval_config.smooth_s;
+  const bool fused = eval_config.fuse.window_s.has_value();
   std::unique_ptr<io::AtomicFile> file;
   if (!outputs.predictions.empty()) file = std::make_unique<io::AtomicFile>(outputs.predictions);
   const auto write = [&](const std::string& text) {
@@ -226,15 +279,16 @@ PredictRun run_predict_command(const std::vector<std::string>& model_paths, cons
   // The header as soon as the input's columns are known (they decide the position columns).
   std::unique_ptr<PredictionLine> line;
   const auto start = [&](const std::vector<std::string>& position_columns) {
-    result.columns = stream_prediction_columns(position_columns);
+    result.columns = stream_prediction_columns(position_columns, fused);
     std::string header;
     for (const auto& c : result.columns) header += (header.empty() ? "" : ",") + c;
     write(header + "\n");
-    line = std::make_unique<PredictionLine>(position_columns);
+    line = std::make_unique<PredictionLine>(position_columns, fused);
   };
   result.stats = stream_predictions(
-      model_paths, input, format_path, predictor_config, [&](const train::Estimate& e) { write(line->format(e)); }, start,
-      io::format_overrides_from_config(config));
+      model_paths, input, format_path, predictor_config,
+      [&](const train::Estimate& e, const FusedDirections& d) { write(line->format(e, d)); }, start,
+      io::format_overrides_from_config(config), &eval_config.fuse);
   if (file) file->commit();
   auto& report = result.report;
   report.set_config(config);
@@ -246,6 +300,12 @@ PredictRun run_predict_command(const std::vector<std::string>& model_paths, cons
   }
   report.results() = result.stats.to_json();
   report.results()["columns"] = result.columns;
+  if (fused) {
+    auto& f = report.results()["fuse"];
+    f["window_s"] = *eval_config.fuse.window_s;
+    f["kappa"] = eval_config.fuse.kappa.value_or(kSpectralKappa);
+    f["outlier"] = eval_config.fuse.outlier.value_or(kSpectralOutlier);
+  }
   report.finish();
   if (!outputs.report.empty()) report.write(outputs.report);
   return result;
@@ -265,9 +325,10 @@ EvalResult run_eval_causal(const std::vector<std::string>& model_paths, const st
   std::int64_t estimates = 0, run_base = 0;
   std::vector<double> lat, lon, north_m, east_m;  // of every sample; one pair is kept at the end
   nlohmann::json streams = nlohmann::json::array();
+  std::vector<std::vector<SpectralDirection>> spectral;  // per log, with eval.fuse
   for (std::size_t k = 0; k < logs.size(); ++k) {
     std::int64_t max_run = -1;
-    const auto stats = stream_predictions(model_paths, logs[k], format_path, pc, [&](const train::Estimate& e) {
+    const auto stats = stream_predictions(model_paths, logs[k], format_path, pc, [&](const train::Estimate& e, const FusedDirections&) {
       if (!e.steady) return;
       double truth = e.wave_dir_true;
       if (std::isnan(truth)) {
@@ -291,7 +352,8 @@ EvalResult run_eval_causal(const std::vector<std::string>& model_paths, const st
       north_m.push_back(e.north_m);
       east_m.push_back(e.east_m);
       max_run = std::max(max_run, e.run);
-    }, {}, format_overrides);
+    }, {}, format_overrides, &config.fuse, true);
+    spectral.push_back(stats.spectral);
     run_base += max_run + 1;
     estimates += stats.estimates;
     run.inputs.push_back({logs[k], stats.lines, std::nullopt});
@@ -325,6 +387,12 @@ EvalResult run_eval_causal(const std::vector<std::string>& model_paths, const st
                  {"features_carry_heading", data::features_carry_heading(spec.features)},
                  {"model", meta.model},
                  {"causal", {{"estimates", estimates}, {"streams", streams}}}};
+  // The stream's spectral windows paired with the steady estimates as batch eval pairs them.
+  if (config.fuse.window_s) {
+    const auto rows = fuse_samples(s, spectral, fused_step_s(config.fuse) + 1.0 / spec.rate_hz, config.fuse);
+    run.results["fused"] = fused_results(rows, config.fuse, config);
+    run.extra_columns = fused_columns(rows, s.size());
+  }
   return run;
 }
 

@@ -29,9 +29,11 @@ const params::SectionBinder<EvalConfig>& eval_binder() {
             .check(params::check_positive);
         // Added after reports and baselines existed: each stays out of the config while null.
         b.add("fuse.window_s",
-              "eval on logs with a von_mises model: also the spectral vessel estimate over windows of this many seconds "
-              "(every window_s / 12) and each window's fusion of the two by their calibrated uncertainties, reported "
-              "beside them on the windows where both answer (results.fused, docs/metrics.md \"Fused estimate\"); null: off",
+              "eval on logs, eval --causal and predict with a von_mises model: also the spectral vessel estimate over "
+              "windows of this many seconds (every window_s / 12; trailing windows of the steady rows in a stream) and "
+              "each estimate's fusion of the two by their calibrated uncertainties, reported beside them where both "
+              "answer (results.fused; predict's wave_dir_spectral_deg, wave_dir_fused_deg; docs/metrics.md \"Fused "
+              "estimate\"); null: off",
               &EvalConfig::fuse, &FuseConfig::window_s)
             .range(10.0, 3600.0)
             .omit_when_null();

@@ -221,6 +221,30 @@ Estimate estimate_intervals(const Record& record, const std::vector<Interval>& i
   return e;
 }
 
+std::optional<WindowEstimate> estimate_window(const Record& record, double t0, const SpectralConfig& config) {
+  const int n = segment_samples(record, config);
+  const double t1 = t0 + config.window_s;
+  std::vector<Interval> intervals;
+  long segments = 0;
+  std::map<int, long> per_transect;
+  for (std::size_t i = 0; i < record.pieces.size(); ++i) {
+    const Piece& p = record.pieces[i];
+    const long begin = std::max(0L, static_cast<long>(std::ceil((t0 - p.t0) * record.rate_hz - 1e-9)));
+    const long end = std::min(p.size(), static_cast<long>(std::floor((t1 - p.t0) * record.rate_hz + 1e-9)));
+    if (end - begin < n) continue;
+    intervals.push_back({i, begin, end});
+    const auto count = static_cast<long>(segment_starts(begin, end, n).size());
+    segments += count;
+    per_transect[p.transect] += count;
+  }
+  if (segments < 2) return std::nullopt;
+  WindowEstimate w;
+  w.start_s = t0;
+  w.transect = per_transect.size() == 1 ? per_transect.begin()->first : -1;
+  w.estimate = estimate_intervals(record, intervals, config);
+  return w;
+}
+
 Analysis analyse(const Record& record, const SpectralConfig& config) {
   Analysis a;
   std::vector<Interval> all;
@@ -246,30 +270,12 @@ Analysis analyse(const Record& record, const SpectralConfig& config) {
   if (config.window_s > 0) {
     for (long k = 0;; ++k) {
       const double t0 = record.start_time + static_cast<double>(k) * config.step_s;
-      const double t1 = t0 + config.window_s;
-      if (t1 > record.end_time + 0.5 / record.rate_hz) break;
-      std::vector<Interval> intervals;
-      long segments = 0;
-      std::map<int, long> per_transect;
-      for (std::size_t i = 0; i < record.pieces.size(); ++i) {
-        const Piece& p = record.pieces[i];
-        const long begin = std::max(0L, static_cast<long>(std::ceil((t0 - p.t0) * record.rate_hz - 1e-9)));
-        const long end = std::min(p.size(), static_cast<long>(std::floor((t1 - p.t0) * record.rate_hz + 1e-9)));
-        if (end - begin < n) continue;
-        intervals.push_back({i, begin, end});
-        const auto count = static_cast<long>(segment_starts(begin, end, n).size());
-        segments += count;
-        per_transect[p.transect] += count;
-      }
-      if (segments < 2) {
+      if (t0 + config.window_s > record.end_time + 0.5 / record.rate_hz) break;
+      if (auto w = estimate_window(record, t0, config)) {
+        a.windows.push_back(std::move(*w));
+      } else {
         ++a.windows_dropped;
-        continue;
       }
-      WindowEstimate w;
-      w.start_s = t0;
-      w.transect = per_transect.size() == 1 ? per_transect.begin()->first : -1;
-      w.estimate = estimate_intervals(record, intervals, config);
-      a.windows.push_back(std::move(w));
     }
   }
   return a;

@@ -7,6 +7,8 @@
 // direction is where the product of the two densities is largest (a flat prior), so that two
 // estimates that agree sharpen and one that is far off (an outlier of either) yields to the
 // other instead of dragging the mean between them.
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,9 @@
 #include "wavedir/metrics/metrics.hpp"
 #include "wavedir/metrics/predictions.hpp"
 #include "wavedir/metrics/samples.hpp"
+#include "wavedir/nn/loss.hpp"
+#include "wavedir/spectral/analysis.hpp"
+#include "wavedir/spectral/spectral_params.hpp"
 
 namespace wavedir::experiment {
 
@@ -26,13 +31,44 @@ struct SpectralDirection {
   double dir_from_rad = 0.0;
 };
 
+// A spectral window's direction, or nullopt when it is flagged (docs/spectral.md "Flags"): the
+// windows that fuse, batch and stream alike.
+std::optional<SpectralDirection> spectral_direction(const spectral::WindowEstimate& window, double window_s);
+
 // The spectral windows' step for `config`: window_s / 12 (5 s for 60 s windows).
 inline double fused_step_s(const metrics::FuseConfig& config) { return *config.window_s / 12.0; }
 
-// The unflagged spectral windows of a segmented log: `spectral --mode vessel` at its defaults
-// with spectral.window_s = `window_s` and windows every `step_s`, ordered by end time. A log
-// with no estimate (too short for one window) gives none.
-std::vector<SpectralDirection> spectral_directions(const std::string& segmented_csv, double window_s, double step_s);
+// The fusion weighs the learned estimate by its concentration: ConfigError naming
+// eval.fuse.window_s unless the model was trained with train.loss "von_mises".
+void require_fusable(nn::Loss loss);
+
+// The spectral config of the fusion: `spectral --mode vessel` at its defaults with
+// spectral.window_s = config.window_s and spectral.step_s = fused_step_s(config). ConfigError
+// naming eval.fuse.window_s when the spectral estimate cannot take it.
+spectral::SpectralConfig fuse_spectral_config(const metrics::FuseConfig& config);
+
+// The unflagged spectral windows of a segmented log under fuse_spectral_config(config), ordered
+// by end time. A log with no estimate (too short for one window) gives none.
+std::vector<SpectralDirection> spectral_directions(const std::string& segmented_csv, const metrics::FuseConfig& config);
+
+// The pairing rule of every fused estimate, batch and stream: a learned estimate of target time
+// `t` pairs with the latest spectral window that ends at or before t (nothing after t is used),
+// when it ended less than `max_age_s` before t.
+inline bool spectral_pairs(double end_s, double t, double max_age_s) { return end_s <= t + 1e-9 && t - end_s < max_age_s; }
+// The latest of `windows` (SpectralDirection, ordered by end time, random access) that ends at
+// or before `t`, or nullptr: the candidate spectral_pairs() judges.
+template <class Windows>
+const SpectralDirection* latest_window(const Windows& windows, double t) {
+  const auto after = std::upper_bound(windows.begin(), windows.end(), t + 1e-9,
+                                      [](double time, const SpectralDirection& w) { return time < w.end_s; });
+  return after == windows.begin() ? nullptr : &*(after - 1);
+}
+
+// One window's fused absolute direction (rad): the learned estimate (rel = yaw - dir as
+// atan2(sin_pred, cos_pred), docs/design.md §3, with its concentration and outlier share) and the
+// spectral direction `spectral_dir` with config's (or the measured defaults'), by fuse_directions.
+double fuse_window(double yaw, double cos_pred, double sin_pred, double kappa, double outlier, double spectral_dir,
+                   const metrics::FuseConfig& config);
 
 // The direction (rad, (-pi, pi]) where the product of the mixtures (1 - w_a) VM(a, kappa_a) + w_a U
 // and (1 - w_b) VM(b, kappa_b) + w_b U is largest: over a 0.5-degree grid and the three

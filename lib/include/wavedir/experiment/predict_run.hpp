@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "wavedir/experiment/eval_run.hpp"
+#include "wavedir/experiment/fused_stream.hpp"
 #include "wavedir/io/report.hpp"
 #include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/metrics.hpp"
@@ -25,10 +26,15 @@ struct StreamStats {
   std::int64_t steady = 0;     // ... of which steady
   std::int64_t resets = 0;     // reset events (one warning each)
   std::map<std::string, std::int64_t> dropped;  // rows per reason
-  nlohmann::json to_json() const;
+  // eval.fuse on (experiment/fused_stream.hpp): the spectral windows estimated and skipped (fewer
+  // than two segments), the estimates fused, and (keep_spectral) the unflagged windows;
+  // spectral_windows -1: off.
+  std::int64_t spectral_windows = -1, spectral_windows_skipped = 0, fused = 0;
+  std::vector<SpectralDirection> spectral;
+  nlohmann::json to_json() const;  // with "fuse" {windows, windows_skipped, fused} when on
 };
 
-using EstimateSink = std::function<void(const train::Estimate&)>;
+using EstimateSink = std::function<void(const train::Estimate&, const FusedDirections&)>;
 using ColumnsSink = std::function<void(const std::vector<std::string>& position_columns)>;
 
 // Streams `input` (canonical CSV, "-" for standard input; or an export read through
@@ -36,27 +42,35 @@ using ColumnsSink = std::function<void(const std::vector<std::string>& position_
 // from the checkpoint at `model_path`; `sink` gets each estimate as its row arrives, and every
 // reset is logged as one warning. A garbled line never stops the stream. `start`, when given,
 // is called once with the Predictor's position_columns() as soon as the input's header is
-// read, before any estimate. `format_overrides` replace the format file's values.
+// read, before any estimate. `format_overrides` replace the format file's values. `fuse`, when
+// given with window_s set, fuses each steady estimate with the stream's trailing spectral
+// estimate (FusedStream; the sink gets the directions, NaN otherwise): ConfigError unless the
+// models are von_mises ones, DataError naming the column the spectral estimate lacks;
+// `keep_spectral` keeps every unflagged spectral window in StreamStats::spectral.
 StreamStats stream_predictions(const std::vector<std::string>& model_paths, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
-                               const ColumnsSink& start = {}, const io::FormatOverrides& format_overrides = {});
+                               const ColumnsSink& start = {}, const io::FormatOverrides& format_overrides = {},
+                               const metrics::FuseConfig* fuse = nullptr, bool keep_spectral = false);
 
 // The predictions header: metrics::prediction_columns(), `position_columns` (lat, lon or
-// north_m, east_m: train::Predictor::position_columns()), then "steady".
-std::vector<std::string> stream_prediction_columns(const std::vector<std::string>& position_columns);
+// north_m, east_m: train::Predictor::position_columns()), "steady", then with `fused`
+// wave_dir_spectral_deg and wave_dir_fused_deg (the names of batch eval's columns).
+std::vector<std::string> stream_prediction_columns(const std::vector<std::string>& position_columns, bool fused = false);
 // One estimate as a CSV line (with "\n") in those columns, through metrics::prediction_row;
 // values that do not exist (rel_true_deg without truth, wave_dir_smooth_deg when not steady)
 // are empty cells. Reuses its buffers.
 class PredictionLine {
  public:
-  // ConfigError unless `position_columns` is {"lat", "lon"} or {"north_m", "east_m"}.
-  explicit PredictionLine(const std::vector<std::string>& position_columns);
-  const std::string& format(const train::Estimate& estimate);
+  // ConfigError unless `position_columns` is {"lat", "lon"} or {"north_m", "east_m"}. `fused`:
+  // the two fused columns follow "steady".
+  explicit PredictionLine(const std::vector<std::string>& position_columns, bool fused = false);
+  const std::string& format(const train::Estimate& estimate, const FusedDirections& directions = {});
 
  private:
   metrics::EvalSamples samples_;
   metrics::Evaluation evaluation_;
   bool fix_ = false;  // lat, lon rather than north_m, east_m
+  bool fused_ = false;
   std::string text_;
 };
 

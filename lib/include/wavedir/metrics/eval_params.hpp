@@ -10,8 +10,8 @@
 
 namespace wavedir::metrics {
 
-// eval.fuse.*: the fused estimate of eval on logs (experiment/fused_estimate.hpp); off while
-// window_s is null.
+// eval.fuse.*: the fused estimate of eval on logs, eval --causal and predict
+// (experiment/fused_estimate.hpp, experiment/fused_stream.hpp); off while window_s is null.
 struct FuseConfig {
   std::optional<double> window_s;  // the spectral windows' length, s
   std::optional<double> kappa;     // the spectral estimate's concentration (null: measured default)

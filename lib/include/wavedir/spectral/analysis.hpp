@@ -4,6 +4,7 @@
 // energetic coherent peak band), its direction, spread, period and height, and in vessel mode
 // the Doppler check. Whole record, per
 // transect (segmented vessel logs) and per sliding window.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,11 @@ struct WindowEstimate {
   int transect = -1;
   Estimate estimate;
 };
+
+// The window [t0, t0 + config.window_s) of `record`: the samples of each piece within it that hold
+// a segment, estimated together; nullopt when they hold fewer than two segments. analyse()'s
+// windows and the trailing estimate of a stream (spectral/trailing_estimate.hpp) are this one.
+std::optional<WindowEstimate> estimate_window(const Record& record, double t0, const SpectralConfig& config);
 
 struct Analysis {
   Estimate whole;
