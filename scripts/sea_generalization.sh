@@ -13,7 +13,8 @@
 # (e.g. "30 60") the MLP on spectral features of such windows; OTHER_MODELS (e.g. "cnn
 # transformer") those baselines on the 10 s windows; CAL_SEEDS (e.g. "1 2") the calibrated model
 # with more seeds and their ensemble; SPECTRAL_SEEDS (e.g. "1 2") the spectral MLPs with more
-# seeds; FUSE=1 eval.fuse's rows. The randomized model is also scored on the pool
+# seeds; FUSE=1 eval.fuse's rows; STREAM_FUSE=1 the fused estimate in a stream (eval --causal).
+# The randomized model is also scored on the pool
 # (configs/sim/pool.json, the paper's setting). Prints Markdown tables; files go to OUT (5.9 GB
 # by du -sh after a run: the logs, their cleaned and segmented copies, the windows).
 #   nice -n 10 bash scripts/sea_generalization.sh [OUT]     (default out/sea_generalization)
@@ -228,7 +229,22 @@ if [ "${FUSE:-0}" = 1 ] && [ -n "$cal_tag" ]; then
   done
 fi
 
-PAPER_TAGS="${paper_tags[*]}" CAL_TAG="$cal_tag" LONG_TAGS="${long_tags[*]}" SPECTRAL_TAGS="${spectral_tags[*]}" CAL_SEED_TAGS="${cal_seed_tags[*]}" ENS_TAG="$ens_tag" FUSE_TAGS="${fuse_tags[*]}" OTHER_TAGS="${other_tags[*]}" CAL_WIDE_TAGS="${cal_wide_tags[*]}" /usr/bin/python3 - "$out" "$vm_tag" "${tags[@]}" <<'PY'
+# STREAM_FUSE=1: the same models' fused estimate in a stream (eval --causal with eval.fuse.window_s:
+# trailing spectral windows of each stream's steady rows, as predict fuses), all 40 raw test logs
+# in one eval per model.
+stream_fuse_tags=()
+if [ "${STREAM_FUSE:-0}" = 1 ] && [ -n "$cal_tag" ]; then
+  raw=()
+  for f in "$out"/test/sim/traj_*.csv; do raw+=(--data "$f"); done
+  for tag in "$cal_tag" ${ens_tag:+"$ens_tag"} $(for t in "${spectral_tags[@]}"; do echo "${t%%:*}"; done); do
+    [ -f "$out/test.$tag.stream-fused.json" ] ||
+      $W eval --causal --set eval.fuse.window_s=60 $(model_args "$tag") "${raw[@]}" \
+        --report "$out/test.$tag.stream-fused.json" --predictions "$out/test.$tag.stream-fused.csv" >/dev/null 2>&1
+    stream_fuse_tags+=("$tag")
+  done
+fi
+
+PAPER_TAGS="${paper_tags[*]}" CAL_TAG="$cal_tag" STREAM_FUSE_TAGS="${stream_fuse_tags[*]}" LONG_TAGS="${long_tags[*]}" SPECTRAL_TAGS="${spectral_tags[*]}" CAL_SEED_TAGS="${cal_seed_tags[*]}" ENS_TAG="$ens_tag" FUSE_TAGS="${fuse_tags[*]}" OTHER_TAGS="${other_tags[*]}" CAL_WIDE_TAGS="${cal_wide_tags[*]}" /usr/bin/python3 - "$out" "$vm_tag" "${tags[@]}" <<'PY'
 import bisect, csv, glob, json, math, os, sys
 out, vm_tag, tags = sys.argv[1], sys.argv[2], sys.argv[3:]
 cal_tag = os.environ.get("CAL_TAG", "")
@@ -238,6 +254,7 @@ other_tags = os.environ.get("OTHER_TAGS", "").split()
 cal_seed_tags = os.environ.get("CAL_SEED_TAGS", "").split()
 ens_tag = os.environ.get("ENS_TAG", "")
 fuse_tags = os.environ.get("FUSE_TAGS", "").split()
+stream_fuse_tags = os.environ.get("STREAM_FUSE_TAGS", "").split()
 cal_wide_tags = [(t.split(":")[0], t.split(":")[1]) for t in os.environ.get("CAL_WIDE_TAGS", "").split()]
 def wrap(d): return (d + 180.0) % 360.0 - 180.0
 def pct(v, q):
@@ -423,6 +440,16 @@ for tag in fuse_tags:
             rels.append(float(r["rel_true_deg"]))
     for name in ("learned", "spectral", "fused"):
         row(f"{name} ({tag})", errs[name], rels, f" angular score {f[name]['angular_score_deg']:.2f} deg")
+if stream_fuse_tags:
+    print("\nThe fused estimate in a stream (eval --causal, eval.fuse.window_s 60, the 40 raw test logs):\n")
+    print("| learned model | steady estimates | pairs | spectral windows (skipped) | learned | spectral | fused (median abs error, deg; angular score) |")
+    print("|---|---:|---:|---:|---|---|---|")
+for tag in stream_fuse_tags:
+    r = json.load(open(f"{out}/test.{tag}.stream-fused.json"))["results"]
+    f, streams = r["fused"], r["causal"]["streams"]
+    cells = [f"{f[k]['median_abs_err_deg']:.2f}; {f[k]['angular_score_deg']:.2f}" if k in f else "-" for k in ("learned", "spectral", "fused")]
+    print(f"| {tag} | {r['windows']:,} | {f['windows']:,} | {sum(s['fuse']['windows'] for s in streams):,} "
+          f"({sum(s['fuse']['windows_skipped'] for s in streams):,}) | " + " | ".join(cells) + " |")
 if len(tags) > 1:
     sd = lambda v: math.sqrt(sum((x - mean(v)) ** 2 for x in v) / (len(v) - 1))
     print(f"\nOver {len(tags)} seeds of the LSTM: median abs error {mean(medians):.2f} +- {sd(medians):.2f} deg, "
