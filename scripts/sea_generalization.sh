@@ -479,4 +479,31 @@ for tag in os.environ.get("PAPER_TAGS", "lstm").split():
               f"{len(glob.glob(f'{out}/pool/sim/traj_*.csv'))} logs give windows, {len(errs)} windows): "
               f"median abs error {pct([abs(e) for e in errs], 0.5):.2f} deg, 90th pct {pct([abs(e) for e in errs], 0.9):.2f}, "
               f"angular score {angular(errs):.2f} deg{coverage_text(reports)}")
+# How far a coverage measured on these few logs can be trusted: the logs resampled with
+# replacement (4,000 times, a fixed seed), the pooled coverage's 2.5 and 97.5 percentiles.
+import random
+boot_tags = [t for t in [cal_tag, *cal_seed_tags, ens_tag, *[t[0] for t in spectral_tags]] if t]
+rows = []
+for tag in boot_tags:
+    logs = []
+    for p in sorted(glob.glob(f"{out}/test/traj_*.{tag}.eval.json")):
+        m = json.load(open(p))["metrics"]
+        if m.get("coverage_68_pct") is not None:
+            logs.append((m["samples"], m["coverage_68_pct"], m["coverage_95_pct"]))
+    if len(logs) < 2:
+        continue
+    def pooled(sample):
+        n = sum(s for s, _, _ in sample)
+        return sum(s * a for s, a, _ in sample) / n, sum(s * b for s, _, b in sample) / n
+    rng = random.Random(1)
+    boots = [pooled([rng.choice(logs) for _ in logs]) for _ in range(4000)]
+    c68, c95 = pooled(logs)
+    q = lambda v, f: sorted(v)[int(f * (len(v) - 1))]
+    rows.append(f"| {tag} | {len(logs)} | {c68:.1f} ({q([b[0] for b in boots], 0.025):.1f} to {q([b[0] for b in boots], 0.975):.1f}) "
+                f"| {c95:.1f} ({q([b[1] for b in boots], 0.025):.1f} to {q([b[1] for b in boots], 0.975):.1f}) |")
+if rows:
+    print("\nCoverage on the test logs with the logs resampled (95 % bootstrap intervals over logs):\n")
+    print("| model | logs | 68 % interval holds (%) | 95 % interval holds (%) |")
+    print("|---|---:|---|---|")
+    print("\n".join(rows))
 PY

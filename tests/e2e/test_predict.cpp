@@ -312,7 +312,7 @@ TEST_CASE("predict: eval.fuse refuses a model without concentrations by name, no
   TempDir dir;
   const auto model = model_file(dir);  // train.loss "mse"
   const auto log = dir.write("legs.csv", legs_log());
-  for (const std::string command : {"predict --input " + log + " --out " + dir.file("p.csv"),
+  for (const std::string& command : {"predict --input " + log + " --out " + dir.file("p.csv"),
                                     "eval --causal --data " + log + " --predictions " + dir.file("p.csv") + " --report " + dir.file("r.json")}) {
     const auto r = run_wavedir(command + " --model " + model + " --set eval.fuse.window_s=60");
     CHECK(r.exit_code == 2);
