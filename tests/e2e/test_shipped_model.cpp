@@ -65,7 +65,9 @@ std::string sea_test_log(const TempDir& dir, int k) {
 
 }  // namespace
 
-TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks", "[e2e][model]") {
+// Label slow: under the sanitizers the simulation and the model's 1,149 windows take 100 s (the
+// sanitizer step runs eval and predict on real models in the ensemble and predict tests).
+TEST_CASE("the shipped model scores an unseen sea and names a column a log lacks", "[e2e][model][slow]") {
   TempDir dir;
   const std::string log = sea_test_log(dir, 0);
   wavedir::test::CommandResult r;
