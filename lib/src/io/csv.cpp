@@ -31,7 +31,8 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "CsvReader's split find
 constexpr std::size_t kChunkBytes = 1 << 20;  // a stream's read buffer; the bytes checked for NUL
 // A regular file is read, and rows are written, 256 KiB at a time: pieces that stay in the
 // core's cache between the kernel's copy and the parse or format (3 to 8 % faster than 1 MiB
-// on the simulator's sea logs).
+// on the simulator's sea logs). Its first read alone takes the whole first MiB, which is what
+// the text check looks at.
 constexpr std::size_t kReadBytes = 1 << 18;
 constexpr std::size_t kWriteBufferBytes = 1 << 18;
 
@@ -65,6 +66,7 @@ struct CsvReader::Impl {
   std::size_t begin = 0, end = 0;  // the unread bytes are buffer[begin, end)
   bool at_eof = false;
   bool checked_text = false;  // the first read has been checked for binary content
+  std::size_t read_limit = 0;  // the most a read after the first asks for (0: no limit)
   std::int64_t line_number = 0;  // physical line of the last line handed out
   std::int64_t header_line = 0;
   std::vector<std::string> header;
@@ -90,8 +92,10 @@ struct CsvReader::Impl {
         throw DataError(located(path, line_number + 1, 0, "a line longer than 16 MiB: not a text log (no line breaks?)"));
       buffer.resize(buffer.size() * 2);
     }
+    std::size_t room = buffer.size() - end;
+    if (checked_text && read_limit > 0) room = std::min(room, read_limit);
     // read(2), not fread: a FIFO or pipe that waits for data must still see Ctrl-C.
-    const ssize_t got = read_interruptible(fd, buffer.data() + end, buffer.size() - end);
+    const ssize_t got = read_interruptible(fd, buffer.data() + end, room);
     if (got < 0) throw DataError(located(path, line_number + 1, 0, std::string("read error: ") + std::strerror(errno)));
     if (got == 0) at_eof = true;
     if (sha) sha->update(buffer.data() + end, static_cast<std::size_t>(got));
@@ -107,17 +111,6 @@ struct CsvReader::Impl {
   }
   void refuse_binary() const {
     throw DataError(located(path, 0, 0, "not a text file; use --format with a binary format (docs/formats.md)"));
-  }
-  // The check of a regular file read in smaller pieces: over its first kChunkBytes, as when the
-  // first read was that large.
-  void check_text_ahead() {
-    std::vector<char> head(kChunkBytes);
-    ssize_t got;
-    while ((got = ::pread(fd, head.data(), head.size(), 0)) < 0 && errno == EINTR) {
-    }
-    if (got < 0) throw DataError(located(path, 1, 0, std::string("read error: ") + std::strerror(errno)));
-    if (std::memchr(head.data(), '\0', static_cast<std::size_t>(got)) != nullptr) refuse_binary();
-    checked_text = true;
   }
 
   // The next physical line without its "\n" or "\r\n"; false at the end of the file.
@@ -245,8 +238,10 @@ CsvReader::CsvReader(const std::string& path, CsvOptions options) : impl_(std::m
   struct stat info {};
   const bool regular = fstat(impl_->fd, &info) == 0 && S_ISREG(info.st_mode);
   const bool small = regular && static_cast<std::uint64_t>(info.st_size) < kChunkBytes;
-  impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : regular ? kReadBytes : kChunkBytes);
-  if (regular && !small) impl_->check_text_ahead();
+  // A larger one is checked for NUL bytes over its first read of kChunkBytes, as a stream is,
+  // and then read kReadBytes at a time into the front of that buffer.
+  impl_->buffer.resize(small ? static_cast<std::size_t>(info.st_size) + 1 : kChunkBytes);
+  if (regular && !small) impl_->read_limit = kReadBytes;
   if (options.sha256 && regular) impl_->sha = std::make_unique<Sha256>();
   impl_->fields.reserve(64);
   impl_->read_header();
