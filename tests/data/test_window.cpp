@@ -203,6 +203,31 @@ TEST_CASE("window files round-trip through safetensors", "[window]") {
   CHECK(back.info["split"]["method"] == "random");
 }
 
+TEST_CASE("make_windows hashes each input as it reads it, as sha256_file_hex does", "[window]") {
+  test::TempDir dir;
+  // Past the rows the loader sizes its columns from (a few hundred) and past one read.
+  const std::string path = dir.file("long.csv");
+  io::CsvWriter w(path, {"time", "yaw", "accel_x", "transect"});
+  for (int i = 0; i < 20000; ++i) w.row({i / 8.0, 0.1 * std::sin(i * 0.01), std::cos(i * 0.37) * 1e3 + i, 0.0});
+  w.commit();
+  const auto short_log = write_segmented(dir, "a.csv", 30.0);
+  WindowConfig c;
+  c.n = 5;
+  c.features = nlohmann::json::array({"accel_x"});
+  c.wave_dir_deg = 0.0;
+  c.split.test_fraction = 0.0;
+  std::vector<std::string> sha;
+  const auto r = make_windows({path, short_log}, c, &sha);
+  REQUIRE(sha.size() == 2);
+  CHECK(sha[0] == sha256_file_hex(path));
+  CHECK(sha[1] == sha256_file_hex(short_log));
+  CHECK(r.report["sources"][0]["rows"] == 20000);
+  // Not asked for: the same windows.
+  const auto again = make_windows({path, short_log}, c);
+  CHECK(again.train.X == r.train.X);
+  CHECK(again.train.count == 19996 + 16);
+}
+
 TEST_CASE("alt is causal: the deviation from the mean of the window's own input rows", "[window][causal]") {
   // alt = 100 + t^2 on 40 rows at 8 Hz; windows of n = 5 (4 input rows). Hand values for
   // window 0 (rows 0..3, t = 0, 0.125, 0.25, 0.375): alt - 100 = 0, 0.015625, 0.0625, 0.140625,

@@ -113,13 +113,15 @@ StageRun run_window_command(const nlohmann::json& config, const std::vector<std:
                                const std::string& out_dir) {
   const auto window_config = data::window_binder().read(config.at("window"));
   io::Report report("window");
-  auto result = data::make_windows(inputs, window_config);
+  std::vector<std::string> input_sha256;
+  auto result = data::make_windows(inputs, window_config, &input_sha256);
   // The checkpoint carries the window config so that eval can window new logs the same way.
   result.train.info["window_config"] = config["window"];
   result.test.info["window_config"] = config["window"];
   report.set_config(config);
+  // Each input hashed as it was read, as in clean and segment.
   for (std::size_t k = 0; k < inputs.size(); ++k)
-    report.add_input(inputs[k], result.report["sources"][k]["rows"].get<std::int64_t>());
+    report.add_input_read(inputs[k], input_sha256[k], result.report["sources"][k]["rows"].get<std::int64_t>());
   report.set_seed(window_config.split.seed);
   // The stage's timings go with the other timings, not among its results.
   report.timings() = result.report.value("timings", nlohmann::json::object());

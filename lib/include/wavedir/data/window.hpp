@@ -78,9 +78,11 @@ struct LogColumns {
 };
 
 // Reads a segmented CSV: the features (data::RowFeatures, cleaned input),
-// time, yaw, transect, piece, the wave direction and the position of each row.
+// time, yaw, transect, piece, the wave direction and the position of each row. `sha256`, when
+// given, gets the SHA-256 of the file's bytes as they were read ("" for a FIFO or pipe).
 LogColumns load_segmented_log(const std::string& path, const std::vector<std::string>& features,
-                              const nlohmann::json& wave_dir_deg, std::size_t input_index);
+                              const nlohmann::json& wave_dir_deg, std::size_t input_index,
+                              std::string* sha256 = nullptr);
 
 // A window: the log it comes from and its first row.
 struct WindowRef {
@@ -117,7 +119,10 @@ struct WindowResult {
 };
 
 // The whole stage; `write_window_outputs` saves DIR/train.safetensors and DIR/test.safetensors.
-WindowResult make_windows(const std::vector<std::string>& inputs, const WindowConfig& config);
+// `input_sha256`, when given, gets one SHA-256 per input, of its bytes as they were read ("" for
+// a FIFO or pipe), so that a report need not read the inputs again.
+WindowResult make_windows(const std::vector<std::string>& inputs, const WindowConfig& config,
+                          std::vector<std::string>* input_sha256 = nullptr);
 void write_window_outputs(const WindowResult& result, const std::string& out_dir);
 
 }  // namespace wavedir::data
