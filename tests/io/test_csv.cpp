@@ -73,6 +73,31 @@ TEST_CASE("CsvReader reads nan, NaN, inf, -inf and empty cells", "[io][csv]") {
   CHECK(std::isnan(reader.number(4)));
 }
 
+TEST_CASE("CsvReader::numbers_of converts the columns it is given as number() does, by column number", "[io][csv]") {
+  TempDir dir;
+  const auto path = dir.write("a.csv", "a,b,c,d\n1.5,2.5,-3,4e2\n 1.5 , 7 ,+3,\"8\"\n,nan,inf,-inf\n1,1e999,2,3\n1,y,x,4\n");
+  CsvReader reader(path);
+  const std::vector<int> columns = {3, 0, 1};  // any order, any subset
+  while (reader.next()) {
+    double row[4] = {-1, -1, -1, -1};
+    if (reader.line() == 6) {
+      // The first bad cell in the order given is the error, as number() words it.
+      const std::string expected = data_error_of([&] { reader.number(1); });
+      CHECK(expected == path + ":6:2: non-numeric value 'y' in column 'b'");
+      CHECK(data_error_of([&] { reader.numbers_of(columns, row); }) == expected);
+      CHECK(data_error_of([&] { reader.numbers_of({2, 1}, row); }) == path + ":6:3: non-numeric value 'x' in column 'c'");
+      continue;
+    }
+    reader.numbers_of(columns, row);
+    for (const int c : columns) {
+      const double expected = reader.number(c);
+      CHECK((std::isnan(expected) ? std::isnan(row[c]) : row[c] == expected));
+    }
+    CHECK(row[2] == -1);  // not asked for: untouched
+  }
+  CHECK_THROWS_AS(reader.numbers_of({4}, nullptr), std::out_of_range);
+}
+
 TEST_CASE("CsvReader::numbers with unused columns checks their cells as number() does", "[io][csv]") {
   TempDir dir;
   const auto path = dir.write("a.csv", "a,b,c,d\n1.5,2.5,-3,4e2\n1.5, 7 ,+3,\"8\"\n1,nan,inf,-inf\n1,1e999,2,3\n1,2,x,4\n");

@@ -2,9 +2,12 @@
 // when the window rate is below it (window_logs.hpp).
 #include "window_logs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+
+#include <sys/mman.h>
 
 #include "wavedir/core/angles.hpp"
 #include "wavedir/core/error.hpp"
@@ -16,9 +19,24 @@
 namespace wavedir::data {
 namespace {
 
+// Reserves `rows` in `column` and has the kernel back the new capacity with pages at once:
+// filled row by row, every fresh 4 KiB page costs a page fault of its own (about 3 us on the
+// virtual machines measured), and the columns of every log are held until the logs' rate is
+// known. Only advice: where the kernel does not take it, the pages come as they are touched.
+void reserve_backed(std::vector<double>& column, std::size_t rows) {
+  column.reserve(rows);
+#ifdef MADV_POPULATE_WRITE
+  constexpr std::uintptr_t kPage = 4096;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(column.data() + column.size()) + kPage - 1) & ~(kPage - 1);
+  const auto end = reinterpret_cast<std::uintptr_t>(column.data() + column.capacity()) & ~(kPage - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#endif
+}
+
 // north_m, east_m of every row relative to the log's first fix (offset_from_fix).
 void positions_from_fix(LogColumns& log) {
   const std::size_t rows = log.lat.size();
+  reserve_backed(log.north_m, rows), reserve_backed(log.east_m, rows);
   log.north_m.assign(rows, std::nan(""));
   log.east_m.assign(rows, std::nan(""));
   std::size_t first = 0;
@@ -35,6 +53,7 @@ void positions_from_fix(LogColumns& log) {
 // rows that segment removed (turns) it assumes a straight line, so the track is approximate.
 void positions_from_velocity(LogColumns& log, const std::vector<double>& vn, const std::vector<double>& ve) {
   const std::size_t rows = vn.size();
+  reserve_backed(log.north_m, rows), reserve_backed(log.east_m, rows);
   log.north_m.assign(rows, 0.0);
   log.east_m.assign(rows, 0.0);
   for (std::size_t i = 1; i < rows; ++i) {
@@ -56,7 +75,7 @@ class RowEstimate {
   }
   // Counts one more row of the log; true once, when the rows seen so far make the estimate.
   bool add(std::string_view line) {
-    if (seen_ > kSample) return false;
+    if (seen_ >= kSample) return false;
     sampled_ += line.size() + 1;
     return ++seen_ == kSample && bytes_ > 0;
   }
@@ -72,8 +91,8 @@ void reserve_rows(LogColumns& log, std::vector<double>& north_vel, std::vector<d
   // The columns this log fills have rows by now; the others stay empty.
   for (auto* column : {&log.time, &log.yaw, &log.transect, &log.piece, &log.wave_dir_rad, &log.lat, &log.lon,
                        &north_vel, &east_vel})
-    if (!column->empty()) column->reserve(rows);
-  for (auto& feature : log.features) feature.reserve(rows);
+    if (!column->empty()) reserve_backed(*column, rows);
+  for (auto& feature : log.features) reserve_backed(feature, rows);
 }
 
 // `log` at the resampler's rate: every gap-free run (one transect and piece, no step above
@@ -200,30 +219,43 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
   // The features of a cleaned log: its columns, `speed` from the horizontal velocity.
   const RowFeatures derive(features, RowFeatures::Input::Cleaned,
                            [&reader](const std::string& name) { return reader.require_column(name); });
-  std::vector<double> row(derive.columns_read().empty() ? 0 : static_cast<std::size_t>(derive.columns_read().back()) + 1);
   std::vector<double> values(features.size());
   const int c_lat = reader.column_index("lat"), c_lon = reader.column_index("lon");
   const bool has_fix = c_lat >= 0 && c_lon >= 0;
   const int c_north_vel = reader.column_index("north_vel"), c_east_vel = reader.column_index("east_vel");
   const bool has_velocity = c_north_vel >= 0 && c_east_vel >= 0;
+  // The cells a row is read from, each once, in the order their errors are reported; `row`
+  // holds them by column number (as derive.compute reads them).
+  std::vector<int> columns;
+  const auto read = [&columns](int c) {
+    if (c >= 0 && std::find(columns.begin(), columns.end(), c) == columns.end()) columns.push_back(c);
+  };
+  if (has_fix) {
+    read(c_lat), read(c_lon);
+  } else if (has_velocity) {
+    read(c_north_vel), read(c_east_vel);
+  }
+  for (const int c : {c_time, c_yaw, c_transect, c_piece, c_wave}) read(c);
+  for (const int c : derive.columns_read()) read(c);
+  std::vector<double> row(static_cast<std::size_t>(*std::max_element(columns.begin(), columns.end())) + 1);
   std::vector<double> north_vel, east_vel;
   RowEstimate estimate(path);
   while (reader.next()) {
     if ((log.time.size() & 0x3fff) == 0) throw_if_interrupted();
     if (estimate.add(reader.line_text())) reserve_rows(log, north_vel, east_vel, estimate.rows());
+    reader.numbers_of(columns, row.data());
     if (has_fix) {
-      log.lat.push_back(reader.number(c_lat));
-      log.lon.push_back(reader.number(c_lon));
+      log.lat.push_back(row[c_lat]);
+      log.lon.push_back(row[c_lon]);
     } else if (has_velocity) {
-      north_vel.push_back(reader.number(c_north_vel));
-      east_vel.push_back(reader.number(c_east_vel));
+      north_vel.push_back(row[c_north_vel]);
+      east_vel.push_back(row[c_east_vel]);
     }
-    log.time.push_back(reader.number(c_time));
-    log.yaw.push_back(reader.number(c_yaw));
-    log.transect.push_back(reader.number(c_transect));
-    log.piece.push_back(c_piece >= 0 ? reader.number(c_piece) : 0.0);
-    log.wave_dir_rad.push_back(deg_to_rad(c_wave >= 0 ? reader.number(c_wave) : fixed_wave));
-    for (int c : derive.columns_read()) row[static_cast<std::size_t>(c)] = reader.number(c);
+    log.time.push_back(row[c_time]);
+    log.yaw.push_back(row[c_yaw]);
+    log.transect.push_back(row[c_transect]);
+    log.piece.push_back(c_piece >= 0 ? row[c_piece] : 0.0);
+    log.wave_dir_rad.push_back(deg_to_rad(c_wave >= 0 ? row[c_wave] : fixed_wave));
     derive.compute(row.data(), nullptr, values.data());
     for (std::size_t f = 0; f < features.size(); ++f) {
       // A NaN would spread through every statistic and window it touches: refuse it here.

@@ -350,6 +350,15 @@ void CsvReader::numbers(double* out, std::size_t count) const {
   for (std::size_t i = 0; i < count; ++i) out[i] = impl_->parse(cell_text(impl_->fields[i]), static_cast<int>(i));
 }
 
+void CsvReader::numbers_of(const std::vector<int>& columns, double* out) const {
+  const auto& fields = impl_->fields;
+  for (const int column : columns) {
+    if (column < 0 || static_cast<std::size_t>(column) >= fields.size())
+      throw std::out_of_range("CsvReader::numbers_of: column " + std::to_string(column) + " of " + std::to_string(fields.size()));
+    out[column] = impl_->parse(cell_text(fields[static_cast<std::size_t>(column)]), column);
+  }
+}
+
 void CsvReader::numbers(double* out, std::size_t count, const std::vector<unsigned char>& used) const {
   if (count > impl_->fields.size() || used.size() != count)
     throw std::out_of_range("CsvReader::numbers: " + std::to_string(count) + " of " + std::to_string(impl_->fields.size()) +

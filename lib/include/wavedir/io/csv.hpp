@@ -65,6 +65,9 @@ class CsvReader {
   // plainly a finite number (io/plain_number.hpp) it is not converted: out[column] is 0.0.
   // A non-finite or unusual cell is converted as number() does. `used` has count entries.
   void numbers(double* out, std::size_t count, const std::vector<unsigned char>& used) const;
+  // number() of each of `columns`, in that order (the first bad cell is the error), into
+  // out[column]: one call per row for a reader that wants some of the cells, by column number.
+  void numbers_of(const std::vector<int>& columns, double* out) const;
   // The current row's text as it is in the file (without the line break), valid until next().
   std::string_view line_text() const;
   // With CsvOptions::sha256: reads what is left of the file unparsed and returns the SHA-256 of
