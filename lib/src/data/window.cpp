@@ -9,7 +9,6 @@
 #include <spdlog/spdlog.h>
 
 #include "wavedir/core/error.hpp"
-#include "wavedir/core/interrupt.hpp"
 #include "wavedir/core/rng.hpp"
 #include "wavedir/data/provenance.hpp"
 #include "wavedir/data/schema.hpp"

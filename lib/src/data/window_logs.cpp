@@ -280,7 +280,6 @@ LogColumns load_segmented_log(const std::string& path, const std::vector<std::st
   return log;
 }
 
-
 WindowLogs load_window_logs(const std::vector<std::string>& inputs, const std::vector<std::string>& features,
                             const WindowConfig& config, std::vector<std::string>* input_sha256) {
   WindowLogs out;
