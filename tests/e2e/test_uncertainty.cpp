@@ -225,6 +225,30 @@ TEST_CASE("an ensemble of two models: members' rows, the combination in eval, ev
   }
   CHECK(ka.size() == da.size());
 
+  // eval.ensemble.*: the ensemble's concentration scaled and its outlier share set, the
+  // directions untouched; recorded in results.ensemble.calibration; narrower intervals in predict.
+  const std::string calibrated = " --set eval.ensemble.kappa_scale=4 --set eval.ensemble.outlier=0.01";
+  const Json cal = run_ok("eval --model " + a + " --model " + b + test + calibrated + " --report " + dir.file("cal.json"));
+  CHECK(wavedir::test::validate_report(cal).empty());
+  CHECK(cal["results"]["ensemble"]["calibration"]["kappa_scale"].get<double>() == 4.0);
+  CHECK(cal["results"]["ensemble"]["calibration"]["outlier"].get<double>() == 0.01);
+  CHECK(cal["metrics"]["angular_score_deg"] == ens["metrics"]["angular_score_deg"]);
+  CHECK(cal["metrics"]["coverage_68_pct"].get<double>() <= ens["metrics"]["coverage_68_pct"].get<double>());
+  CHECK_FALSE(ens["results"]["ensemble"].contains("calibration"));
+  const auto pc = run_wavedir("predict --model " + a + " --model " + b + calibrated + " --input " + log + " --out " + dir.file("pc.csv"));
+  REQUIRE(pc.exit_code == 0);
+  const auto narrow = number_column(read_text(dir.file("pc.csv")), "interval_68_deg");
+  const auto wide = number_column(read_text(dir.file("p.csv")), "interval_68_deg");
+  REQUIRE(narrow.size() == wide.size());
+  REQUIRE(!narrow.empty());
+  for (std::size_t i = 0; i < narrow.size(); ++i) CHECK(narrow[i] < wide[i]);
+  CHECK(number_column(read_text(dir.file("pc.csv")), "wave_dir_pred_deg") == pred);
+  // One model is no ensemble: the key is refused by name, nothing written.
+  const auto one = run_wavedir("eval --model " + a + test + calibrated + " --report " + dir.file("one.json"));
+  CHECK(one.exit_code == 2);
+  CHECK_THAT(one.err, Catch::Contains("/eval/ensemble/kappa_scale") && Catch::Contains("more than once"));
+  CHECK_FALSE(file_exists(dir.file("one.json")));
+
   // A member whose windows are another n: refused by name, nothing written.
   const std::string win12 = dir.file("win12");
   run_ok("window --config " + source_path("configs/window/body-trajectory.json") + " --set window.n=12" + inputs + " --out " + win12);

@@ -1,12 +1,21 @@
 #include "wavedir/experiment/ensemble.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "wavedir/core/error.hpp"
 
 namespace wavedir::experiment {
 
-MemberAnswer combine_answers(const MemberAnswer* members, std::size_t count) {
+void check_ensemble_calibration(const metrics::EnsembleCalibration& calibration, std::size_t members, bool von_mises) {
+  if (!calibration.given()) return;
+  const std::string key = calibration.kappa_scale ? "/eval/ensemble/kappa_scale" : "/eval/ensemble/outlier";
+  if (members < 2) throw ConfigError(key + ": calibrates an ensemble: give --model more than once");
+  if (!von_mises)
+    throw ConfigError(key + ": calibrates the concentrations of von_mises models; these were trained with train.loss \"mse\"");
+}
+
+MemberAnswer combine_answers(const MemberAnswer* members, std::size_t count, const metrics::EnsembleCalibration& calibration) {
   if (count == 1) return members[0];
   MemberAnswer out;
   const bool von_mises = !std::isnan(members[0].kappa);
@@ -30,6 +39,8 @@ MemberAnswer combine_answers(const MemberAnswer* members, std::size_t count) {
   const double norm = std::hypot(c, s);
   out.cos_pred = norm > 0.0 ? c / norm : 1.0;
   out.sin_pred = norm > 0.0 ? s / norm : 0.0;
+  out.kappa *= calibration.kappa_scale.value_or(1.0);
+  if (calibration.outlier) out.outlier = *calibration.outlier;
   return out;
 }
 
@@ -67,7 +78,8 @@ void check_ensemble(const std::vector<std::string>& paths, const std::vector<mod
   }
 }
 
-metrics::EvalSamples combine_samples(const std::vector<metrics::EvalSamples>& members) {
+metrics::EvalSamples combine_samples(const std::vector<metrics::EvalSamples>& members,
+                                     const metrics::EnsembleCalibration& calibration) {
   metrics::EvalSamples out = members.front();
   if (members.size() == 1) return out;
   const bool von_mises = !out.kappa.empty();
@@ -77,12 +89,12 @@ metrics::EvalSamples combine_samples(const std::vector<metrics::EvalSamples>& me
       const auto& m = members[k];
       answers[k] = {m.cos_pred[i], m.sin_pred[i], von_mises ? m.kappa[i] : std::nan(""), m.outlier};
     }
-    const auto a = combine_answers(answers.data(), answers.size());
+    const auto a = combine_answers(answers.data(), answers.size(), calibration);
     out.cos_pred[i] = a.cos_pred;
     out.sin_pred[i] = a.sin_pred;
     if (von_mises) {
       out.kappa[i] = a.kappa;
-      out.outlier = a.outlier;  // the same for every window: the members' mean
+      out.outlier = a.outlier;  // the same for every window: the members' mean, or the calibration's
     }
   }
   return out;

@@ -215,6 +215,7 @@ EvalResult run_eval(const std::vector<std::string>& model_paths, const std::vect
   if (config.fuse.window_s && window_file)
     throw ConfigError("/eval/fuse/window_s: the fused estimate runs the spectral estimate on logs: give logs with --data, not a window file");
   if (config.fuse.window_s) require_fusable(ckpt.model->loss());
+  check_ensemble_calibration(config.ensemble, members.size(), ckpt.model->loss() == nn::Loss::VonMises);
   std::vector<std::vector<SpectralDirection>> spectral;
   const auto spec = data::read_pipeline_spec(meta, window_file ? data::PipelineUse::Windows : data::PipelineUse::Logs, model_path);
   const auto& features = spec.features;
@@ -251,7 +252,7 @@ EvalResult run_eval(const std::vector<std::string>& model_paths, const std::vect
   if (set.count == 0) throw DataError(data[0] + ": no window to evaluate");
   std::vector<metrics::EvalSamples> member_samples;
   for (auto& m : members) member_samples.push_back(predict_samples(*m.model, set, models::calibration_of(m.meta)));
-  run.samples = combine_samples(member_samples);
+  run.samples = combine_samples(member_samples, config.ensemble);
   run.evaluation = metrics::evaluate(run.samples, config);
   nlohmann::json fused;
   if (config.fuse.window_s) {
@@ -280,6 +281,9 @@ EvalResult run_eval(const std::vector<std::string>& model_paths, const std::vect
     for (std::size_t k = 0; k < members.size(); ++k)
       rows.push_back({{"model", model_paths[k]}, {"metrics", summary(metrics::evaluate(member_samples[k], config))}});
     run.results["ensemble"] = {{"members", rows}};
+    if (config.ensemble.given())
+      run.results["ensemble"]["calibration"] = {{"kappa_scale", config.ensemble.kappa_scale.value_or(1.0)},
+                                                {"outlier", run.samples.outlier}};
   }
   return run;
 }

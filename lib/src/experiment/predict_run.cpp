@@ -42,8 +42,8 @@ namespace {
 class EnsembleStream {
  public:
   EnsembleStream(const std::vector<std::string>& model_paths, const std::vector<std::string>& columns,
-                 const train::PredictorConfig& config)
-      : smooth_s_(config.smooth_s), smoother_(config.smooth_s > 0.0 ? config.smooth_s : 1.0) {
+                 const train::PredictorConfig& config, const metrics::EnsembleCalibration& calibration)
+      : calibration_(calibration), smooth_s_(config.smooth_s), smoother_(config.smooth_s > 0.0 ? config.smooth_s : 1.0) {
     std::vector<models::Checkpoint> checkpoints;
     std::vector<models::CheckpointMeta> metas;
     for (const auto& path : model_paths) {
@@ -51,6 +51,7 @@ class EnsembleStream {
       metas.push_back(checkpoints.back().meta);
     }
     check_ensemble(model_paths, metas);
+    check_ensemble_calibration(calibration, checkpoints.size(), checkpoints.front().model->loss() == nn::Loss::VonMises);
     for (std::size_t k = 0; k < checkpoints.size(); ++k)
       members_.emplace_back(std::move(checkpoints[k]), columns, model_paths[k], config);
     answers_.resize(members_.size());
@@ -94,7 +95,7 @@ class EnsembleStream {
         const auto& x = m.estimate(i);
         answers_[k] = {x.cos_pred, x.sin_pred, x.kappa, x.outlier};
       }
-      const auto a = combine_answers(answers_.data(), answers_.size());
+      const auto a = combine_answers(answers_.data(), answers_.size(), calibration_);
       e.cos_pred = a.cos_pred;
       e.sin_pred = a.sin_pred;
       e.kappa = a.kappa;
@@ -111,6 +112,7 @@ class EnsembleStream {
   }
 
   std::vector<train::Predictor> members_;
+  metrics::EnsembleCalibration calibration_;
   std::vector<train::Estimate> estimates_;
   bool dropped_ = false;
   std::vector<MemberAnswer> answers_;
@@ -124,10 +126,11 @@ class EnsembleStream {
 StreamStats stream_predictions(const std::vector<std::string>& model_paths, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
                                const ColumnsSink& start, const io::FormatOverrides& format_overrides,
-                               const metrics::FuseConfig* fuse, bool keep_spectral) {
+                               const metrics::EvalConfig* eval, bool keep_spectral) {
   io::require_format_file(format_overrides, input, format_path);
   if (model_paths.empty()) throw ConfigError("predict: a --model is required");
-  if (fuse && !fuse->window_s) fuse = nullptr;
+  const metrics::FuseConfig* fuse = eval && eval->fuse.window_s ? &eval->fuse : nullptr;
+  const metrics::EnsembleCalibration calibration = eval ? eval->ensemble : metrics::EnsembleCalibration{};
   StreamStats stats;
   const std::string name = input == "-" ? "<stdin>" : input;
   train::PredictorConfig named = config;
@@ -168,7 +171,7 @@ StreamStats stream_predictions(const std::vector<std::string>& model_paths, cons
   };
   if (format_path.empty()) {
     io::StreamCsvReader reader(input);
-    EnsembleStream stream(model_paths, reader.header(), named);
+    EnsembleStream stream(model_paths, reader.header(), named, calibration);
     begin(stream, reader.header());
     for (;;) {
       const auto status = reader.next(row);
@@ -183,7 +186,7 @@ StreamStats stream_predictions(const std::vector<std::string>& model_paths, cons
     finish(stream);
   } else {
     auto reader = io::open_log(input, format_path, format_overrides);
-    EnsembleStream stream(model_paths, reader->columns(), named);
+    EnsembleStream stream(model_paths, reader->columns(), named, calibration);
     begin(stream, reader->columns());
     while (reader->next(row)) {
       if ((++stats.lines & 0xfff) == 0) throw_if_interrupted();
@@ -288,7 +291,7 @@ PredictRun run_predict_command(const std::vector<std::string>& model_paths, cons
   result.stats = stream_predictions(
       model_paths, input, format_path, predictor_config,
       [&](const train::Estimate& e, const FusedDirections& d) { write(line->format(e, d)); }, start,
-      io::format_overrides_from_config(config), &eval_config.fuse);
+      io::format_overrides_from_config(config), &eval_config);
   if (file) file->commit();
   auto& report = result.report;
   report.set_config(config);
@@ -352,7 +355,7 @@ EvalResult run_eval_causal(const std::vector<std::string>& model_paths, const st
       north_m.push_back(e.north_m);
       east_m.push_back(e.east_m);
       max_run = std::max(max_run, e.run);
-    }, {}, format_overrides, &config.fuse, true);
+    }, {}, format_overrides, &config, true);
     spectral.push_back(stats.spectral);
     run_base += max_run + 1;
     estimates += stats.estimates;

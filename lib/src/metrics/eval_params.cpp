@@ -48,6 +48,19 @@ const params::SectionBinder<EvalConfig>& eval_binder() {
               &EvalConfig::fuse, &FuseConfig::outlier)
             .range_below(0.0, 1.0)
             .omit_when_null();
+        b.add("ensemble.kappa_scale",
+              "an ensemble of von_mises models (--model repeated): its concentration is this times the members' mean "
+              "(their errors are smaller than each member's); fit it with the outlier share on held-out seas "
+              "(scripts/ensemble_calibration.sh, docs/metrics.md \"Ensembles\"); null: 1",
+              &EvalConfig::ensemble, &EnsembleCalibration::kappa_scale)
+            .check(params::check_positive)
+            .omit_when_null();
+        b.add("ensemble.outlier",
+              "an ensemble of von_mises models: its outlier share, [0, 1) (fitted with ensemble.kappa_scale); null: the "
+              "members' mean",
+              &EvalConfig::ensemble, &EnsembleCalibration::outlier)
+            .range_below(0.0, 1.0)
+            .omit_when_null();
       });
   return binder;
 }

@@ -6,10 +6,13 @@
 // direction), the concentration and the outlier share are the members' means (their errors are
 // not independent: the members saw the same data, so a product of their densities would claim
 // far more than they know). Members of the paper's mse loss average their (cos, sin) outputs, so
-// that the output's length (its confidence) falls where they disagree.
+// that the output's length (its confidence) falls where they disagree. The mean concentration is
+// wider than the ensemble's errors (it is more accurate than its members): eval.ensemble.*
+// scales it and sets the outlier share, as fitted on held-out seas.
 #include <string>
 #include <vector>
 
+#include "wavedir/metrics/eval_params.hpp"
 #include "wavedir/metrics/samples.hpp"
 #include "wavedir/models/checkpoint.hpp"
 
@@ -21,8 +24,14 @@ struct MemberAnswer {
   double cos_pred = 0.0, sin_pred = 0.0;
   double kappa = 0.0, outlier = 0.0;
 };
-// The ensemble's answer from `count` members' (count >= 1; one member: its own answer).
-MemberAnswer combine_answers(const MemberAnswer* members, std::size_t count);
+// The ensemble's answer from `count` members' (count >= 1; one member: its own answer), its
+// concentration times calibration.kappa_scale and its outlier share calibration.outlier where
+// they are given (von Mises members).
+MemberAnswer combine_answers(const MemberAnswer* members, std::size_t count, const metrics::EnsembleCalibration& calibration = {});
+
+// ConfigError naming the key when eval.ensemble.* is given for fewer than two members or for
+// members without concentrations (train.loss "mse").
+void check_ensemble_calibration(const metrics::EnsembleCalibration& calibration, std::size_t members, bool von_mises);
 
 // DataError naming member k's checkpoint (paths[k]) and the first of n, rate_hz, features,
 // standardization, clean, segment and window settings or loss in which it differs from the
@@ -31,6 +40,7 @@ void check_ensemble(const std::vector<std::string>& paths, const std::vector<mod
 
 // The ensemble's samples from its members' on the same windows (each member's samples of one
 // window set: only the predictions differ).
-metrics::EvalSamples combine_samples(const std::vector<metrics::EvalSamples>& members);
+metrics::EvalSamples combine_samples(const std::vector<metrics::EvalSamples>& members,
+                                     const metrics::EnsembleCalibration& calibration = {});
 
 }  // namespace wavedir::experiment

@@ -42,15 +42,16 @@ using ColumnsSink = std::function<void(const std::vector<std::string>& position_
 // from the checkpoint at `model_path`; `sink` gets each estimate as its row arrives, and every
 // reset is logged as one warning. A garbled line never stops the stream. `start`, when given,
 // is called once with the Predictor's position_columns() as soon as the input's header is
-// read, before any estimate. `format_overrides` replace the format file's values. `fuse`, when
-// given with window_s set, fuses each steady estimate with the stream's trailing spectral
+// read, before any estimate. `format_overrides` replace the format file's values. `eval`, when
+// given: its ensemble calibration (eval.ensemble.*, experiment/ensemble.hpp) and, with
+// eval.fuse.window_s set, the fusion of each steady estimate with the stream's trailing spectral
 // estimate (FusedStream; the sink gets the directions, NaN otherwise): ConfigError unless the
 // models are von_mises ones, DataError naming the column the spectral estimate lacks;
 // `keep_spectral` keeps every unflagged spectral window in StreamStats::spectral.
 StreamStats stream_predictions(const std::vector<std::string>& model_paths, const std::string& input, const std::string& format_path,
                                const train::PredictorConfig& config, const EstimateSink& sink,
                                const ColumnsSink& start = {}, const io::FormatOverrides& format_overrides = {},
-                               const metrics::FuseConfig* fuse = nullptr, bool keep_spectral = false);
+                               const metrics::EvalConfig* eval = nullptr, bool keep_spectral = false);
 
 // The predictions header: metrics::prediction_columns(), `position_columns` (lat, lon or
 // north_m, east_m: train::Predictor::position_columns()), "steady", then with `fused`
