@@ -135,6 +135,14 @@ TEST_CASE("the shipped ensemble and spectral MLP score the unseen sea", "[e2e][m
   CHECK(ens["results"]["windows"].get<int>() > 1000);
   CHECK(ens["metrics"]["angular_score_deg"].get<double>() < 23.0);
   CHECK(ens["results"]["ensemble"]["members"].size() == 3);
+  // The card's calibration of the ensemble: the same directions, narrower intervals.
+  r = run_wavedir("eval" + seeds + " --data " + log + " --set eval.ensemble.kappa_scale=1.29 --set eval.ensemble.outlier=0.11 --report " +
+                  dir.file("cal.json"));
+  REQUIRE(r.exit_code == 0);
+  const auto cal = nlohmann::json::parse(read_text(dir.file("cal.json")));
+  CHECK(cal["metrics"]["angular_score_deg"] == ens["metrics"]["angular_score_deg"]);
+  CHECK(cal["metrics"]["coverage_68_pct"].get<double>() < ens["metrics"]["coverage_68_pct"].get<double>());
+  CHECK(cal["results"]["ensemble"]["calibration"]["kappa_scale"].get<double>() == 1.29);
   r = run_wavedir("eval --model " + source_path(kSpectral60) + " --data " + log + " --report " + dir.file("spec.json"));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
