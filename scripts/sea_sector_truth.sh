@@ -73,4 +73,27 @@ for g in ("all logs", "one system", "swell within 45 deg", "swell 45 deg or more
             a = sorted(abs(err) for err, _, _ in v)
             signed = " / ".join(f"{sum(x) / len(x):+.2f} ({len(x)})" if x else "-" for x in by.values())
             print(f"| {g} | {t} | {e[len('wave_dir_'):-len('_deg')]} | {len(set(k for _, _, k in v))} | {len(v)} | {a[len(a) // 2]:.2f} | {signed} |")
+# How well these logs pin a sector's mean on seas of one system: the logs resampled with
+# replacement (2,000 times, a fixed seed), the 2.5 and 97.5 percentiles of each sector's mean.
+import random
+print("\nOne system, against wave_dir_deg: each sector's mean signed error (95 % interval with the logs resampled; logs in it)\n")
+print("| estimate | head | bow | beam | quarter | following |")
+print("|---|---|---|---|---|---|")
+for e in estimates:
+    v = groups.get(("one system", "wave_dir_deg", e), [])
+    per_log = {}
+    for err, rel, k in v:
+        cell = per_log.setdefault(k, {}).setdefault(sector(rel), [0.0, 0])
+        cell[0] += err
+        cell[1] += 1
+    logs, rng, cells = sorted(per_log), random.Random(1), []
+    for name, _, _ in sectors:
+        def mean(sample):
+            n = sum(per_log[k].get(name, [0.0, 0])[1] for k in sample)
+            return sum(per_log[k].get(name, [0.0, 0])[0] for k in sample) / n if n else None
+        m = mean(logs)
+        boots = sorted(x for x in (mean([rng.choice(logs) for _ in logs]) for _ in range(2000)) if x is not None)
+        held = sum(1 for k in logs if name in per_log[k])
+        cells.append("-" if m is None else f"{m:+.2f} ({boots[int(0.025 * len(boots))]:+.1f} to {boots[int(0.975 * len(boots))]:+.1f}; {held})")
+    print(f"| {e[len('wave_dir_'):-len('_deg')]} | " + " | ".join(cells) + " |")
 PY
