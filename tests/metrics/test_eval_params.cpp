@@ -18,7 +18,8 @@ TEST_CASE("eval section defaults", "[metrics][params]") {
   std::vector<std::string> names;
   for (const auto& p : eval_section().params) names.push_back(p.name);
   CHECK(names == std::vector<std::string>{"mape_floor", "smooth_s", "reference_dir_deg", "max_gap_s", "fuse.window_s",
-                                          "fuse.kappa", "fuse.outlier"});
+                                          "fuse.kappa", "fuse.outlier", "ensemble.kappa_scale", "ensemble.outlier"});
+  CHECK_FALSE(c.ensemble.given());  // an ensemble answers with its members' mean unless calibrated
   CHECK(eval_section().name == "eval");
 }
 
@@ -37,6 +38,11 @@ TEST_CASE("eval section values and validation", "[metrics][params]") {
   CHECK_THROWS_WITH(eval_binder().read_checked(json{{"reference_dir_deg", 360}}, "eval config"), Catch::Contains("[0, 360)"));
   CHECK_THROWS_WITH(eval_binder().read_checked(json{{"reference_dir_deg", -1}}, "eval config"), Catch::Contains("/eval/reference_dir_deg"));
   CHECK_THROWS_WITH(eval_binder().read_checked(json{{"smooth", 4}}, "eval config"), Catch::Contains("did you mean /eval/smooth_s"));
+  CHECK_THROWS_WITH(eval_binder().read_checked(json{{"ensemble", {{"kappa_scale", 0}}}}, "eval config"),
+                    Catch::Contains("/eval/ensemble/kappa_scale"));
+  CHECK_THROWS_WITH(eval_binder().read_checked(json{{"ensemble", {{"outlier", 1.0}}}}, "eval config"),
+                    Catch::Contains("/eval/ensemble/outlier"));
+  CHECK(eval_binder().read_checked(json{{"ensemble", {{"kappa_scale", 1.29}, {"outlier", 0.11}}}}, "eval config").ensemble.kappa_scale == 1.29);
   // Every problem at once.
   try {
     eval_binder().read_checked(json{{"mape_floor", "x"}, {"max_gap_s", 0}}, "eval config");
