@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The regression suite's pipeline (docs/regression.md): simulate pool-small, clean and segment
 # every trajectory, window with body features and the trajectory split, train the paper's LSTM
-# for a few epochs, evaluate it, compare all six models with one epoch, and score the shipped
-# model on one unseen randomized sea (shipped_model_eval.json). Every report lands
+# for a few epochs, evaluate it, compare all six models with one epoch, score the shipped model
+# on one unseen randomized sea (shipped_model_eval.json) and its fused estimate in a stream on
+# another (shipped_stream_fused.json). Every report lands
 # in OUT/reports/<name>.json, the names the committed baselines in tests/regression/baselines/ use.
 #   bash tests/regression/run_pipeline.sh WAVEDIR_BINARY OUT
 set -euo pipefail
@@ -33,7 +34,12 @@ $W eval --model lstm.safetensors --data windows/test.safetensors --report eval_f
 $W compare --config "$src/configs/compare/paper-table3.json" --set train.epochs=1 --set 'compare.seeds=[0]' \
   --data windows --out compare >"$r/compare.json"
 # The shipped model (datasets/models/README.md) on a small held-out sea: the first trajectory of
-# configs/sim/sea-test.json, simulated alone (a randomized sea the model never saw).
+# configs/sim/sea-test.json (a randomized sea the model never saw; the first six simulated, each
+# the same log as when simulated alone).
 cp "$src/datasets/models/lstm-vm-body-10s-sea-random.safetensors" shipped.safetensors
-$W simulate --config "$src/configs/sim/sea-test.json" --set simulate.randomize.trajectories=1 --out sea-test >/dev/null
+$W simulate --config "$src/configs/sim/sea-test.json" --set simulate.randomize.trajectories=6 --out sea-test >/dev/null
 $W eval --model shipped.safetensors --data sea-test/traj_00.csv --report shipped_eval_file.json >"$r/shipped_model_eval.json"
+# Its fused estimate in a stream (eval --causal with eval.fuse, as predict fuses) on the sixth,
+# the first whose spectral windows are not all flagged.
+$W eval --causal --model shipped.safetensors --data sea-test/traj_05.csv --set eval.fuse.window_s=60 \
+  --report shipped_stream_fused_file.json >"$r/shipped_stream_fused.json"
