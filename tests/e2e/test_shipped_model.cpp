@@ -135,8 +135,9 @@ TEST_CASE("the shipped ensemble and spectral MLP score the unseen sea", "[e2e][m
   CHECK(ens["results"]["windows"].get<int>() > 1000);
   CHECK(ens["metrics"]["angular_score_deg"].get<double>() < 23.0);
   CHECK(ens["results"]["ensemble"]["members"].size() == 3);
-  // The card's calibration of the ensemble: the same directions, narrower intervals.
-  r = run_wavedir("eval" + seeds + " --data " + log + " --set eval.ensemble.kappa_scale=1.29 --set eval.ensemble.outlier=0.11 --report " +
+  // The card's calibration of the ensemble (configs/eval/shipped-ensemble.json): the same
+  // directions, narrower intervals.
+  r = run_wavedir("eval" + seeds + " --data " + log + " --config " + source_path("configs/eval/shipped-ensemble.json") + " --report " +
                   dir.file("cal.json"));
   REQUIRE(r.exit_code == 0);
   const auto cal = nlohmann::json::parse(read_text(dir.file("cal.json")));
