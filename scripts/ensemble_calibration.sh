@@ -16,22 +16,19 @@ W=${W:-./build/apps/wavedir/wavedir}
 mkdir -p "$out"
 models=()
 for m in "$@"; do models+=(--model "$m"); done
-# Logs without a window (too short, never steady) are left out, one eval each to find them.
-data=()
+# One eval per log (a log without a window, too short or never steady, is left out), with outlier
+# share 0: each prediction's confidence is then A(mean kappa) alone, which the fit inverts.
 for f in "$logs"/traj_*.csv; do
   b=$(basename "$f" .csv)
-  [ -f "$out/$b.ok" ] || { $W eval "${models[@]}" --data "$f" --report "$out/$b.json" >/dev/null 2>&1 && touch "$out/$b.ok" || true; }
-  [ -f "$out/$b.ok" ] && data+=(--data "$f")
+  [ -f "$out/$b.csv" ] || $W eval "${models[@]}" --data "$f" --set eval.ensemble.outlier=0 --report "$out/$b.json" \
+    --predictions "$out/$b.csv" >/dev/null 2>&1 || echo "$b: no window (too short or never steady)" >&2
 done
-# Outlier share 0: each prediction's confidence is then A(mean kappa) alone, which the fit inverts.
-[ -f "$out/ensemble.csv" ] || $W eval "${models[@]}" "${data[@]}" --set eval.ensemble.outlier=0 --report "$out/ensemble.json" \
-  --predictions "$out/ensemble.csv" >/dev/null
-/usr/bin/python3 - "$out/ensemble.csv" <<'PY'
-import csv, json, sys
+/usr/bin/python3 - "$out" <<'PY'
+import csv, glob, sys
 import numpy as np
 from scipy.special import i0e, i1e
 from scipy.stats import vonmises
-rows = list(csv.DictReader(open(sys.argv[1])))
+rows = [r for path in sorted(glob.glob(f"{sys.argv[1]}/traj_*.csv")) for r in csv.DictReader(open(path))]
 err = np.radians(np.array([float(r["rel_pred_deg"]) - float(r["rel_true_deg"]) for r in rows]))
 err = (err + np.pi) % (2 * np.pi) - np.pi
 conf = np.array([float(r["confidence"]) for r in rows])
@@ -50,7 +47,7 @@ def coverage(scale, w):
     k = scale * kappa
     inside = (1 - w) * (vonmises.cdf(np.abs(err), k) - vonmises.cdf(-np.abs(err), k)) + w * np.abs(err) / np.pi
     return 100 * np.mean(inside <= 0.68), 100 * np.mean(inside <= 0.95)
-print(f"{len(err)} windows of {sys.argv[1]}")
+print(f"{len(err)} windows of the logs in {sys.argv[1]}")
 print(f"fitted: --set eval.ensemble.kappa_scale={scale:.3g} --set eval.ensemble.outlier={w:.3g}")
 print("coverage (68 %% / 95 %% intervals hold), the members' mean kappa without outliers: %.1f / %.1f" % coverage(1.0, 0.0))
 print("coverage with the fitted calibration (on these same logs): %.1f / %.1f" % coverage(scale, w))

@@ -10,6 +10,10 @@
 # e.g. configs/sim/sea-test-large.json's: 200 other seas).
 #   bash scripts/sea_sector_truth.sh OUT [MODEL_TAG ...]   (default: the three calibrated seeds, as an ensemble)
 #   LOGS=OUT/test-large/sim bash scripts/sea_sector_truth.sh OUT
+# EVAL_ARGS adds arguments to every eval (its outputs then go to a folder of their own, named by
+# TAG): EVAL_ARGS="--config configs/eval/shipped-ensemble.json" TAG=calibrated scores the
+# calibrated ensemble. It also prints the learned model's median error and its intervals'
+# coverage over every window of the logs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:?usage: sea_sector_truth.sh OUT [MODEL_TAG ...]}
@@ -21,15 +25,16 @@ tags=("$@")
 models=()
 for t in "${tags[@]}"; do models+=(--model "$out/$t.safetensors"); done
 name=$(IFS=+; echo "${tags[*]}")
-dir="$out/sector-truth/$(basename "$(dirname "$logs")")/$name"
+[ -z "${EVAL_ARGS:-}" ] || [ -n "${TAG:-}" ] || { echo "sea_sector_truth.sh: EVAL_ARGS needs a TAG" >&2; exit 2; }
+dir="$out/sector-truth/$(basename "$(dirname "$logs")")/$name${TAG:+.$TAG}"
 mkdir -p "$dir"
 for f in "$logs"/traj_*.csv; do
   b=$(basename "$f" .csv)
-  [ -f "$dir/$b.csv" ] || $W eval "${models[@]}" --data "$f" --set eval.fuse.window_s=60 --report "$dir/$b.json" \
+  [ -f "$dir/$b.csv" ] || $W eval "${models[@]}" --data "$f" --set eval.fuse.window_s=60 ${EVAL_ARGS:-} --report "$dir/$b.json" \
     --predictions "$dir/$b.csv" >/dev/null 2>&1 || echo "$b: no window (too short or never steady)" >&2
 done
 /usr/bin/python3 - "$dir" "$logs/truth.json" <<'PY'
-import csv, json, os, sys
+import csv, glob, json, os, sys
 folder, truth = sys.argv[1], json.load(open(sys.argv[2]))["trajectories"]
 def wrap(d): return (d + 180.0) % 360.0 - 180.0
 sectors = [("head", 0, 22.5), ("bow", 22.5, 67.5), ("beam", 67.5, 112.5), ("quarter", 112.5, 157.5), ("following", 157.5, 180.1)]
@@ -73,9 +78,31 @@ for g in ("all logs", "one system", "swell within 45 deg", "swell 45 deg or more
             a = sorted(abs(err) for err, _, _ in v)
             signed = " / ".join(f"{sum(x) / len(x):+.2f} ({len(x)})" if x else "-" for x in by.values())
             print(f"| {g} | {t} | {e[len('wave_dir_'):-len('_deg')]} | {len(set(k for _, _, k in v))} | {len(v)} | {a[len(a) // 2]:.2f} | {signed} |")
+# The learned model on every window of these logs (paired or not): median absolute error, and its
+# intervals' coverage pooled over the logs with a 95 % interval from the logs resampled.
+import random
+errors, logs = [], []
+for path in sorted(glob.glob(f"{folder}/traj_*.json")):
+    m = json.load(open(path))["metrics"]
+    with open(path[:-len(".json")] + ".csv") as f:
+        errors += [abs(wrap(float(r["rel_true_deg"]) - float(r["rel_pred_deg"]))) for r in csv.DictReader(f)]
+    if m.get("coverage_68_pct") is not None:
+        logs.append((m["samples"], m["coverage_68_pct"], m["coverage_95_pct"]))
+errors.sort()
+def pooled(sample):
+    n = sum(s for s, _, _ in sample)
+    return sum(s * a for s, a, _ in sample) / n, sum(s * b for s, _, b in sample) / n
+print(f"\nThe learned model on all {len(errors)} windows of {len(glob.glob(f'{folder}/traj_*.json'))} logs: median abs error "
+      f"{errors[len(errors) // 2]:.2f} deg, 90th percentile {errors[int(0.9 * (len(errors) - 1))]:.2f}")
+if logs:
+    rng = random.Random(1)
+    boots = [pooled([rng.choice(logs) for _ in logs]) for _ in range(4000)]
+    q = lambda v, f: sorted(v)[int(f * (len(v) - 1))]
+    c68, c95 = pooled(logs)
+    print(f"intervals holding {c68:.1f} % ({q([b[0] for b in boots], 0.025):.1f} to {q([b[0] for b in boots], 0.975):.1f}) "
+          f"and {c95:.1f} % ({q([b[1] for b in boots], 0.025):.1f} to {q([b[1] for b in boots], 0.975):.1f}), the logs resampled")
 # How well these logs pin a sector's mean on seas of one system: the logs resampled with
 # replacement (2,000 times, a fixed seed), the 2.5 and 97.5 percentiles of each sector's mean.
-import random
 print("\nOne system, against wave_dir_deg: each sector's mean signed error (95 % interval with the logs resampled; logs in it)\n")
 print("| estimate | head | bow | beam | quarter | following |")
 print("|---|---|---|---|---|---|")

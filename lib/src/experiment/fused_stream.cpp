@@ -9,7 +9,6 @@ namespace wavedir::experiment {
 FusedStream::FusedStream(const std::vector<std::string>& columns, const metrics::FuseConfig& config, double window_rate_hz,
                          double window_span_s, const std::string& source, bool keep_directions)
     : config_(config),
-      window_s_(*config.window_s),
       max_age_s_(fused_step_s(config) + 1.0 / window_rate_hz),
       span_s_(window_span_s),
       trailing_(columns, fuse_spectral_config(config), source, window_span_s + 1.0 / window_rate_hz),
@@ -33,7 +32,7 @@ void FusedStream::push(const double* row, bool dropped, const std::vector<train:
     return;
   }
   for (const auto& w : trailing_.push(row, stretch_)) {
-    if (const auto d = spectral_direction(w, window_s_)) {
+    if (const auto d = spectral_direction(w, *config_.window_s)) {
       recent_.push_back(*d);
       if (keep_directions_) directions_.push_back(*d);
     }

@@ -28,11 +28,12 @@ TrailingEstimate::TrailingEstimate(const std::vector<std::string>& columns, Spec
 
 void TrailingEstimate::relabel(double from_time, long stretch) {
   // A nanosecond of slack: from_time is usually a row's time computed from another's.
-  for (auto it = rows_.rbegin(); it != rows_.rend() && (*it)[0] >= from_time - 1e-9; ++it) {
-    if (it->back() >= 0.0) continue;
-    it->back() = static_cast<double>(stretch);
+  for (std::size_t i = rows_.size(); i-- > 0 && rows_[i][0] >= from_time - 1e-9;) {
+    Row& row = rows_[i];
+    if (row.back() >= 0.0) continue;
+    row.back() = static_cast<double>(stretch);
     // Before the first window is estimated, the windows' origin is the first usable row.
-    if (next_ == 0 && (!first_time_ || (*it)[0] < *first_time_)) first_time_ = (*it)[0];
+    if (next_ == 0 && (!first_time_ || row[0] < *first_time_)) first_time_ = row[0];
   }
 }
 
@@ -41,10 +42,10 @@ const std::vector<WindowEstimate>& TrailingEstimate::push(const double* row, lon
   const double t = row[index_[0]];
   if (!std::isfinite(t) || (last_time_ && !(t > *last_time_))) return due_;
   last_time_ = t;
-  std::vector<double> values(index_.size() + 1);
+  Row values;
   for (std::size_t c = 0; c < index_.size(); ++c) values[c] = row[index_[c]];
   values.back() = stretch >= 0 ? static_cast<double>(stretch) : -1.0;
-  rows_.push_back(std::move(values));
+  rows_.push_back(values);
 
   if (stretch >= 0) {
     if (!first_time_) first_time_ = t;
@@ -56,8 +57,9 @@ const std::vector<WindowEstimate>& TrailingEstimate::push(const double* row, lon
       const double t0 = window_start(next_++);
       std::optional<WindowEstimate> w;
       try {
-        const std::vector<std::vector<double>> held(rows_.begin(), rows_.end());
-        w = estimate_window(build_record(record_columns_, held, config_, source_), t0, config_);
+        held_.resize(rows_.size());
+        for (std::size_t i = 0; i < rows_.size(); ++i) held_[i].assign(rows_[i].begin(), rows_[i].end());
+        w = estimate_window(build_record(record_columns_, held_, config_, source_), t0, config_);
       } catch (const DataError&) {
         // fewer than two usable rows in the window: no estimate, as a window without segments
       }

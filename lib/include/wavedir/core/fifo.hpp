@@ -20,6 +20,7 @@ class Fifo {
   }
   const T& front() const { return buf_[head_]; }
   const T& operator[](std::size_t i) const { return buf_[(head_ + i) & (buf_.size() - 1)]; }  // 0: the oldest
+  T& operator[](std::size_t i) { return buf_[(head_ + i) & (buf_.size() - 1)]; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   void clear() { head_ = size_ = 0; }  // keeps the storage

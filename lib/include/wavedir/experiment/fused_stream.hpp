@@ -56,7 +56,7 @@ class FusedStream {
 
  private:
   metrics::FuseConfig config_;
-  double window_s_ = 0.0, max_age_s_ = 0.0, span_s_ = 0.0;
+  double max_age_s_ = 0.0, span_s_ = 0.0;
   spectral::TrailingEstimate trailing_;
   long stretch_ = -1;  // the current steady stretch, -1 while the latest estimate is not steady
   long next_stretch_ = 0;

@@ -7,12 +7,13 @@
 // is estimated when the first usable row at or past its end (less half a step) arrives, by
 // estimate_window() on a record of the rows it holds, so that a log of regular steps gives the
 // windows analyse() gives over a log of the same rows.
+#include <array>
 #include <cstddef>
-#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "wavedir/core/fifo.hpp"
 #include "wavedir/spectral/analysis.hpp"
 #include "wavedir/spectral/spectral_params.hpp"
 
@@ -50,9 +51,14 @@ class TrailingEstimate {
   SpectralConfig config_;
   std::string source_;
   double lookback_s_ = 0.0;
-  std::vector<int> index_;  // the stream columns of time, z, pitch, roll, yaw, north_vel, east_vel
+  // A held row: time, z, pitch, roll, yaw, north_vel, east_vel (the record's columns) and the
+  // stretch id (its "piece" column).
+  static constexpr std::size_t kValues = 8;
+  using Row = std::array<double, kValues>;
+  std::vector<int> index_;  // the stream columns of the first seven values
   std::vector<std::string> record_columns_;
-  std::deque<std::vector<double>> rows_;  // the record columns' values and the stretch id
+  Fifo<Row> rows_;  // storage reused once the window is full: no allocation per row
+  std::vector<std::vector<double>> held_;  // the rows of a window as build_record takes them
   std::optional<double> first_time_;      // of the first usable row: the windows' origin
   std::optional<double> last_time_, last_usable_time_;
   long next_ = 0;  // index of the next window to estimate
